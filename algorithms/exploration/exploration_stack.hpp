@@ -1,0 +1,90 @@
+#pragma once
+// The robot's picture of the world, kept up to date scan by scan (Sec. IV, Supp. 1-3): the
+// map, its frontier clusters, ground segments and inflated views, the viewpoint groups, the
+// topo-graph and the path-estimate service. One object so the episode feeds it scans and asks
+// it for the exploration state, without knowing the update order of the pieces.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "algorithms/frontier/frontier_finder.hpp"
+#include "algorithms/graph/topo_graph.hpp"
+#include "algorithms/ground/ground_segments.hpp"
+#include "algorithms/inflation/inflated_views.hpp"
+#include "algorithms/map/occupancy_grid.hpp"
+#include "algorithms/paths/map_path_estimator.hpp"
+#include "algorithms/viewpoint/ground_viewpoint_world.hpp"
+#include "algorithms/viewpoint/viewpoint_cache.hpp"
+#include "algorithms/viewpoint/viewpoint_generator.hpp"
+#include "vehicle/model.hpp"
+
+namespace tabv::algorithms {
+
+struct ExplorationStackOptions {
+  OccupancyGridOptions map;
+  FrontierOptions frontier;
+  GroundOptions ground;
+  InflationOptions inflation;
+  ViewpointOptions viewpoints;
+  TopoGraphOptions topo;
+  PathEstimateOptions paths;
+};
+
+/// What one scan changed, for the episode's bookkeeping and logs.
+struct ScanIntegration {
+  MapUpdate map;                    ///< cells whose state changed (coverage counts from these)
+  std::vector<int> regenerated;     ///< clusters whose viewpoint groups were (re)generated
+  std::vector<int> removed_clusters;
+};
+
+class ExplorationStack {
+ public:
+  /// `box`: the exploration box (metres); `sensor`: the sensor as mounted in flight; `home`:
+  /// the home station p_H (a point on the floor).
+  ExplorationStack(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& sensor,
+                   const Eigen::Vector3d& home, const ExplorationStackOptions& options = {});
+  ExplorationStack(const ExplorationStack&) = delete;
+  ExplorationStack& operator=(const ExplorationStack&) = delete;
+
+  /// Integrates one scan: map, frontiers, ground, inflation, then viewpoints of the clusters
+  /// that changed (Sec. IV-A: regenerated only for changed clusters).
+  ScanIntegration integrate(const vehicle::Scan& scan);
+
+  /// The home station is a known pad: marks the floor disk of `radius_m` around `floor_point`
+  /// (a point on the floor surface) occupied and the `clearance_m` above it free, where those
+  /// cells are still unknown. Without it a rolling robot at home stands on ground its sensor
+  /// cannot see (the terrestrial FoV meets the floor about 1 m ahead), and could not move.
+  ScanIntegration assume_known_pad(const Eigen::Vector3d& floor_point, double radius_m,
+                                   double clearance_m);
+
+  /// Records the robot's position on the topo-graph (Supp. 3.1), with the modality it is in.
+  void record_pose(const Eigen::Vector3d& position, vehicle::Modality modality);
+
+  [[nodiscard]] const OccupancyGrid& map() const { return map_; }
+  [[nodiscard]] const FrontierFinder& frontiers() const { return frontiers_; }
+  [[nodiscard]] const GroundSegments& ground() const { return ground_; }
+  [[nodiscard]] const InflatedViews& views() const { return views_; }
+  [[nodiscard]] const TopoGraph& topo() const { return topo_; }
+  [[nodiscard]] const MapPathEstimator& paths() const { return paths_; }
+  /// One group per live frontier cluster that has viewpoints.
+  [[nodiscard]] const std::vector<ViewpointGroup>& groups() const { return cache_.groups(); }
+  [[nodiscard]] std::int64_t viewpoint_generations() const { return cache_.generated_count(); }
+
+ private:
+  /// Propagates a map update to frontiers, ground, inflation and viewpoints.
+  void propagate(ScanIntegration& out);
+
+  OccupancyGrid map_;
+  FrontierFinder frontiers_;
+  GroundSegments ground_;
+  InflatedViews views_;
+  GroundViewpointWorld viewpoint_world_;
+  ViewpointGenerator generator_;
+  ViewpointCache cache_;
+  TopoGraph topo_;
+  MapPathEstimator paths_;
+};
+
+}  // namespace tabv::algorithms

@@ -1,0 +1,50 @@
+#pragma once
+// A frontier cluster C (Sec. IV-A, Fig. 2 (1)): a group of frontier voxels, with the data
+// viewpoint generation needs (mean, box, downsampled cells, PCA normal toward known space).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+namespace tabv::algorithms {
+
+/// Frontier clustering and splitting; defaults from ../shared/notes/paper-gaps.md
+/// "Viewpoints" (FUEL's values: cluster_min 100, cluster_size_xy 2.0, down_sample 3).
+struct FrontierOptions {
+  /// Regions with fewer cells are not clusters (noise); FUEL's cluster_min at 0.1 m.
+  int min_cluster_cells = 100;
+  /// A cluster is split along its first principal axis (xy) while any downsampled cell lies
+  /// farther than this from its mean in xy (FUEL's cluster_size_xy), metres.
+  double max_cluster_radius_xy_m = 2.0;
+  /// Downsampling block edge in cells (FUEL's down_sample: 3 -> 0.3 m blocks at 0.1 m); one
+  /// representative cell per block.
+  int down_sample = 3;
+};
+
+struct FrontierCluster {
+  int id = -1;  ///< stable: assigned once, never reused; a regrown cluster gets a new id
+  /// Its frontier cells when it was formed (grid indices, ascending). They stay the cluster's
+  /// "original cells" for covered_fraction(): the cluster itself is dropped (and regrown under
+  /// new ids) as soon as any of them stops being a frontier.
+  std::vector<std::int32_t> cells;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();  ///< centroid of the cell centres, metres
+  Eigen::AlignedBox3d bbox;                        ///< box of the cell centres, metres
+  /// One cell per down_sample^3 block (the cell nearest the block's centroid, ties by index),
+  /// ascending: the cheap stand-in for `cells` in IG counts and split tests.
+  std::vector<std::int32_t> downsampled;
+  /// Unit PCA normal (least-variance axis of the cells) oriented toward known space: the side
+  /// where the cells' 6-neighbours are free rather than unknown (Fig. 2 (1)).
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  /// How many of `cells` are no longer frontier (refreshed by FrontierFinder::refresh_coverage
+  /// and on removal), for the "> 50% covered" replanning trigger of Supp. 4.
+  std::int32_t covered_cells = 0;
+
+  [[nodiscard]] std::int32_t size() const { return static_cast<std::int32_t>(cells.size()); }
+  /// covered_cells / size, in [0, 1].
+  [[nodiscard]] double covered_fraction() const {
+    return cells.empty() ? 0.0 : static_cast<double>(covered_cells) / static_cast<double>(cells.size());
+  }
+};
+
+}  // namespace tabv::algorithms

@@ -1,0 +1,225 @@
+#include "algorithms/motion/bimodal_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "algorithms/ground/ground_segments.hpp"
+#include "algorithms/inflation/inflated_views.hpp"
+#include "algorithms/map/occupancy_grid.hpp"
+
+namespace tabv::algorithms {
+namespace {
+
+using vehicle::Modality;
+
+std::int32_t node_id(std::int32_t cell, Modality m) { return cell * 2 + (m == Modality::kAerial ? 1 : 0); }
+std::int32_t node_cell(std::int32_t id) { return id / 2; }
+Modality node_modality(std::int32_t id) { return (id & 1) ? Modality::kAerial : Modality::kTerrestrial; }
+
+struct Entry {
+  float f;
+  float g;
+  std::int32_t id;
+  bool operator>(const Entry& o) const {
+    if (f != o.f) return f > o.f;
+    if (g != o.g) return g < o.g;  // deeper first on ties
+    return id > o.id;              // deterministic order
+  }
+};
+
+}  // namespace
+
+void SearchScratch::begin(std::size_t nodes) {
+  if (stamp_.size() != nodes || generation_ >= 0xFFFFFFF0u) {
+    stamp_.assign(nodes, 0);
+    g_.resize(nodes);
+    parent_.resize(nodes);
+    generation_ = 0;
+  }
+  generation_ += 2;  // every stamp is now below it: unseen
+}
+
+BimodalSearch::BimodalSearch(const OccupancyGrid& map, const GroundSegments& ground,
+                             const InflatedViews& views, const vehicle::VehicleParams& params,
+                             const MotionPlannerOptions& options, SearchScratch* scratch)
+    : map_(map), ground_(ground), views_(views), params_(params), options_(options), scratch_(scratch) {
+  takeoff_cells_ = std::max(1, static_cast<int>(std::lround(options.takeoff_height_m / map.resolution())));
+}
+
+bool BimodalSearch::drivable(std::int32_t cell) const {
+  return ground_.is_ground(cell) && views_.traversable(cell) &&
+         ground_.edge_distance(cell) >= options_.edge_margin_m;
+}
+
+bool BimodalSearch::flyable(std::int32_t cell) const {
+  return map_.state(cell) == CellState::kFree && views_.aerial_free(cell);
+}
+
+std::int32_t BimodalSearch::ground_neighbour(const Eigen::Vector3i& c, int dx, int dy) const {
+  const int max_step = ground_.max_step_cells();
+  for (int dz = -max_step; dz <= max_step; ++dz) {
+    const Eigen::Vector3i n = c + Eigen::Vector3i(dx, dy, dz);
+    if (!map_.contains_cell(n)) continue;
+    const std::int32_t ni = map_.cell_to_index(n);
+    if (drivable(ni)) return ni;
+  }
+  return -1;
+}
+
+std::int32_t BimodalSearch::takeoff_cell(std::int32_t ground) const {
+  const Eigen::Vector3i c = map_.index_to_cell(ground);
+  // Every cell of the column above the take-off cell's bottom must be free of solid; the top
+  // one must be flyable (the inflated view is blocked near the floor itself).
+  for (int k = 1; k <= takeoff_cells_; ++k) {
+    const Eigen::Vector3i up = c + Eigen::Vector3i(0, 0, k);
+    if (!map_.contains_cell(up)) return -1;
+    if (map_.state(map_.cell_to_index(up)) != CellState::kFree) return -1;
+  }
+  const std::int32_t top = map_.cell_to_index(c + Eigen::Vector3i(0, 0, takeoff_cells_));
+  return flyable(top) ? top : -1;
+}
+
+SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_target) const {
+  SearchResult result;
+  const double res = map_.resolution();
+  const double pt = params_.power_terrestrial, pa = params_.power_aerial;
+  const double vt = params_.max_speed_terrestrial_mps, va = params_.max_speed_aerial_mps;
+  // Aerial moves toward a terrestrial target are penalised (Supp. 2).
+  const double air_factor = aerial_target ? 1.0 : options_.aerial_penalty;
+  const double per_m_ground = pt / vt, per_m_air = pa / va * air_factor;
+  const double h_per_m = aerial_target ? pa / va : std::min(per_m_ground, per_m_air);
+  const double switch_cost = options_.mode_switch_cost_s * pa * air_factor;
+  // A take-off climbs takeoff_height at the controller's climb speed (vehicle/controller.hpp,
+  // TransitionOptions::climb_speed_mps = 0.5 m/s), metered as aerial.
+  const double takeoff_cost = switch_cost + options_.takeoff_height_m / kClimbSpeedMps * pa * air_factor;
+  // A landing descends the same height in the air.
+  const double landing_cost = switch_cost + options_.takeoff_height_m * per_m_air;
+  // Admissible lower bounds on the cost to go (Euclidean distance at the cheapest rate, plus
+  // what a terrestrial goal still forces): ground cells never change segment by rolling
+  // (ground_segments.hpp: segments are the components of ground-connected cells, exactly the
+  // terrestrial moves here), so a rolling node on another segment must still take off and
+  // land, and a flying node must still land on the goal's segment, from the box of take-off
+  // cells above it: it either flies there (at least its distance to the box at the aerial
+  // rate) or lands and takes off once more on the way (at least one more landing + take-off).
+  const Eigen::Vector3i goal_c = map_.index_to_cell(goal.cell);
+  const bool goal_rolls = goal.modality == Modality::kTerrestrial;
+  const int goal_segment = goal_rolls ? ground_.segment_id(goal.cell) : -1;
+  Eigen::Vector3i land_lo = goal_c, land_hi = goal_c;  // take-off cells above the goal segment
+  if (const GroundSegment* seg = ground_.segment(goal_segment)) {
+    for (const std::int32_t cell : seg->cells) {
+      const Eigen::Vector3i c = map_.index_to_cell(cell);
+      land_lo = land_lo.cwiseMin(c);
+      land_hi = land_hi.cwiseMax(c);
+    }
+  }
+  land_lo.z() += takeoff_cells_;
+  land_hi.z() += takeoff_cells_;
+  const double air_extra = std::max(0.0, per_m_air - h_per_m);
+  const double w = options_.heuristic_weight;  // > 1: weighted A*
+  const auto heuristic = [&](std::int32_t cell, Modality m) {
+    const Eigen::Vector3i c = map_.index_to_cell(cell);
+    const double h = (c - goal_c).cast<double>().norm() * res * h_per_m;
+    if (!goal_rolls) return w * h;
+    if (m == Modality::kAerial) {
+      const Eigen::Vector3i out = (land_lo - c).cwiseMax(c - land_hi).cwiseMax(0);
+      return w * (h + switch_cost + std::min(air_extra * out.cast<double>().norm() * res, landing_cost + takeoff_cost));
+    }
+    return w * (ground_.segment_id(cell) == goal_segment ? h : h + 2.0 * switch_cost);
+  };
+
+  SearchScratch local;
+  SearchScratch& nodes = scratch_ != nullptr ? *scratch_ : local;
+  nodes.begin(2 * static_cast<std::size_t>(map_.cell_count()));
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const std::int32_t start_id = node_id(start.cell, start.modality);
+  const std::int32_t goal_id = node_id(goal.cell, goal.modality);
+  nodes.open(start_id, 0.0f, -1);
+  open.push({static_cast<float>(heuristic(start.cell, start.modality)), 0.0f, start_id});
+
+  auto relax = [&](std::int32_t from, float g_from, std::int32_t cell, Modality m, double cost) {
+    const std::int32_t id = node_id(cell, m);
+    const auto g = static_cast<float>(g_from + cost);
+    // A closed node is reopened if reached cheaper: the landing bound below is admissible but
+    // not everywhere consistent, and reopening keeps the search optimal.
+    if (nodes.seen(id) && nodes.g(id) <= g) return;
+    nodes.open(id, g, from);
+    open.push({static_cast<float>(g + heuristic(cell, m)), g, id});
+  };
+
+  // The 26 aerial neighbours: cell offset and move cost.
+  struct AirMove {
+    Eigen::Vector3i d;
+    double cost;
+  };
+  std::vector<AirMove> air_moves;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dx || dy || dz)
+          air_moves.push_back({{dx, dy, dz}, res * std::sqrt(double(dx * dx + dy * dy + dz * dz)) * per_m_air});
+
+  while (!open.empty()) {
+    const Entry e = open.top();
+    open.pop();
+    if (nodes.closed(e.id) || e.g > nodes.g(e.id)) continue;  // a stale entry
+    nodes.close(e.id);
+    if (e.id == goal_id) break;
+    if (result.expansions >= options_.max_expansions) {  // at most max_expansions expansions
+      result.status = MotionStatus::kBudgetExhausted;
+      return result;
+    }
+    ++result.expansions;
+    const std::int32_t cell = node_cell(e.id);
+    const Modality mode = node_modality(e.id);
+    const Eigen::Vector3i c = map_.index_to_cell(cell);
+    if (mode == Modality::kTerrestrial) {
+      const bool at_start = e.id == start_id;
+      if (!aerial_target) {
+        // The lowest drivable cell of each xy neighbour's column within the step limit; a
+        // diagonal move needs both cells it passes between drivable too (no corner cutting).
+        std::int32_t next[3][3];
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy) next[dx + 1][dy + 1] = (dx || dy) ? ground_neighbour(c, dx, dy) : -1;
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy) {
+            const std::int32_t ni = next[dx + 1][dy + 1];
+            if (ni < 0) continue;
+            if (dx && dy && (next[dx + 1][1] < 0 || next[1][dy + 1] < 0)) continue;
+            const int dz = map_.index_to_cell(ni).z() - c.z();
+            const double len = res * std::sqrt(double(dx * dx + dy * dy + dz * dz));
+            relax(e.id, e.g, ni, Modality::kTerrestrial, len * per_m_ground);
+          }
+      }
+      if (!aerial_target || at_start) {
+        if (const std::int32_t up = takeoff_cell(cell); up >= 0)
+          relax(e.id, e.g, up, Modality::kAerial, takeoff_cost);
+      }
+    } else {
+      for (const AirMove& mv : air_moves) {
+        const Eigen::Vector3i n = c + mv.d;
+        if (!map_.contains_cell(n)) continue;
+        const std::int32_t ni = map_.cell_to_index(n);
+        if (flyable(ni)) relax(e.id, e.g, ni, Modality::kAerial, mv.cost);
+      }
+      if (!aerial_target) {
+        // Landing: straight down onto a drivable ground cell whose take-off cell is this one.
+        const Eigen::Vector3i g = c - Eigen::Vector3i(0, 0, takeoff_cells_);
+        if (map_.contains_cell(g)) {
+          const std::int32_t gi = map_.cell_to_index(g);
+          if (drivable(gi) && takeoff_cell(gi) == cell) relax(e.id, e.g, gi, Modality::kTerrestrial, landing_cost);
+        }
+      }
+    }
+  }
+  if (!nodes.closed(goal_id)) {
+    result.status = MotionStatus::kNoPath;
+    return result;
+  }
+  for (std::int32_t id = goal_id; id >= 0; id = nodes.parent(id)) result.path.push_back({node_cell(id), node_modality(id)});
+  std::reverse(result.path.begin(), result.path.end());
+  result.status = MotionStatus::kOk;
+  return result;
+}
+
+}  // namespace tabv::algorithms

@@ -1,0 +1,224 @@
+#include "algorithms/motion/motion_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "algorithms/ground/ground_segments.hpp"
+#include "algorithms/inflation/inflated_views.hpp"
+#include "algorithms/map/occupancy_grid.hpp"
+#include "algorithms/motion/bimodal_search.hpp"
+#include "algorithms/motion/path_shortcut.hpp"
+#include "algorithms/motion/piecewise_trajectory.hpp"
+
+namespace tabv::algorithms {
+namespace {
+
+using vehicle::Modality;
+
+constexpr double kYawEpsilon = 1e-6;  ///< turns smaller than this (rad) are not made
+
+// The nearest cell within `radius` cells (by distance, then index) that satisfies `ok`; -1 if none.
+template <class Ok>
+std::int32_t snap(const OccupancyGrid& map, std::int32_t cell, int radius, Ok&& ok) {
+  if (cell >= 0 && ok(cell)) return cell;
+  if (cell < 0) return -1;
+  const Eigen::Vector3i c = map.index_to_cell(cell);
+  std::int32_t best = -1;
+  int best_d2 = 1 << 30;
+  for (int dz = -radius; dz <= radius; ++dz)
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dx = -radius; dx <= radius; ++dx) {
+        const int d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 > radius * radius || d2 >= best_d2) continue;
+        const Eigen::Vector3i n = c + Eigen::Vector3i(dx, dy, dz);
+        if (!map.contains_cell(n)) continue;
+        const std::int32_t ni = map.cell_to_index(n);
+        if (ok(ni)) {
+          best = ni;
+          best_d2 = d2;
+        }
+      }
+  return best;
+}
+
+}  // namespace
+
+const char* to_string(MotionStatus s) {
+  switch (s) {
+    case MotionStatus::kOk: return "ok";
+    case MotionStatus::kStartBlocked: return "start_blocked";
+    case MotionStatus::kGoalBlocked: return "goal_blocked";
+    case MotionStatus::kNoPath: return "no_path";
+    case MotionStatus::kBudgetExhausted: return "budget_exhausted";
+  }
+  return "unknown";
+}
+
+void MotionPlannerOptions::validate() const {
+  const auto check = [](const char* name, double value, bool ok) {
+    if (!std::isfinite(value) || !ok)
+      throw std::invalid_argument(std::string("MotionPlannerOptions.") + name + " = " + std::to_string(value));
+  };
+  check("aerial_penalty", aerial_penalty, aerial_penalty > 0.0);
+  check("mode_switch_cost_s", mode_switch_cost_s, mode_switch_cost_s >= 0.0);
+  check("edge_margin_m", edge_margin_m, edge_margin_m >= 0.0);
+  check("takeoff_height_m", takeoff_height_m, takeoff_height_m > 0.0);
+  check("takeoff_hold_s", takeoff_hold_s, takeoff_hold_s >= 0.0);
+  check("landing_hold_s", landing_hold_s, landing_hold_s >= 0.0);
+  check("goal_snap_m", goal_snap_m, goal_snap_m >= 0.0);
+  check("max_expansions", max_expansions, max_expansions >= 0);
+  check("heuristic_weight (must be >= 1)", heuristic_weight, heuristic_weight >= 1.0);
+}
+
+BimodalMotionPlanner::BimodalMotionPlanner(const OccupancyGrid& map, const GroundSegments& ground,
+                                           const InflatedViews& views,
+                                           const vehicle::VehicleParams& params,
+                                           const MotionPlannerOptions& options)
+    : map_(map),
+      ground_(ground),
+      views_(views),
+      params_(params),
+      options_(options),
+      scratch_(std::make_unique<SearchScratch>()) {
+  options_.validate();
+  params_.validate();
+}
+
+BimodalMotionPlanner::BimodalMotionPlanner(BimodalMotionPlanner&&) noexcept = default;
+BimodalMotionPlanner::~BimodalMotionPlanner() = default;
+
+MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal& goal) const {
+  MotionPlan plan;
+  const BimodalSearch search(map_, ground_, views_, params_, options_, scratch_.get());
+  const int snap_cells = std::max(1, static_cast<int>(std::lround(options_.goal_snap_m / map_.resolution())));
+  auto drivable = [&](std::int32_t c) { return search.drivable(c); };
+  auto ground_ok = [&](std::int32_t c) { return ground_.is_ground(c) && views_.traversable(c); };
+  auto flyable = [&](std::int32_t c) { return search.flyable(c); };
+  auto index_of = [&](const Eigen::Vector3d& p) -> std::int32_t {
+    const auto i = map_.coord_to_index(p);
+    return i ? *i : -1;
+  };
+
+  // The cell whose bottom face is `height` below p: where the wheels are (would be).
+  const double half_cell = 0.5 * map_.resolution();
+  auto surface_cell = [&](const Eigen::Vector3d& p, double height) {
+    return index_of(p - Eigen::Vector3d(0, 0, height - half_cell));
+  };
+
+  // Start: the ground cell under the wheels, or the body's cell in the air.
+  PathPoint from{-1, start.modality};
+  if (start.modality == Modality::kTerrestrial) {
+    const auto g = ground_.ground_cell_below(start.position);
+    from.cell = snap(map_, g ? *g : surface_cell(start.position, params_.rest_height_m()), snap_cells, ground_ok);
+  } else {
+    from.cell = snap(map_, index_of(start.position), snap_cells, flyable);
+  }
+  if (from.cell < 0) {
+    plan.status = MotionStatus::kStartBlocked;
+    return plan;
+  }
+  // Goal: the ground cell under a terrestrial viewpoint's sensor, or the body centre's cell.
+  PathPoint to{-1, goal.modality};
+  if (goal.modality == Modality::kTerrestrial) {
+    const auto g = ground_.ground_cell_below(goal.sensor_position);
+    to.cell = snap(map_, g ? *g : surface_cell(goal.sensor_position, params_.sensor_height_ground_m), snap_cells,
+                   drivable);
+  } else {
+    to.cell = snap(map_, index_of(goal.sensor_position - Eigen::Vector3d(0, 0, params_.sensor_mount_z_m())),
+                   snap_cells, flyable);
+  }
+  if (to.cell < 0) {
+    plan.status = MotionStatus::kGoalBlocked;
+    return plan;
+  }
+
+  const SearchResult found = search.search(from, to, goal.modality == Modality::kAerial);
+  plan.expansions = found.expansions;
+  plan.status = found.status;
+  if (found.status != MotionStatus::kOk) return plan;
+
+  const PathShortcut shortcut(map_, ground_, views_, search, params_);
+  auto traj = std::make_unique<PiecewiseTrajectory>();
+  const PieceLimits ground_limits{0.95 * params_.max_speed_terrestrial_mps, params_.max_accel_terrestrial_mps2,
+                                  0.95 * params_.max_yaw_rate_terrestrial_radps, params_.max_yaw_accel_radps2};
+  const PieceLimits air_limits{0.95 * params_.max_speed_aerial_mps, params_.max_accel_aerial_mps2,
+                               0.95 * params_.max_yaw_rate_aerial_radps, params_.max_yaw_accel_radps2};
+  Eigen::Vector3d here = start.position;
+  double yaw = start.yaw;
+  Modality mode = start.modality;
+  auto add = [&](const Eigen::Vector3d& p, double y, Modality m, const PieceLimits& l, double min_s = 0.0) {
+    traj->append(here, p, yaw, y, m, l, min_s);
+    here = p;
+    yaw = traj->end_yaw();
+    mode = m;
+  };
+
+  // The cell the vehicle is in now: its run starts from where the vehicle is, not from the
+  // cell's centre (no turn and creep to the centre after every replan).
+  const auto start_index = map_.coord_to_index(start.position);
+  const auto in_start_cell = [&](const PathPoint& p) {
+    if (!start_index) return false;
+    const Eigen::Vector3i a = map_.index_to_cell(*start_index), b = map_.index_to_cell(p.cell);
+    return p.modality == Modality::kAerial ? a == b : a.head<2>() == b.head<2>();
+  };
+
+  std::size_t i = 0;
+  while (i < found.path.size()) {
+    std::size_t j = i;
+    while (j + 1 < found.path.size() && found.path[j + 1].modality == found.path[i].modality) ++j;
+    const Modality m = found.path[i].modality;
+    const PieceLimits& limits = m == Modality::kAerial ? air_limits : ground_limits;
+    if (m != mode) {
+      // A take-off rises to the take-off cell; a landing descends onto the ground cell: the
+      // controller's transitions (straight up / straight down), given time to happen.
+      const Eigen::Vector3d p = shortcut.position(found.path[i]);
+      if (m == Modality::kAerial) add(p, yaw, Modality::kAerial, air_limits, options_.takeoff_hold_s);
+      else add(p, yaw, Modality::kTerrestrial, ground_limits, options_.landing_hold_s);
+    }
+    std::vector<Eigen::Vector3d> points;
+    for (const std::int32_t v : shortcut.simplify(found.path, i, j)) points.push_back(shortcut.position({v, m}));
+    if (i == 0 && in_start_cell(found.path[0])) points.erase(points.begin());
+
+    if (m == Modality::kTerrestrial) {
+      // Nonholonomic: turn in place to the piece's heading, then drive straight along it.
+      for (const Eigen::Vector3d& p : points) {
+        const Eigen::Vector3d d = p - here;
+        if (d.head<2>().norm() < 0.02) continue;
+        const double heading = std::atan2(d.y(), d.x());
+        if (std::abs(wrap_pi(heading - yaw)) > kYawEpsilon) add(here, heading, m, limits);
+        add(p, heading, m, limits);
+      }
+    } else {
+      // Bimodal yaw planning (Sec. VI): in the air the yaw is free of the path, so the turn is
+      // spread over the flight in proportion to distance: toward the viewpoint's yaw on the
+      // last flight, none on a flight that lands again (the vehicle turns on its wheels then,
+      // at a seventh of the power).
+      const double target = j + 1 == found.path.size() ? goal.yaw : yaw;
+      const double turn = wrap_pi(target - yaw);
+      std::vector<Eigen::Vector3d> legs;  // the vertices actually flown to (moves of >= 2 cm)
+      double total = 0.0;
+      for (const Eigen::Vector3d& p : points) {
+        const double len = (p - (legs.empty() ? here : legs.back())).norm();
+        if (len < 0.02) continue;
+        legs.push_back(p);
+        total += len;
+      }
+      const double yaw_run = yaw;
+      double done = 0.0;
+      for (const Eigen::Vector3d& p : legs) {
+        done += (p - here).norm();
+        add(p, yaw_run + turn * std::min(1.0, done / total), m, limits);
+      }
+    }
+    i = j + 1;
+  }
+  // Face the viewpoint (in place; on the wheels a turn in place, in the air a hover turn).
+  const PieceLimits& end_limits = mode == Modality::kAerial ? air_limits : ground_limits;
+  if (traj->empty() || std::abs(wrap_pi(goal.yaw - yaw)) > kYawEpsilon) add(here, goal.yaw, mode, end_limits);
+  plan.trajectory = std::move(traj);
+  return plan;
+}
+
+}  // namespace tabv::algorithms

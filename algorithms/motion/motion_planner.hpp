@@ -1,0 +1,129 @@
+#pragma once
+// The bimodal motion planner (Sec. VI, Supp. 2): a search front end with modality-aware moves
+// (bimodal_search.hpp) and a smooth time-parameterised back end (piecewise_trajectory.hpp).
+// For an aerial target only aerial moves are used; for a terrestrial target both, the aerial
+// ones penalised so the vehicle flies only when it must (stairs, walls, gaps). Terrestrial moves
+// stay on ground segments, keep a margin from their edges (ground ESDF) and never move sideways;
+// aerial moves stay in the aerial inflated view. Unknown space is never free.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "algorithms/motion/trajectory.hpp"
+#include "vehicle/model.hpp"
+
+namespace tabv::algorithms {
+
+class OccupancyGrid;
+class GroundSegments;
+class InflatedViews;
+class SearchScratch;
+
+/// Where the vehicle is when the plan starts.
+struct MotionStart {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< body centre, m
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s
+  double yaw = 0.0;                                    ///< rad
+  vehicle::Modality modality = vehicle::Modality::kTerrestrial;  ///< the real modality now
+};
+
+/// Where to go: a viewpoint (its SENSOR position and yaw) and the modality to sense it in.
+struct MotionGoal {
+  Eigen::Vector3d sensor_position = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+  vehicle::Modality modality = vehicle::Modality::kAerial;
+};
+
+enum class MotionStatus : std::uint8_t {
+  kOk,
+  kStartBlocked,     ///< the start is not on known, free space of its modality
+  kGoalBlocked,      ///< the goal is not reachable space in its modality
+  kNoPath,           ///< the search ended without a path
+  kBudgetExhausted,  ///< the expansion budget ran out (never wall time: determinism)
+};
+[[nodiscard]] const char* to_string(MotionStatus s);  // "ok", "start_blocked", ...
+
+struct MotionPlan {
+  MotionStatus status = MotionStatus::kNoPath;
+  std::unique_ptr<BimodalTrajectory> trajectory;  ///< set iff status == kOk
+  int expansions = 0;
+  [[nodiscard]] bool ok() const { return status == MotionStatus::kOk && trajectory != nullptr; }
+};
+
+/// Choices the paper leaves open (documented defaults; Supp. 2 gives the structure only).
+struct MotionPlannerOptions {
+  /// Cost factor on aerial moves toward a terrestrial target, on top of their energy
+  /// (P_A x time): "penalties on aerial ones to enable switching only when necessary".
+  double aerial_penalty = 3.0;
+  /// Extra cost of one take-off or landing, in seconds of aerial power.
+  double mode_switch_cost_s = 4.0;
+  /// Terrestrial cells must be at least this far from their segment's edge (ground ESDF), m:
+  /// the vehicle takes off before an edge instead of rolling off it (Supp. 2, Fig. 4).
+  double edge_margin_m = 0.15;
+  /// Height above the surface where a take-off hands over to flight, m (above the
+  /// controller's own take-off climb; a landing starts from here too).
+  double takeoff_height_m = 0.5;
+  /// Time the trajectory gives the controller's take-off and landing transitions (the
+  /// trajectory rises / descends vertically at the take-off cell meanwhile), s. With
+  /// vehicle/controller.hpp's TransitionOptions defaults a take-off is 0.3 s spin-up + 0.4 m at
+  /// 0.5 m/s = 1.1 s before the controller tracks again; a landing from the take-off height
+  /// (body 0.55 m above the surface) is 0.2 m at 0.4 m/s + 0.25 m at 0.15 m/s + 0.3 s
+  /// spin-down = 2.5 s before the wheels have settled, plus the descent's tracking lag. The
+  /// trajectory's next terrestrial piece must not start before the vehicle rolls.
+  double takeoff_hold_s = 1.5;
+  double landing_hold_s = 3.0;
+  /// Goal tolerance: a goal cell that is blocked is replaced by the nearest free cell within this, m.
+  double goal_snap_m = 0.3;
+  /// Search budget: at most this many node expansions (determinism: no wall-clock limit).
+  int max_expansions = 400000;
+  /// Weight on the search heuristic: 1 finds the cheapest path; w > 1 (weighted A*) a path at
+  /// most w times as costly with far fewer expansions where walls make the straight-line
+  /// bound loose (bench_motion).
+  double heuristic_weight = 1.0;
+
+  /// Throws std::invalid_argument naming the first bad field: a negative or non-finite value,
+  /// a non-positive aerial_penalty or takeoff_height_m, or heuristic_weight below 1.
+  void validate() const;
+
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("aerial_penalty", aerial_penalty);
+    v("mode_switch_cost_s", mode_switch_cost_s);
+    v("edge_margin_m", edge_margin_m);
+    v("takeoff_height_m", takeoff_height_m);
+    v("takeoff_hold_s", takeoff_hold_s);
+    v("landing_hold_s", landing_hold_s);
+    v("goal_snap_m", goal_snap_m);
+    v("max_expansions", max_expansions);
+    v("heuristic_weight", heuristic_weight);
+  }
+};
+
+class BimodalMotionPlanner {
+ public:
+  /// The map views must outlive the planner (and are read at each plan()). Throws
+  /// std::invalid_argument for bad options (MotionPlannerOptions::validate) or parameters.
+  BimodalMotionPlanner(const OccupancyGrid& map, const GroundSegments& ground,
+                       const InflatedViews& views, const vehicle::VehicleParams& params,
+                       const MotionPlannerOptions& options = {});
+  BimodalMotionPlanner(BimodalMotionPlanner&&) noexcept;
+  ~BimodalMotionPlanner();
+
+  /// Plans from `start` to `goal`. Never throws for an ordinary failure: the status says why.
+  /// Reuses the planner's search state (allocated at the first call, 12 bytes per map cell and
+  /// modality): one planner must not plan on two threads at once.
+  [[nodiscard]] MotionPlan plan(const MotionStart& start, const MotionGoal& goal) const;
+
+  [[nodiscard]] const MotionPlannerOptions& options() const { return options_; }
+
+ private:
+  const OccupancyGrid& map_;
+  const GroundSegments& ground_;
+  const InflatedViews& views_;
+  vehicle::VehicleParams params_;
+  MotionPlannerOptions options_;
+  std::unique_ptr<SearchScratch> scratch_;  ///< search state reused by every plan()
+};
+
+}  // namespace tabv::algorithms

@@ -1,0 +1,42 @@
+#pragma once
+// Turns the search's cell path into few straight pieces (the back end's input): within a run
+// of one modality, a vertex is dropped whenever the straight line that skips it is as safe as
+// the cells it replaces. Terrestrial lines must stay on drivable ground cells (no height step
+// beyond the wheel's limit between samples); aerial lines must stay in the aerial inflated view.
+
+#include <cstdint>
+#include <vector>
+
+#include "algorithms/motion/bimodal_search.hpp"
+
+namespace tabv::algorithms {
+
+class PathShortcut {
+ public:
+  PathShortcut(const OccupancyGrid& map, const GroundSegments& ground, const InflatedViews& views,
+               const BimodalSearch& search, const vehicle::VehicleParams& params);
+
+  /// The body centre at a path point: on a ground cell, rest height above its surface; in the
+  /// air, the cell centre.
+  [[nodiscard]] Eigen::Vector3d position(const PathPoint& p) const;
+
+  /// The vertices of path[first..last] (one modality) after shortcutting, first and last kept.
+  [[nodiscard]] std::vector<std::int32_t> simplify(const std::vector<PathPoint>& path, std::size_t first,
+                                                   std::size_t last) const;
+
+  /// Whether a straight terrestrial drive between two ground cells stays drivable: every
+  /// column the xy segment between their centres passes through holds a drivable cell within
+  /// a wheel step of the previous one, ending at b.
+  [[nodiscard]] bool ground_line_ok(std::int32_t a, std::int32_t b) const;
+  /// Whether a straight flight between two cells stays in the aerial view.
+  [[nodiscard]] bool air_line_ok(std::int32_t a, std::int32_t b) const;
+
+ private:
+  const OccupancyGrid& map_;
+  const GroundSegments& ground_;
+  const InflatedViews& views_;
+  const BimodalSearch& search_;
+  vehicle::VehicleParams params_;
+};
+
+}  // namespace tabv::algorithms

@@ -1,0 +1,313 @@
+#include "algorithms/planner/bm_mcts_tree.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "algorithms/planner/ucb.hpp"
+
+namespace tabv::algorithms {
+
+void BmMctsOptions::validate() const {
+  if (iterations < 0) {
+    throw std::invalid_argument("bm-mcts iterations must be >= 0, got " +
+                                std::to_string(iterations));
+  }
+  if (!(gamma_ig > 0.0 && gamma_ig <= 1.0)) {
+    throw std::invalid_argument("bm-mcts gamma_ig must be in (0, 1], got " +
+                                std::to_string(gamma_ig));
+  }
+  if (!(child_distance_m > 0.0)) {
+    throw std::invalid_argument("bm-mcts child_distance_m must be > 0, got " +
+                                std::to_string(child_distance_m));
+  }
+}
+
+BmMctsTree::BmMctsTree(const DecisionContext& ctx, const BmMctsOptions& options,
+                       std::mt19937_64& rng)
+    : ctx_(ctx), options_(options), rng_(rng) {
+  options_.validate();
+  TreeNode root;
+  root.pose = ctx.state().robot;
+  root.energy_at_arrival = ctx.remaining().energy;
+  root.time_at_arrival_s = ctx.remaining().time_s;
+  root.visits = 1;
+  root.n_ig = 1.0;
+  nodes_.push_back(std::move(root));
+  candidate_mark_.assign(ctx.candidates().size(), 0);
+  group_mark_.assign(ctx.state().groups.size(), 0);
+  group_strategy_.assign(ctx.state().groups.size(), Strategy::kAerial);
+}
+
+int BmMctsTree::search(int iterations) {
+  int it = 0;
+  for (; it < iterations; ++it) {
+    if (nodes_[0].exhausted) break;
+    const int selected = select();
+    const int leaf = expand(selected);
+    if (leaf < 0) {
+      mark_exhausted(selected);
+      continue;
+    }
+    backpropagate(selected, leaf);
+  }
+  return it;
+}
+
+// Selection (Sec. V-B): descend by the minimum U of eq. (6) while a node has no unexpanded
+// potential child (paper-gaps: so every compared child has n >= 1); fully explored subtrees
+// are skipped so that the search never stalls on them.
+int BmMctsTree::select() const {
+  int v = 0;
+  while (true) {
+    const TreeNode& n = nodes_[v];
+    if (!n.potentials_ready || !n.unexpanded.empty()) return v;
+    const std::vector<double> g = child_scores(v);
+    int n_s = 0;
+    for (int c : n.children) n_s += nodes_[c].visits;
+    int best = -1;
+    double best_u = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < n.children.size(); ++k) {
+      const TreeNode& child = nodes_[n.children[k]];
+      if (child.exhausted) continue;
+      const double u = ucb_score(g[k], n_s, child.visits);
+      if (u < best_u) {
+        best_u = u;
+        best = n.children[k];
+      }
+    }
+    if (best < 0) return v;
+    v = best;
+  }
+}
+
+void BmMctsTree::load_branch(int node) {
+  ++stamp_;
+  const auto candidates = ctx_.candidates();
+  for (int v = node; v > 0; v = nodes_[v].parent) {
+    const CandidateViewpoint& c = candidates[nodes_[v].candidate];
+    candidate_mark_[nodes_[v].candidate] = stamp_;
+    group_mark_[c.group] = stamp_;
+    group_strategy_[c.group] = c.strategy;
+  }
+}
+
+// Potential children (Sec. V-A, Fig. 4): 1) not on the branch; 2) closer than the distance
+// threshold, relaxed to any distance when nothing qualifies; 3) a group already started on
+// the branch keeps its strategy (AS or HS).
+void BmMctsTree::compute_potentials(int node) {
+  load_branch(node);
+  const auto candidates = ctx_.candidates();
+  const Eigen::Vector3d from = nodes_[node].pose.position;
+  std::vector<int> near;
+  std::vector<int> any;
+  for (int c = 0; c < static_cast<int>(candidates.size()); ++c) {
+    if (candidate_mark_[c] == stamp_) continue;
+    const CandidateViewpoint& cand = candidates[c];
+    if (group_mark_[cand.group] == stamp_ && group_strategy_[cand.group] != cand.strategy) continue;
+    any.push_back(c);
+    if ((cand.viewpoint->position - from).norm() < options_.child_distance_m) near.push_back(c);
+  }
+  TreeNode& n = nodes_[node];
+  n.unexpanded = near.empty() ? std::move(any) : std::move(near);
+  n.potentials_ready = true;
+}
+
+// Expansion (Sec. V-B): a random unexpanded potential child; E_R, T_R by eq. (7) with the
+// child's modality; children with E_R - E(G_i, p_H) < 0 are pruned (Sec. V-E) and never
+// become nodes, so the draw continues until a valid child or none is left.
+int BmMctsTree::expand(int node) {
+  if (!nodes_[node].potentials_ready) compute_potentials(node);
+  const auto candidates = ctx_.candidates();
+  while (!nodes_[node].unexpanded.empty()) {
+    std::vector<int>& open = nodes_[node].unexpanded;
+    std::uniform_int_distribution<std::size_t> pick(0, open.size() - 1);
+    const std::size_t k = pick(rng_);
+    const int c = open[k];
+    open[k] = open.back();
+    open.pop_back();
+    const CandidateViewpoint& cand = candidates[c];
+    const Cost move = ctx_.move(nodes_[node].pose, cand);
+    const double energy = nodes_[node].energy_at_arrival - move.energy;
+    const double time = nodes_[node].time_at_arrival_s - move.time_s;
+    if (energy - ctx_.group_return(cand.group).energy < 0.0) {  // eq. (9)
+      ++pruned_;
+      continue;
+    }
+    TreeNode child;
+    child.parent = node;
+    child.candidate = c;
+    child.depth = nodes_[node].depth + 1;
+    child.pose = cand.viewpoint->pose();
+    child.energy_at_arrival = energy;
+    child.time_at_arrival_s = time;
+    child.ig = cand.ig;  // a new leaf: n = 1, n_IG = 1, IG = its IG (paper-gaps)
+    child.n_ig = 1.0;
+    child.visits = 1;
+    const int id = static_cast<int>(nodes_.size());
+    nodes_.push_back(std::move(child));
+    nodes_[node].children.push_back(id);
+    simulate(id);
+    return id;
+  }
+  return -1;
+}
+
+void BmMctsTree::build_guidance() {
+  const auto active = ctx_.active_groups();
+  const int a = static_cast<int>(active.size());
+  const PathEstimator& paths = *ctx_.state().paths;
+  const CostModel& model = ctx_.model();
+  const CostModality m = ctx_.guidance_modality();
+  local_of_group_.assign(ctx_.state().groups.size(), -1);
+  GuidanceCosts costs;
+  costs.n = a;
+  costs.between.assign(static_cast<std::size_t>(a) * a, 0.0);
+  costs.home.resize(a);
+  for (int i = 0; i < a; ++i) {
+    local_of_group_[active[i]] = i;
+    const ViewPose& pi = ctx_.group_pose(active[i]);
+    costs.home[i] = ctx_.group_return(active[i]).time_s;
+    for (int j = i + 1; j < a; ++j) {
+      const ViewPose& pj = ctx_.group_pose(active[j]);
+      const double length =
+          paths.group_length(ctx_.state().groups[active[i]].cluster_id, pi.position,
+                             ctx_.state().groups[active[j]].cluster_id, pj.position, m);
+      // T(G_i, G_j, M) of eq. (3), the guidance path's edge cost (Fig. 5(c)).
+      const double t = model.time_s(length, yaw_difference(pi.yaw_rad, pj.yaw_rad), m);
+      costs.between[static_cast<std::size_t>(i) * a + j] = t;
+      costs.between[static_cast<std::size_t>(j) * a + i] = t;
+    }
+  }
+  guidance_.emplace(std::move(costs), ctx_.options().guidance);
+  if (!guidance_->exact()) {
+    // One careful path from the robot over every group: the warm start of every query.
+    std::vector<double> from_robot(a);
+    for (int i = 0; i < a; ++i)
+      from_robot[i] = ctx_.move(nodes_[0].pose, ctx_.group_pose(active[i]), m).time_s;
+    std::vector<int> all(a);
+    for (int i = 0; i < a; ++i) all[i] = i;
+    const GuidanceStart start{from_robot, ctx_.robot_return().time_s};
+    root_order_ =
+        solve_guidance_path(guidance_->costs(), start, all, ctx_.options().guidance).order;
+  }
+}
+
+// Simulation (Sec. V-C, eq. 8): a guidance path from the node's group over the groups not yet
+// started on the branch, ending at home, at the guidance modality's speed and power; its last
+// leg is the conservative return E(G_k, p_H). Eq. (8) starts the sum at G_i, the node's group,
+// whose row of the cached group matrix avoids a path query per simulation (Supp. 5).
+void BmMctsTree::simulate(int node) {
+  if (!guidance_) build_guidance();
+  load_branch(node);
+  const auto active = ctx_.active_groups();
+  remaining_scratch_.clear();
+  for (int i = 0; i < static_cast<int>(active.size()); ++i)
+    if (group_mark_[active[i]] != stamp_) remaining_scratch_.push_back(i);
+  const CandidateViewpoint& cand = ctx_.candidates()[nodes_[node].candidate];
+  const int local = local_of_group_[cand.group];
+  const GuidanceCosts& costs = guidance_->costs();
+  const GuidanceStart start{
+      std::span<const double>(costs.between.data() + static_cast<std::size_t>(local) * costs.n,
+                              static_cast<std::size_t>(costs.n)),
+      costs.home[local]};
+  const GuidancePath path = guidance_->solve(start, remaining_scratch_, root_order_);
+  const int last = path.order.empty() ? cand.group : active[path.order.back()];
+  const Cost& back = ctx_.group_return(last);
+  const double legs_s = path.cost - back.time_s;
+  const double legs_energy = ctx_.model().energy_for(legs_s, ctx_.guidance_modality());
+  TreeNode& n = nodes_[node];
+  n.energy_after_return = n.energy_at_arrival - legs_energy - back.energy;
+  n.time_after_return_s = n.time_at_arrival_s - legs_s - back.time_s;
+  n.kappa_energy = ctx_.kappa_energy(n.energy_after_return);
+  n.kappa_time = ctx_.kappa_time(n.time_after_return_s);
+}
+
+// Backpropagation, Alg. 2: n += 1, n_IG += gamma, IG += gamma IG(child), kappas = mean over
+// the children, then the same for the parent.
+void BmMctsTree::backpropagate(int parent, int leaf) {
+  const double gamma = options_.gamma_ig;
+  double leaf_share = gamma * nodes_[leaf].ig;
+  int child = leaf;
+  for (int v = parent; v >= 0; v = nodes_[v].parent) {
+    TreeNode& n = nodes_[v];
+    n.visits += 1;
+    n.n_ig += gamma;
+    n.ig += options_.backpropagation == BackpropagationRule::kAlgorithm2 ? gamma * nodes_[child].ig
+                                                                         : leaf_share;
+    double ke = 0.0;
+    double kt = 0.0;
+    for (int c : n.children) {
+      ke += nodes_[c].kappa_energy;
+      kt += nodes_[c].kappa_time;
+    }
+    n.kappa_energy = ke / static_cast<double>(n.children.size());
+    n.kappa_time = kt / static_cast<double>(n.children.size());
+    leaf_share *= gamma;
+    child = v;
+  }
+}
+
+void BmMctsTree::mark_exhausted(int node) {
+  for (int v = node; v >= 0; v = nodes_[v].parent) {
+    TreeNode& n = nodes_[v];
+    if (!n.potentials_ready || !n.unexpanded.empty()) return;
+    for (int c : n.children)
+      if (!nodes_[c].exhausted) return;
+    n.exhausted = true;
+  }
+}
+
+std::vector<double> BmMctsTree::child_scores(int parent) const {
+  const TreeNode& n = nodes_[parent];
+  std::vector<double> rp(n.children.size());
+  for (std::size_t k = 0; k < rp.size(); ++k) rp[k] = nodes_[n.children[k]].process_gain();
+  const Normalizer normalize = Normalizer::over(rp, ctx_.options().normalization);
+  std::vector<double> g(rp.size());
+  for (std::size_t k = 0; k < rp.size(); ++k)
+    g[k] = g_score(normalize(rp[k]), nodes_[n.children[k]].terminal_cost());
+  return g;
+}
+
+// The decision (paper-gaps): the child with the smallest G, no exploration term; ties go to
+// the more visited child, then to the earlier one.
+int BmMctsTree::best_child(int parent) const {
+  const TreeNode& n = nodes_[parent];
+  const std::vector<double> g = child_scores(parent);
+  int best = -1;
+  for (std::size_t k = 0; k < n.children.size(); ++k) {
+    const int c = n.children[k];
+    if (best < 0) {
+      best = static_cast<int>(k);
+      continue;
+    }
+    const int b = n.children[best];
+    if (g[k] < g[best] || (g[k] == g[best] && nodes_[c].visits > nodes_[b].visits))
+      best = static_cast<int>(k);
+  }
+  return best < 0 ? -1 : n.children[best];
+}
+
+std::vector<int> BmMctsTree::best_branch() const {
+  std::vector<int> branch;
+  for (int v = best_child(0); v >= 0; v = best_child(v)) branch.push_back(v);
+  return branch;
+}
+
+double BmMctsTree::aerial_minus_terrestrial_reward() const {
+  const TreeNode& root = nodes_[0];
+  const std::vector<double> g = child_scores(0);
+  double sum[2] = {0.0, 0.0};
+  int count[2] = {0, 0};
+  for (std::size_t k = 0; k < root.children.size(); ++k) {
+    const CandidateViewpoint& c = ctx_.candidates()[nodes_[root.children[k]].candidate];
+    const int aerial = c.viewpoint->modality == vehicle::Modality::kAerial ? 1 : 0;
+    sum[aerial] += -g[k];
+    ++count[aerial];
+  }
+  if (count[0] == 0 || count[1] == 0) return std::numeric_limits<double>::quiet_NaN();
+  return sum[1] / count[1] - sum[0] / count[0];
+}
+
+}  // namespace tabv::algorithms

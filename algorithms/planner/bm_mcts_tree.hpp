@@ -1,0 +1,123 @@
+#pragma once
+// The search tree of BM-MCTS (Sec. V, Alg. 1-2): selection by eq. (6), random expansion with
+// eq. (7), simulation by the guidance path of eq. (8), backpropagation of Alg. 2, prune of
+// Sec. V-E. Nodes live in a vector arena addressed by index.
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "algorithms/cost/normalization.hpp"
+#include "algorithms/planner/decision_context.hpp"
+#include "algorithms/planner/guidance_path.hpp"
+
+namespace tabv::algorithms {
+
+/// How IG climbs the tree (Alg. 2). The paper's line is IG(v) += gamma * IG(v_k) with v_k the
+/// child on the path; whether IG(v_k) is the child's accumulated IG or only what it just
+/// received is not spelled out.
+enum class BackpropagationRule : std::uint8_t {
+  kAlgorithm2,      ///< literal: IG(v) += gamma * IG(v_k), v_k's accumulated IG (default)
+  kDiscountedLeaf,  ///< IG(v) += gamma^d * IG(new leaf), d = levels above the new leaf
+};
+
+/// BM-MCTS parameters. Defaults: PARAMETERS.md "BM-MCTS", ../shared/notes/paper-gaps.md.
+struct BmMctsOptions {
+  /// Iteration budget (anytime, Supp. 5; CLI `--iterations`). The paper gives none for its
+  /// episodes: 10 is its compute-time comparisons' setting (Supp. 8.1, 8.3), Fig. 8(c) sweeps
+  /// it. Chosen: 100. Measured on the synthetic Supp. 8.3 corridor
+  /// (tests/algorithms/supp83_decision_test.cpp, 40 seeds): 10 iterations finish 28/40 runs
+  /// (the root's 20 potential children are only partly sampled), 30 finish 33/40, 100 and
+  /// 1000 finish 40/40; 100 iterations cost under 20 ms at 100 clusters (bench_planner).
+  int iterations = 100;
+  double gamma_ig = 0.8;          ///< gamma_IG (Sec. V-A, Alg. 2)
+  double child_distance_m = 6.0;  ///< potential-children threshold (paper-gaps), m
+  BackpropagationRule backpropagation = BackpropagationRule::kAlgorithm2;
+
+  /// Throws std::invalid_argument naming a value out of range.
+  void validate() const;
+
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("iterations", iterations);
+    v("gamma_ig", gamma_ig);
+    v("child_distance_m", child_distance_m);
+  }
+};
+
+/// One viewpoint node (Sec. V-A). The root stands for the robot's pose.
+struct TreeNode {
+  int parent = -1;
+  int candidate = -1;  ///< index into DecisionContext::candidates(); -1 at the root
+  int depth = 0;
+  ViewPose pose;
+  std::vector<int> children;
+  std::vector<int> unexpanded;  ///< potential children (candidate ids) not tried yet
+  bool potentials_ready = false;
+  bool exhausted = false;            ///< nothing left to expand anywhere below
+  double energy_at_arrival = 0.0;    ///< E_R (eq. 7)
+  double time_at_arrival_s = 0.0;    ///< T_R (eq. 7)
+  double energy_after_return = 0.0;  ///< E_r of this node's own simulation (eq. 8)
+  double time_after_return_s = 0.0;  ///< T_r of this node's own simulation (eq. 8)
+  double ig = 0.0;                   ///< IG(v), accumulated by Alg. 2
+  double n_ig = 0.0;                 ///< n_IG(v), the discounted visit count
+  int visits = 0;                    ///< n(v)
+  double kappa_energy = 0.0;         ///< leaf: kappa_E(E_r); inner: mean over children (Alg. 2)
+  double kappa_time = 0.0;           ///< leaf: kappa_T(T_r); inner: mean over children (Alg. 2)
+
+  [[nodiscard]] double process_gain() const { return ig / n_ig; }  ///< R_p (eq. 5a)
+  [[nodiscard]] double terminal_cost() const { return kappa_energy + kappa_time; }  ///< R_t
+};
+
+class BmMctsTree {
+ public:
+  /// The root at the robot's pose with the remaining budget. `rng` must outlive the tree.
+  BmMctsTree(const DecisionContext& ctx, const BmMctsOptions& options, std::mt19937_64& rng);
+
+  /// Alg. 1: up to `iterations` rounds of select, expand, simulate, backpropagate; stops
+  /// early once the tree is fully expanded. Returns the number of rounds run.
+  int search(int iterations);
+
+  [[nodiscard]] const TreeNode& node(int i) const { return nodes_[i]; }
+  [[nodiscard]] int size() const { return static_cast<int>(nodes_.size()); }
+  [[nodiscard]] int pruned() const { return pruned_; }
+  [[nodiscard]] bool fully_expanded() const { return nodes_[0].exhausted; }
+
+  /// G of each child of `parent` (eq. 6b), N taken over those children (Supp. 9.2).
+  [[nodiscard]] std::vector<double> child_scores(int parent) const;
+  /// The child with the smallest G, ties broken by more visits; -1 without children.
+  [[nodiscard]] int best_child(int parent) const;
+  /// Best children from the root down (the bimodal path of Sec. V).
+  [[nodiscard]] std::vector<int> best_branch() const;
+  /// Fig. 7(e): mean -G of the root's aerial children minus that of its terrestrial ones.
+  [[nodiscard]] double aerial_minus_terrestrial_reward() const;
+
+ private:
+  int select() const;
+  int expand(int node);
+  void simulate(int node);
+  void backpropagate(int parent, int leaf);
+  void mark_exhausted(int node);
+  void load_branch(int node);
+  void compute_potentials(int node);
+  void build_guidance();
+
+  const DecisionContext& ctx_;
+  BmMctsOptions options_;
+  std::mt19937_64& rng_;
+  std::vector<TreeNode> nodes_;
+  int pruned_ = 0;
+  // Branch scratch: marks valid while equal to stamp_.
+  int stamp_ = 0;
+  std::vector<int> candidate_mark_;
+  std::vector<int> group_mark_;
+  std::vector<Strategy> group_strategy_;
+  // Guidance path over the active groups (local ids), built on the first simulation.
+  std::vector<int> local_of_group_;
+  std::optional<GuidanceSolver> guidance_;
+  std::vector<int> root_order_;  ///< warm start of heuristic queries
+  std::vector<int> remaining_scratch_;
+};
+
+}  // namespace tabv::algorithms

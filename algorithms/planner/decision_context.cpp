@@ -1,0 +1,151 @@
+#include "algorithms/planner/decision_context.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "algorithms/cost/penalty.hpp"
+
+namespace tabv::algorithms {
+namespace {
+
+void require_finite(double v, const char* what) {
+  if (!std::isfinite(v)) {
+    throw std::invalid_argument(std::string(what) + " must be finite, got " + std::to_string(v));
+  }
+}
+
+}  // namespace
+
+void ExplorationState::validate() const {
+  if (paths == nullptr) throw std::invalid_argument("exploration state: no path estimator");
+  if (!(total.energy > 0.0) || !std::isfinite(total.energy)) {
+    throw std::invalid_argument("exploration state: total energy budget E_all must be > 0, got " +
+                                std::to_string(total.energy));
+  }
+  if (!(total.time_s > 0.0) || !std::isfinite(total.time_s)) {
+    throw std::invalid_argument("exploration state: total time budget T_all must be > 0, got " +
+                                std::to_string(total.time_s));
+  }
+  if (!robot.position.allFinite() || !std::isfinite(robot.yaw_rad)) {
+    throw std::invalid_argument("exploration state: robot pose is not finite");
+  }
+}
+
+vehicle::Modality to_vehicle_modality(CostModality m) {
+  return m == CostModality::kTerrestrial ? vehicle::Modality::kTerrestrial
+                                         : vehicle::Modality::kAerial;
+}
+
+CostModality to_cost_modality(vehicle::Modality m) {
+  return m == vehicle::Modality::kTerrestrial ? CostModality::kTerrestrial : CostModality::kAerial;
+}
+
+PlannedStep planned_step(const DecisionContext& ctx, const CandidateViewpoint& c, double energy,
+                         double time_s, CostModality travel) {
+  PlannedStep step;
+  step.group_index = c.group;
+  step.cluster_id = ctx.state().groups[c.group].cluster_id;
+  step.strategy = c.strategy;
+  step.viewpoint_index = c.index;
+  step.viewpoint = *c.viewpoint;
+  step.travel_modality = to_vehicle_modality(travel);
+  step.energy_at_arrival = energy;
+  step.time_at_arrival_s = time_s;
+  return step;
+}
+
+DecisionContext::DecisionContext(const ExplorationState& state, const Budget& remaining,
+                                 const PlannerCommonOptions& options, ModalitySet set,
+                                 ReturnModel ret)
+    : state_(state),
+      remaining_(remaining),
+      options_(options),
+      model_(options.vehicle),
+      set_(set),
+      return_model_(ret) {
+  state.validate();
+  options.validate();
+  require_finite(remaining.energy, "remaining energy");
+  require_finite(remaining.time_s, "remaining time");
+  const int n = static_cast<int>(state.groups.size());
+  group_pose_.resize(n);
+  group_return_.resize(n);
+  std::vector<Viewpoint> members;
+  for (int g = 0; g < n; ++g) {
+    const ViewpointGroup& group = state.groups[g];
+    if (!group.empty()) no_clusters_ = false;
+    members.clear();
+    for (Strategy s : {Strategy::kAerial, Strategy::kHybrid}) {
+      if (set == ModalitySet::kAerialOnly && s != Strategy::kAerial) continue;
+      if (set == ModalitySet::kTerrestrialOnly && s != Strategy::kHybrid) continue;
+      const std::vector<Viewpoint>& vps = group.strategy(s);
+      for (int i = 0; i < static_cast<int>(vps.size()); ++i) {
+        const Viewpoint& vp = vps[i];
+        // AS holds aerial viewpoints by construction; keep only what the set may fly/roll to.
+        if (set == ModalitySet::kAerialOnly && vp.modality != vehicle::Modality::kAerial) continue;
+        if (set == ModalitySet::kTerrestrialOnly && vp.modality != vehicle::Modality::kTerrestrial)
+          continue;
+        CandidateViewpoint c;
+        c.group = g;
+        c.strategy = s;
+        c.index = i;
+        c.viewpoint = &vp;
+        c.travel = to_cost_modality(vp.modality);
+        c.ig = options.ig_source == IgSource::kMarginalGain ? vp.gain : vp.ig;
+        candidates_.push_back(c);
+        members.push_back(vp);
+      }
+    }
+    if (members.empty()) continue;
+    active_.push_back(g);
+    group_pose_[g] = mean_pose(members);
+    group_return_[g] = return_from(group_pose_[g].position);
+  }
+  robot_return_ = return_from(state.robot.position);
+}
+
+Cost DecisionContext::return_from(const Eigen::Vector3d& p) const {
+  switch (return_model_) {
+    case ReturnModel::kRecorded:
+      return return_cost(state_.paths->return_home(p), model_);
+    case ReturnModel::kAerial:
+      return model_.move(state_.paths->length(p, state_.home, CostModality::kAerial), 0.0,
+                         CostModality::kAerial);
+    case ReturnModel::kTerrestrial:
+      return model_.move(state_.paths->length(p, state_.home, CostModality::kTerrestrial), 0.0,
+                         CostModality::kTerrestrial);
+  }
+  return {};
+}
+
+Cost DecisionContext::move(const ViewPose& from, const CandidateViewpoint& to) const {
+  return move(from, to.viewpoint->pose(), to.travel);
+}
+
+Cost DecisionContext::move(const ViewPose& from, const ViewPose& to, CostModality m) const {
+  const double length = state_.paths->length(from.position, to.position, m);
+  return model_.move(length, yaw_difference(from.yaw_rad, to.yaw_rad), m);
+}
+
+CostModality DecisionContext::guidance_modality() const {
+  switch (set_) {
+    case ModalitySet::kBimodal:
+      return CostModality::kAverage;
+    case ModalitySet::kAerialOnly:
+      return CostModality::kAerial;
+    case ModalitySet::kTerrestrialOnly:
+      return CostModality::kTerrestrial;
+  }
+  return CostModality::kAverage;
+}
+
+double DecisionContext::kappa_energy(double energy_remaining) const {
+  return algorithms::kappa_energy(energy_remaining, state_.total.energy, options_.penalty);
+}
+
+double DecisionContext::kappa_time(double time_remaining_s) const {
+  return algorithms::kappa_time(time_remaining_s, state_.total.time_s, options_.penalty);
+}
+
+}  // namespace tabv::algorithms

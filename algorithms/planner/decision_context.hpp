@@ -1,0 +1,105 @@
+#pragma once
+// What every planner derives from one ExplorationState before it decides: the candidate
+// viewpoints for its modality set, each group's stand-in pose, the conservative costs home,
+// and the cost of a move (eq. 3-4 over the path-estimate service).
+
+#include <span>
+#include <vector>
+
+#include "algorithms/cost/cost_model.hpp"
+#include "algorithms/planner/planner.hpp"
+#include "algorithms/planner/planner_options.hpp"
+
+namespace tabv::algorithms {
+
+/// Which viewpoints and motions a planner may use (Supp. 8.2 restricts BM-MCTS with these).
+enum class ModalitySet : std::uint8_t {
+  kBimodal,          ///< AS and HS viewpoints, each moved to in its own modality (Sec. V)
+  kAerialOnly,       ///< AS viewpoints, aerial motion only (`uav-only`, `fuel`)
+  kTerrestrialOnly,  ///< the terrestrial viewpoints of HS, terrestrial motion (`ugv-only`)
+};
+
+/// How the conservative cost home is estimated.
+enum class ReturnModel : std::uint8_t {
+  kRecorded,     ///< the topo-graph path, each stretch in its recorded modality (Supp. 4 ii)
+  kAerial,       ///< fly the aerial path home (a vehicle that never rolls)
+  kTerrestrial,  ///< roll the terrestrial path home (a vehicle that never flies)
+};
+
+/// One viewpoint a planner may choose.
+struct CandidateViewpoint {
+  int group = -1;  ///< index into ExplorationState::groups
+  Strategy strategy = Strategy::kAerial;
+  int index = -1;  ///< index into the group's strategy set
+  const Viewpoint* viewpoint = nullptr;
+  CostModality travel = CostModality::kAerial;  ///< the move into it (eq. 7)
+  double ig = 0.0;                              ///< IG per PlannerCommonOptions::ig_source
+};
+
+/// Views into an ExplorationState: the state (and what it points to) must outlive the context.
+class DecisionContext {
+ public:
+  /// Validates state, remaining budget and options (std::invalid_argument on bad input),
+  /// collects the candidates of `set` and the costs home of every group that has any.
+  DecisionContext(const ExplorationState& state, const Budget& remaining,
+                  const PlannerCommonOptions& options, ModalitySet set, ReturnModel ret);
+
+  [[nodiscard]] const ExplorationState& state() const { return state_; }
+  [[nodiscard]] const Budget& remaining() const { return remaining_; }
+  [[nodiscard]] const PlannerCommonOptions& options() const { return options_; }
+  [[nodiscard]] const CostModel& model() const { return model_; }
+  [[nodiscard]] ModalitySet modality_set() const { return set_; }
+
+  [[nodiscard]] std::span<const CandidateViewpoint> candidates() const { return candidates_; }
+  /// Groups (indices into state().groups) with at least one candidate, ascending.
+  [[nodiscard]] std::span<const int> active_groups() const { return active_; }
+  /// True when the state holds no group with any viewpoint ("no frontier clusters").
+  [[nodiscard]] bool no_clusters() const { return no_clusters_; }
+
+  /// The group's stand-in: mean position and yaw of its candidates (Sec. IV-B).
+  [[nodiscard]] const ViewPose& group_pose(int group) const { return group_pose_[group]; }
+  /// E(G_i, p_H), T(G_i, p_H) from the group's stand-in (Supp. 4 ii, Sec. V-E).
+  [[nodiscard]] const Cost& group_return(int group) const { return group_return_[group]; }
+  /// The conservative cost home from the robot's pose.
+  [[nodiscard]] const Cost& robot_return() const { return robot_return_; }
+  /// The conservative cost home from any point, per the return model.
+  [[nodiscard]] Cost return_from(const Eigen::Vector3d& p) const;
+
+  /// Eq. (3)-(4) for a move from `from` into candidate `to` in the candidate's modality.
+  [[nodiscard]] Cost move(const ViewPose& from, const CandidateViewpoint& to) const;
+  /// Eq. (3)-(4) for a move between two poses in modality m (path from the estimator).
+  [[nodiscard]] Cost move(const ViewPose& from, const ViewPose& to, CostModality m) const;
+
+  /// The modality of the guidance path: (T+A)/2 for the bimodal set (Sec. V-C), else the
+  /// set's only modality.
+  [[nodiscard]] CostModality guidance_modality() const;
+
+  /// kappa_E(E_r) and kappa_T(T_r) of Supp. 9.1 over the state's total budgets.
+  [[nodiscard]] double kappa_energy(double energy_remaining) const;
+  [[nodiscard]] double kappa_time(double time_remaining_s) const;
+
+ private:
+  const ExplorationState& state_;
+  Budget remaining_;
+  PlannerCommonOptions options_;
+  CostModel model_;
+  ModalitySet set_;
+  ReturnModel return_model_;
+  bool no_clusters_ = true;
+  std::vector<CandidateViewpoint> candidates_;
+  std::vector<int> active_;
+  std::vector<ViewPose> group_pose_;
+  std::vector<Cost> group_return_;
+  Cost robot_return_;
+};
+
+/// The plan step for candidate `c` reached with E_R = `energy`, T_R = `time_s`, moving in
+/// `travel`.
+[[nodiscard]] PlannedStep planned_step(const DecisionContext& ctx, const CandidateViewpoint& c,
+                                       double energy, double time_s, CostModality travel);
+
+/// vehicle::Modality of a terrestrial or aerial cost modality (kAverage maps to aerial).
+[[nodiscard]] vehicle::Modality to_vehicle_modality(CostModality m);
+[[nodiscard]] CostModality to_cost_modality(vehicle::Modality m);
+
+}  // namespace tabv::algorithms

@@ -1,0 +1,36 @@
+#pragma once
+// Planners by name (issue 4, CONTRACTS.md `--planner`): adding one is one file and one line
+// in planner_registry.cpp.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "algorithms/planner/bm_mcts_tree.hpp"
+#include "algorithms/planner/fuel_planner.hpp"
+#include "algorithms/planner/planner.hpp"
+#include "algorithms/planner/planner_options.hpp"
+#include "algorithms/planner/tsp_planner.hpp"
+
+namespace tabv::algorithms {
+
+/// Everything any registered planner may be configured with.
+struct PlannerOptions {
+  std::uint64_t seed = 1;  ///< seeds the planner's generator (the run's seed)
+  PlannerCommonOptions common;
+  BmMctsOptions bm_mcts;  ///< also `uav-only`, `ugv-only`, `ugv-cross`
+  TspOptions tsp;
+  FuelOptions fuel;
+};
+
+/// The named planner. Throws std::invalid_argument for an unknown name (listing the known
+/// ones) or bad options.
+[[nodiscard]] std::unique_ptr<Planner> make_planner(std::string_view name,
+                                                    const PlannerOptions& options = {});
+
+/// The registered names, in registration order.
+[[nodiscard]] std::vector<std::string> planner_names();
+
+}  // namespace tabv::algorithms

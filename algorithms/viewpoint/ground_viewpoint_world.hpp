@@ -1,0 +1,46 @@
+#pragma once
+// The ViewpointWorld of a running exploration: ground cells from the ground segments
+// (Supp. 2, algorithms/ground/) and clearance from the two inflated views (Supp. 2, Fig. 3,
+// algorithms/inflation/).
+
+#include "algorithms/ground/ground_segments.hpp"
+#include "algorithms/inflation/inflated_views.hpp"
+#include "algorithms/viewpoint/viewpoint_world.hpp"
+
+namespace tabv::algorithms {
+
+class GroundViewpointWorld final : public ViewpointWorld {
+ public:
+  /// Both must outlive this object (and be kept up to date by their owner).
+  GroundViewpointWorld(const GroundSegments& ground, const InflatedViews& views)
+      : ground_(ground), views_(views) {}
+
+  /// Ground cells of valid segments that are traversable (InflatedViews::traversable: the
+  /// vehicle standing there is clear of inflated obstacles of the terrestrial view).
+  void ground_cells_in(const Eigen::AlignedBox3d& box,
+                       std::vector<std::int32_t>& out) const override {
+    ground_.for_each_ground_cell(box, [&](std::int32_t index) {
+      if (views_.traversable(index)) out.push_back(index);
+    });
+  }
+  /// The bottom face of the ground cell, where the wheels touch (GroundSegments).
+  [[nodiscard]] double ground_surface_z(std::int32_t index) const override {
+    return ground_.surface_height(index);
+  }
+  [[nodiscard]] bool aerial_blocked(const Eigen::Vector3d& p) const override {
+    return !views_.aerial_free(p);
+  }
+  /// A rolling sensor at `p` is clear when the ground cell it stands on (below p by at most
+  /// the sensor height plus a cell) is traversable: the terrestrial view's body kernel is
+  /// defined for the cell the vehicle stands on, not for the sensor's own cell.
+  [[nodiscard]] bool terrestrial_blocked(const Eigen::Vector3d& p) const override {
+    const auto cell = ground_.ground_cell_below(p);
+    return !cell || !views_.traversable(*cell);
+  }
+
+ private:
+  const GroundSegments& ground_;
+  const InflatedViews& views_;
+};
+
+}  // namespace tabv::algorithms

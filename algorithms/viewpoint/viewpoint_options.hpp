@@ -1,0 +1,88 @@
+#pragma once
+// Options of bimodal viewpoint generation (Alg. 1 of Supp. 1). The paper gives the shape of
+// the sampling (Sec. IV-A, Supp. 1: cylindrical sampling in [d_min, d_max] and phi around the
+// normal at several heights; ground cells with a fixed vertical offset and a minimum spacing)
+// and the greedy's two thresholds (95 %, 15 %), but not the sampling values: those follow
+// ../shared/notes/paper-gaps.md "Viewpoints" and "Vehicle and sensing".
+
+namespace tabv::algorithms {
+
+struct ViewpointOptions {
+  // ---- Raw aerial viewpoints: cylinder around the cluster mean (Supp. 1, Fig. 1 (2)) -----
+  double aerial_radius_min_m = 1.0;  ///< d_min (not given; paper-gaps: 1.0 m)
+  double aerial_radius_max_m = 3.0;  ///< d_max (not given; paper-gaps: 3.0 m)
+  int aerial_rings = 4;              ///< radii evenly from d_min to d_max (paper-gaps: 4)
+  /// phi: azimuths within +- this of the cluster normal's azimuth (paper-gaps: 90 deg).
+  double aerial_azimuth_half_range_deg = 90.0;
+  double aerial_azimuth_step_deg = 15.0;  ///< azimuth spacing (paper-gaps: 15 deg)
+  /// Height layers: mean z + k * step for k centred on 0 (3 layers: -0.5, 0, +0.5 m;
+  /// paper-gaps), clamped into the map's box.
+  int aerial_height_layers = 3;
+  double aerial_height_step_m = 0.5;
+  /// A normal whose horizontal part is shorter than this has no meaningful azimuth (a cluster
+  /// lying flat, e.g. over a floor edge): its azimuths then span the full circle.
+  double min_normal_xy = 0.2;
+
+  // ---- Raw terrestrial viewpoints: ground cells near the cluster (Supp. 1, Fig. 1 (3)) ----
+  /// Ground cells whose viewpoint lies within this distance of the cluster mean (3-D), m
+  /// (not given; paper-gaps: 3.0 m).
+  double terrestrial_radius_m = 3.0;
+  /// Minimum distance between two terrestrial viewpoints, m (not given; paper-gaps: 0.5 m).
+  double terrestrial_min_spacing_m = 0.5;
+  /// The fixed vertical offset: sensor height above the ground surface while rolling, m
+  /// (not given; paper-gaps "Vehicle and sensing": 0.25 m).
+  double terrestrial_sensor_height_m = 0.25;
+
+  // ---- Information gain and yaw (Supp. 1: "yaw optimization similar to [FUEL]") ----------
+  /// Candidate yaws: the direction to the cluster mean plus multiples of this step; the one
+  /// with the largest IG wins, ties to the smallest turn from the mean direction. Sensors
+  /// with a 360 deg FoV face the cluster mean (any yaw sees the same).
+  double yaw_step_deg = 15.0;
+  /// Count visibility on the cluster's downsampled cells (FUEL's filtered cells), each
+  /// weighted by the number of the cluster's cells in its block, so that IG is still a count
+  /// of frontier voxels (Sec. V-C) at a fraction of the ray casts. false: every cell.
+  bool use_downsampled = true;
+  /// The block edge of FrontierCluster::downsampled, in cells: must equal the frontier
+  /// finder's FrontierOptions::down_sample (checked against the cluster's size).
+  int down_sample = 3;
+  /// A viewpoint must see at least this many of its cluster's cells (not given; paper-gaps,
+  /// FUEL's min_visib_num 15).
+  int min_visible_cells = 15;
+
+  // ---- The greedy of Alg. 1 (Supp. 1, lines 6-8) --------------------------------------
+  double coverage_target = 0.95;    ///< stop once this fraction of C is covered (Alg. 1)
+  double min_gain_fraction = 0.15;  ///< stop when the best Delta IG < this x C.size (Alg. 1)
+  /// Alg. 1 removes the viewpoints AS selected from P_air (line 12) before HS tops up from
+  /// P_air (line 23). Read literally, HS can never reuse an AS viewpoint; we read each
+  /// strategy as drawing from the full raw set (false, the default), because a shared best
+  /// aerial viewpoint belongs in both alternatives. true: the literal reading.
+  bool hs_excludes_as_viewpoints = false;
+
+  /// Throws std::invalid_argument naming the first bad field and its value.
+  void validate() const;
+
+  /// Calls v(name, field) for every field (loading, validation, run records).
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("aerial_radius_min_m", aerial_radius_min_m);
+    v("aerial_radius_max_m", aerial_radius_max_m);
+    v("aerial_rings", aerial_rings);
+    v("aerial_azimuth_half_range_deg", aerial_azimuth_half_range_deg);
+    v("aerial_azimuth_step_deg", aerial_azimuth_step_deg);
+    v("aerial_height_layers", aerial_height_layers);
+    v("aerial_height_step_m", aerial_height_step_m);
+    v("min_normal_xy", min_normal_xy);
+    v("terrestrial_radius_m", terrestrial_radius_m);
+    v("terrestrial_min_spacing_m", terrestrial_min_spacing_m);
+    v("terrestrial_sensor_height_m", terrestrial_sensor_height_m);
+    v("yaw_step_deg", yaw_step_deg);
+    v("use_downsampled", use_downsampled);
+    v("down_sample", down_sample);
+    v("min_visible_cells", min_visible_cells);
+    v("coverage_target", coverage_target);
+    v("min_gain_fraction", min_gain_fraction);
+    v("hs_excludes_as_viewpoints", hs_excludes_as_viewpoints);
+  }
+};
+
+}  // namespace tabv::algorithms

@@ -1,0 +1,199 @@
+#include "algorithms/viewpoint/visibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "algorithms/viewpoint/yaw_optimizer.hpp"
+
+namespace tabv::algorithms {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDegToRad = kPi / 180.0;
+
+int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+/// The downsampling block of a key: the blocks of FrontierCluster::downsampled (aligned to the
+/// world origin in key space, cluster_geometry.cpp), packed into one integer.
+std::uint64_t block_of(const octomap::OcTreeKey& key, int factor) {
+  constexpr int kOffset = 1 << 20;
+  auto axis = [&](int i) {
+    return static_cast<std::uint64_t>(floor_div(key[i] - RayKeyTracer::kTreeMaxVal, factor) +
+                                      kOffset);
+  };
+  return (axis(0) << 42) | (axis(1) << 21) | axis(2);
+}
+
+bool full_circle(const vehicle::SensorModel& sensor) {
+  return sensor.projection == vehicle::Projection::kSpherical && sensor.h_fov_deg >= 360.0;
+}
+
+}  // namespace
+
+FovGeometry::FovGeometry(const vehicle::SensorModel& sensor)
+    : pinhole(sensor.projection == vehicle::Projection::kPinhole),
+      all_yaws(full_circle(sensor)),
+      half_h_rad(std::min(kPi, 0.5 * sensor.h_fov_deg * kDegToRad)),
+      cos_half_h(std::cos(half_h_rad)),
+      tan_half_v(std::tan(0.5 * sensor.v_fov_deg * kDegToRad)) {}
+
+std::optional<double> FovGeometry::yaw_half_width(const Eigen::Vector3d& offset) const {
+  const double d_xy = std::sqrt(offset.x() * offset.x() + offset.y() * offset.y());
+  const double dz = std::abs(offset.z());
+  if (!pinhole) {
+    // Azimuth x elevation grid: |elevation| <= v/2 does not depend on yaw.
+    if (dz > d_xy * tan_half_v) return std::nullopt;
+    return all_yaws ? kPi : half_h_rad;
+  }
+  // Pinhole, level: forward = d_xy cos(delta); |dz| <= forward tan(v/2) bounds |delta|.
+  if (d_xy <= 0.0) return std::nullopt;
+  const double ratio = dz / (d_xy * tan_half_v);
+  if (ratio > 1.0) return std::nullopt;
+  return ratio <= cos_half_h ? half_h_rad : std::acos(ratio);  // acos(ratio) >= h/2 iff ratio <= cos
+}
+
+CoverageTargets make_targets(const OccupancyGrid& grid, const FrontierCluster& cluster,
+                             const ViewpointOptions& options) {
+  CoverageTargets t;
+  const bool downsampled = options.use_downsampled && options.down_sample > 1;
+  if (!downsampled) {
+    t.cells = cluster.cells;
+    t.weights.assign(t.cells.size(), 1);
+  } else {
+    // Weight of a representative = the cluster's cells in its block.
+    std::vector<std::uint64_t> blocks;
+    blocks.reserve(cluster.cells.size());
+    for (const std::int32_t c : cluster.cells)
+      blocks.push_back(block_of(grid.index_to_key(c), options.down_sample));
+    std::sort(blocks.begin(), blocks.end());
+    t.cells = cluster.downsampled;
+    std::int64_t sum = 0;
+    for (const std::int32_t c : t.cells) {
+      const std::uint64_t b = block_of(grid.index_to_key(c), options.down_sample);
+      const auto range = std::equal_range(blocks.begin(), blocks.end(), b);
+      const auto n = static_cast<std::int32_t>(range.second - range.first);
+      t.weights.push_back(n);
+      sum += n;
+    }
+    if (sum != cluster.size() ||
+        std::find(t.weights.begin(), t.weights.end(), 0) != t.weights.end()) {
+      throw std::invalid_argument(
+          "cluster " + std::to_string(cluster.id) + ": its " +
+          std::to_string(cluster.downsampled.size()) +
+          " downsampled cells do not match viewpoint option down_sample = " +
+          std::to_string(options.down_sample) + " (block weights sum to " + std::to_string(sum) +
+          ", cluster has " + std::to_string(cluster.size()) + " cells)");
+    }
+  }
+  t.centres.reserve(t.cells.size());
+  for (const std::int32_t c : t.cells) t.centres.push_back(grid.index_to_coord(c).cast<float>());
+  t.total_weight = 0;
+  for (const std::int32_t w : t.weights) t.total_weight += w;
+  return t;
+}
+
+std::optional<double> fov_yaw_half_width(const vehicle::SensorModel& sensor,
+                                         const Eigen::Vector3d& offset) {
+  return FovGeometry(sensor).yaw_half_width(offset);
+}
+
+bool in_field_of_view(const vehicle::SensorModel& sensor, const Eigen::Vector3d& offset,
+                      double yaw_rad) {
+  const auto half_width = fov_yaw_half_width(sensor, offset);
+  if (!half_width) return false;
+  const YawWindow w{0, std::atan2(offset.y(), offset.x()), *half_width};
+  return window_contains(w, yaw_rad);
+}
+
+VisibilityEvaluator::VisibilityEvaluator(const OccupancyGrid& grid,
+                                         const vehicle::SensorModel& aerial_sensor,
+                                         const ViewpointOptions& options)
+    : grid_(grid),
+      aerial_sensor_(aerial_sensor),
+      terrestrial_sensor_(vehicle::for_modality(aerial_sensor, vehicle::Modality::kTerrestrial)),
+      aerial_fov_(aerial_sensor_),
+      terrestrial_fov_(terrestrial_sensor_),
+      options_(options) {
+  options_.validate();
+  if (!(aerial_sensor.max_range_m > 0.0))
+    throw std::invalid_argument("sensor '" + aerial_sensor.name + "' max_range_m must be > 0, got " +
+                                std::to_string(aerial_sensor.max_range_m));
+  if (!(aerial_sensor.h_fov_deg > 0.0) || !(aerial_sensor.v_fov_deg > 0.0) ||
+      aerial_sensor.v_fov_deg >= 180.0 ||
+      (aerial_sensor.projection == vehicle::Projection::kPinhole &&
+       aerial_sensor.h_fov_deg >= 180.0))
+    throw std::invalid_argument("sensor '" + aerial_sensor.name + "' has an impossible FoV " +
+                                std::to_string(aerial_sensor.h_fov_deg) + " x " +
+                                std::to_string(aerial_sensor.v_fov_deg) + " deg");
+}
+
+bool VisibilityEvaluator::line_of_sight(const Eigen::Vector3f& from,
+                                        const Eigen::Vector3f& to) const {
+  // Both ends inside the grid: the segment stays inside (the box is convex), so the walk
+  // clipped to the grid's box visits every cell computeRayKeys returns, and each visited key
+  // maps straight to its index.
+  const KeyBox& box = grid_.key_box();
+  const auto k_from = grid_.coord_to_key(from.cast<double>());
+  const auto k_to = grid_.coord_to_key(to.cast<double>());
+  if (!k_from || !k_to || !box.contains(*k_from) || !box.contains(*k_to)) return false;
+  bool clear = true;
+  grid_.tracer().trace(
+      from, to,
+      [&](const octomap::OcTreeKey& key) {
+        const std::int32_t index = (key[0] - box.min[0]) + grid_.stride(1) * (key[1] - box.min[1]) +
+                                   grid_.stride(2) * (key[2] - box.min[2]);
+        if (grid_.state(index) == CellState::kFree) return true;
+        clear = false;  // occupied or unknown blocks the ray
+        return false;
+      },
+      &box);
+  return clear;
+}
+
+void VisibilityEvaluator::yaw_windows(const Eigen::Vector3d& position, vehicle::Modality modality,
+                                      const CoverageTargets& targets,
+                                      std::vector<YawWindow>& out) const {
+  out.clear();
+  const vehicle::SensorModel& model = sensor(modality);
+  const FovGeometry& fov = modality == vehicle::Modality::kAerial ? aerial_fov_ : terrestrial_fov_;
+  const double range_sq = model.max_range_m * model.max_range_m;
+  const Eigen::Vector3f from = position.cast<float>();
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const Eigen::Vector3d offset = targets.centres[i].cast<double>() - position;
+    if (offset.squaredNorm() > range_sq) continue;
+    const auto half_width = fov.yaw_half_width(offset);  // cheap tests before the ray
+    if (!half_width) continue;
+    if (!line_of_sight(from, targets.centres[i])) continue;
+    out.push_back({static_cast<std::int32_t>(i), std::atan2(offset.y(), offset.x()), *half_width});
+  }
+}
+
+ViewpointCoverage VisibilityEvaluator::evaluate(const Eigen::Vector3d& position,
+                                                vehicle::Modality modality,
+                                                const CoverageTargets& targets,
+                                                double reference_yaw_rad) const {
+  std::vector<YawWindow> windows;
+  yaw_windows(position, modality, targets, windows);
+  YawChoice choice;
+  if (full_circle(sensor(modality))) {
+    choice.yaw_rad = wrap_angle(reference_yaw_rad);  // any yaw sees the same: face the cluster
+    for (const YawWindow& w : windows) choice.ig += targets.weights[static_cast<std::size_t>(w.target)];
+  } else {
+    choice = best_yaw(windows, targets.weights, reference_yaw_rad,
+                      options_.yaw_step_deg * kDegToRad);
+  }
+  ViewpointCoverage result;
+  result.viewpoint.position = position;
+  result.viewpoint.yaw_rad = choice.yaw_rad;
+  result.viewpoint.modality = modality;
+  result.viewpoint.ig = std::max(0, choice.ig);
+  for (const YawWindow& w : windows)
+    if (window_contains(w, choice.yaw_rad)) result.visible.push_back(w.target);
+  return result;
+}
+
+}  // namespace tabv::algorithms

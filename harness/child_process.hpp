@@ -1,0 +1,64 @@
+#pragma once
+// Crash isolation for sweeps: each run executes in a child process with a wall-time limit
+// (SIGTERM, then SIGKILL after a grace period) and an address-space limit (RLIMIT_AS). A run
+// that segfaults, aborts, throws or hangs cannot take the sweep down with it.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tabv::harness {
+
+struct ChildLimits {
+  double wall_s = 900;            ///< SIGTERM after this long
+  double kill_grace_s = 5;        ///< then SIGKILL if it is still alive
+  long long memory_mb = 2048;     ///< RLIMIT_AS of the child; 0: no limit
+};
+
+/// How a child ended.
+struct ChildOutcome {
+  enum class Kind { kExited, kSignaled, kTimedOut };
+  Kind kind = Kind::kExited;
+  int exit_code = 0;     ///< valid for kExited
+  int signal = 0;        ///< valid for kSignaled (and the signal that ended a kTimedOut child)
+  double wall_s = 0;
+
+  [[nodiscard]] bool ok() const { return kind == Kind::kExited && exit_code == 0; }
+  /// "exit 1", "signal 11 (Segmentation fault)", "timeout after 900 s".
+  [[nodiscard]] std::string describe() const;
+};
+
+/// A started child (argv[0] is an executable path; no shell). Its stdout and stderr go to
+/// `log_file` (created or truncated). Not copyable.
+class ChildProcess {
+ public:
+  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file,
+               const ChildLimits& limits);
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  /// Non-blocking: enforces the time limit and returns the outcome once the child has ended.
+  std::optional<ChildOutcome> poll();
+  /// Blocks until the child has ended (enforcing the limit).
+  ChildOutcome wait();
+  [[nodiscard]] pid_t pid() const { return pid_; }
+
+ private:
+  pid_t pid_ = -1;
+  ChildLimits limits_;
+  std::chrono::steady_clock::time_point start_;
+  bool term_sent_ = false;
+  bool kill_sent_ = false;
+  std::chrono::steady_clock::time_point term_time_;
+  std::optional<ChildOutcome> outcome_;
+};
+
+/// The last `max_bytes` of a file, trimmed to whole lines (for the `error` column).
+[[nodiscard]] std::string tail_of_file(const std::filesystem::path& file, std::size_t max_bytes = 400);
+
+}  // namespace tabv::harness

@@ -1,0 +1,382 @@
+#include "harness/episode.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+#include <stdexcept>
+#include <tuple>
+
+#include "algorithms/motion/motion_planner.hpp"
+#include "algorithms/planner/planner_registry.hpp"
+#include "harness/coverage_meter.hpp"
+#include "harness/sensor_engines.hpp"
+#include "scenarios/input_error.hpp"
+#include "scenarios/scene_loader.hpp"
+#include "scenarios/truth.hpp"
+#include "scenarios/world.hpp"
+
+namespace tabv::harness {
+namespace {
+
+using algorithms::Decision;
+using vehicle::Modality;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double yaw_of(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d x = pose.rotation().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const auto lo = static_cast<std::size_t>(pos);
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+// A viewpoint the motion planner could not reach: left out of later decisions (until its
+// cluster is regrown under a new id, when it is a new viewpoint anyway).
+using ViewpointKey = std::tuple<int, int, int>;  // cluster id, strategy, index
+
+std::vector<algorithms::ViewpointGroup> without_blacklisted(
+    const std::vector<algorithms::ViewpointGroup>& groups, const std::set<ViewpointKey>& blacklist) {
+  std::vector<algorithms::ViewpointGroup> out;
+  out.reserve(groups.size());
+  for (const auto& g : groups) {
+    if (g.empty()) continue;
+    algorithms::ViewpointGroup f = g;
+    auto filter = [&](std::vector<algorithms::Viewpoint>& set, algorithms::Strategy s) {
+      std::vector<algorithms::Viewpoint> kept;
+      for (std::size_t i = 0; i < set.size(); ++i)
+        if (!blacklist.count({g.cluster_id, static_cast<int>(s), static_cast<int>(i)}))
+          kept.push_back(set[i]);
+      set = std::move(kept);
+    };
+    filter(f.as, algorithms::Strategy::kAerial);
+    filter(f.hs, algorithms::Strategy::kHybrid);
+    if (f.empty()) continue;
+    algorithms::update_means(f);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+// Follows the scene's preset path (Fig. 8(c), Supp. 8.3) at a constant speed: a carrot moving
+// along the polyline; the planner is off meanwhile.
+class PresetFollower {
+ public:
+  PresetFollower(std::vector<Eigen::Vector3d> points, Modality mode, double speed)
+      : points_(std::move(points)), mode_(mode), speed_(speed) {
+    for (std::size_t i = 1; i < points_.size(); ++i) length_ += (points_[i] - points_[i - 1]).norm();
+  }
+  [[nodiscard]] bool done(double t) const { return t * speed_ >= length_ + 1.0; }
+  [[nodiscard]] vehicle::Command command(double t) const {
+    double s = std::min(t * speed_, length_);
+    for (std::size_t i = 1; i < points_.size(); ++i) {
+      const Eigen::Vector3d d = points_[i] - points_[i - 1];
+      const double len = d.norm();
+      if (s <= len || i + 1 == points_.size()) {
+        vehicle::Command c;
+        c.mode = mode_;
+        c.position = points_[i - 1] + d * (len > 0 ? std::min(1.0, s / len) : 0.0);
+        c.velocity = (t * speed_ < length_ && len > 0) ? Eigen::Vector3d(d / len * speed_) : Eigen::Vector3d::Zero();
+        c.yaw = std::atan2(d.y(), d.x());
+        return c;
+      }
+      s -= len;
+    }
+    return vehicle::Command::hold(mode_, points_.back(), 0.0);
+  }
+
+ private:
+  std::vector<Eigen::Vector3d> points_;
+  Modality mode_;
+  double speed_;
+  double length_ = 0;
+};
+
+}  // namespace
+
+EpisodeResult run_episode(const EpisodeOptions& o) {
+  if (!(o.energy_budget > 0)) throw scenarios::InputError("command line", "--energy", "must be positive");
+  if (!(o.time_budget > 0)) throw scenarios::InputError("command line", "--time", "must be positive");
+  if (o.iterations < 0) throw scenarios::InputError("command line", "--iterations", "must be positive");
+
+  EpisodeResult result;
+  result.scene = scenarios::load_scene(o.scene, o.scene_seed);
+  const scenarios::Scene& scene = result.scene;
+  const std::string sensor_name = o.sensor.empty() ? scene.default_sensor : o.sensor;
+  const SensorChoice sensor = choose_sensor(sensor_name, o.sensor_engine, o.stack.map.resolution_m);
+
+  algorithms::PlannerOptions planner_options;
+  planner_options.seed = o.seed;
+  if (o.iterations > 0) planner_options.bm_mcts.iterations = o.iterations;
+  std::unique_ptr<algorithms::Planner> planner;
+  try {
+    planner = algorithms::make_planner(o.planner, planner_options);
+  } catch (const std::invalid_argument& e) {
+    throw scenarios::InputError("command line", "--planner", e.what());
+  }
+
+  const scenarios::GroundTruth truth = scenarios::compute_ground_truth(scene, {.resolution_m = o.stack.map.resolution_m});
+  scenarios::World world(scene.mesh);
+  auto engine = make_sensor_engine(sensor, world, scene.mesh);
+  vehicle::Tabv tabv(world, vehicle::Tabv::on_ground(scene.home, 0.0, o.vehicle.params), o.vehicle);
+  const auto& params = o.vehicle.params;
+
+  Eigen::AlignedBox3d box = scene.bounds();
+  // The algorithms' p_H is where the sensor is when the vehicle rests at home: topo-graph nodes
+  // and viewpoints are sensor positions, so paths home end there.
+  const Eigen::Vector3d home_sensor = scene.home + Eigen::Vector3d(0, 0, params.sensor_height_ground_m);
+  result.stack = std::make_unique<algorithms::ExplorationStack>(box, sensor.model, home_sensor, o.stack);
+  algorithms::ExplorationStack& stack = *result.stack;
+  CoverageMeter coverage(truth, stack.map());
+  coverage.add(stack.assume_known_pad(scene.home, o.home_pad_radius_m, o.home_pad_clearance_m).map, stack.map());
+  algorithms::BimodalMotionPlanner motion(stack.map(), stack.ground(), stack.views(), params);
+
+  const double sim_limit = o.sim_time_limit_s > 0 ? o.sim_time_limit_s : 2 * o.time_budget + 300;
+  const double dt = tabv.step_s();
+  const long sense_every = std::max(1L, std::lround(1.0 / (o.sense_hz * dt)));
+  const long traj_every = std::max(1L, std::lround(o.trajectory_interval_s / dt));
+
+  // Budget accounting starts after the preset path (issue 5).
+  std::optional<PresetFollower> preset;
+  if (!scene.preset_path.empty())
+    preset.emplace(scene.preset_path, scene.preset_aerial ? Modality::kAerial : Modality::kTerrestrial,
+                   0.8 * (scene.preset_aerial ? params.max_speed_aerial_mps : params.max_speed_terrestrial_mps));
+  vehicle::MeterReading at_start = tabv.meter();
+  double budget_t0 = 0;
+  bool budget_running = !preset;
+
+  std::unique_ptr<algorithms::BimodalTrajectory> trajectory;
+  double trajectory_t0 = 0;
+  vehicle::Command hold = vehicle::Command::hold(Modality::kTerrestrial, tabv.state().body.position, 0.0);
+  bool returning = false, returned_home = false;
+  std::string exit_reason;
+  double last_decision_t = -1e9;
+  std::vector<std::int32_t> goal_cells;  // the goal cluster's cells (the > 50% trigger)
+  std::set<ViewpointKey> blacklist;
+  std::vector<double> plan_ms;
+  Eigen::Isometry3d last_scan_pose = Eigen::Isometry3d::Identity();
+  bool scanned = false;
+  int home_attempts = 0;
+
+  auto remaining = [&]() -> algorithms::Budget {
+    const auto& m = tabv.meter();
+    return {o.energy_budget - (m.energy_used - at_start.energy_used),
+            o.time_budget - (budget_running ? tabv.time_s() - budget_t0 : 0.0)};
+  };
+
+  auto motion_start = [&]() {
+    const auto s = tabv.state();
+    return algorithms::MotionStart{s.body.position, s.body.linear_velocity, yaw_of(s.body.pose()), s.modality};
+  };
+
+  auto sense = [&]() {
+    const Eigen::Isometry3d pose = tabv.sensor_pose();
+    const double moved = (pose.translation() - last_scan_pose.translation()).norm();
+    const double turned = Eigen::AngleAxisd(last_scan_pose.rotation().transpose() * pose.rotation()).angle();
+    if (scanned && moved < o.min_scan_translation_m && turned < o.min_scan_rotation_rad) return;
+    scanned = true;
+    last_scan_pose = pose;
+    const auto scan = engine->scan(pose, vehicle::for_modality(sensor.model, tabv.modality()));
+    const auto integration = stack.integrate(scan);
+    coverage.add(integration.map, stack.map());
+    stack.record_pose(pose.translation(), tabv.modality());
+    result.path.push_back(tabv.state().body.position);
+    result.path_modes.push_back(tabv.modality());
+  };
+
+  auto goal_covered_fraction = [&]() {
+    if (goal_cells.empty()) return 0.0;
+    std::size_t gone = 0;
+    for (auto c : goal_cells) gone += !stack.frontiers().is_frontier(c);
+    return static_cast<double>(gone) / goal_cells.size();
+  };
+
+  auto plan_home = [&](DecisionRow& row) {
+    const algorithms::MotionGoal home{home_sensor, 0.0, Modality::kTerrestrial};
+    const auto t0 = Clock::now();
+    auto plan = motion.plan(motion_start(), home);
+    row.motion_ms += ms_since(t0);
+    row.motion_status = algorithms::to_string(plan.status);
+    if (plan.ok()) {
+      trajectory = std::move(plan.trajectory);
+      trajectory_t0 = tabv.time_s();
+    }
+    ++home_attempts;
+  };
+
+  auto decide = [&]() {
+    last_decision_t = tabv.time_s();
+    for (int attempt = 0; attempt < o.max_motion_failures_per_decision; ++attempt) {
+      const auto groups = without_blacklisted(stack.groups(), blacklist);
+      const auto s = tabv.state();
+      algorithms::ExplorationState state;
+      state.groups = groups;
+      state.robot = {tabv.sensor_pose().translation(), yaw_of(s.body.pose())};
+      state.robot_modality = s.modality;
+      state.home = home_sensor;
+      state.paths = &stack.paths();
+      state.total = {o.energy_budget, o.time_budget};
+      const auto t0 = Clock::now();
+      const Decision d = planner->decide(state, remaining());
+      DecisionRow row;
+      row.plan_ms = ms_since(t0);
+      plan_ms.push_back(row.plan_ms);
+      row.t = tabv.time_s();
+      row.kind = algorithms::to_string(d.kind);
+      row.reason = algorithms::to_string(d.reason);
+      row.iterations = d.diagnostics.iterations;
+      row.nodes = d.diagnostics.nodes;
+      row.clusters = static_cast<int>(groups.size());
+      row.reward_diff = d.diagnostics.aerial_minus_terrestrial_reward;
+      row.expected_energy_remaining = d.diagnostics.expected_energy_remaining;
+      row.expected_time_remaining = d.diagnostics.expected_time_remaining_s;
+      if (!d.is_goto()) {
+        returning = true;
+        exit_reason = algorithms::to_string(d.reason);
+        plan_home(row);
+        result.decisions.push_back(row);
+        return;
+      }
+      const auto& goal = d.goal();
+      row.goal = goal.viewpoint.position;
+      row.goal_yaw = goal.viewpoint.yaw_rad;
+      row.goal_modality = vehicle::to_string(goal.viewpoint.modality);
+      const auto t1 = Clock::now();
+      auto plan = motion.plan(motion_start(), {goal.viewpoint.position, goal.viewpoint.yaw_rad, goal.viewpoint.modality});
+      row.motion_ms = ms_since(t1);
+      row.motion_status = algorithms::to_string(plan.status);
+      result.decisions.push_back(row);
+      if (plan.ok()) {
+        trajectory = std::move(plan.trajectory);
+        trajectory_t0 = tabv.time_s();
+        const auto* cluster = stack.frontiers().find(goal.cluster_id);
+        goal_cells = cluster ? cluster->cells : std::vector<std::int32_t>{};
+        return;
+      }
+      blacklist.insert({goal.cluster_id, static_cast<int>(goal.strategy), goal.viewpoint_index});
+    }
+    // Every try failed: hold still and let the map grow until the next interval.
+    trajectory.reset();
+    hold = vehicle::Command::hold(tabv.modality(), tabv.state().body.position, yaw_of(tabv.state().body.pose()));
+  };
+
+  long step = 0;
+  std::string error;
+  while (true) {
+    const double t = tabv.time_s();
+    if (step % sense_every == 0) sense();
+
+    // The preset path: sensing on, planner off; the budgets start when it ends.
+    if (preset && !budget_running) {
+      if (preset->done(t)) {
+        budget_running = true;
+        budget_t0 = t;
+        at_start = tabv.meter();
+        hold = vehicle::Command::hold(tabv.modality(), tabv.state().body.position, yaw_of(tabv.state().body.pose()));
+      }
+    } else if (step % sense_every == 0) {
+      const bool finished = !trajectory || t - trajectory_t0 >= trajectory->duration();
+      if (returning) {
+        const auto s = tabv.state();
+        const Eigen::Vector3d ground = s.body.position - Eigen::Vector3d(0, 0, params.rest_height_m());
+        if ((ground - scene.home).head<2>().norm() < o.home_tolerance_m &&
+            std::abs(ground.z() - scene.home.z()) < 0.3 && s.modality == Modality::kTerrestrial &&
+            s.body.linear_velocity.norm() < 0.1) {
+          returned_home = true;
+          break;
+        }
+        if (finished && t - last_decision_t >= o.replan_interval_s && home_attempts < 20) {
+          last_decision_t = t;
+          DecisionRow row{.t = t, .kind = "return_home", .reason = exit_reason};
+          plan_home(row);
+          result.decisions.push_back(row);
+        }
+      } else if (finished || goal_covered_fraction() > 0.5 || t - last_decision_t >= o.replan_interval_s) {
+        // Supp. 4: trajectory finished, goal cluster > 50% covered, or the interval elapsed.
+        decide();
+      }
+    }
+
+    vehicle::Command command = hold;
+    if (preset && !budget_running) {
+      command = preset->command(t);
+    } else if (trajectory) {
+      const auto sp = trajectory->sample(t - trajectory_t0);
+      command.mode = sp.modality;
+      command.position = sp.position;
+      command.velocity = sp.velocity;
+      command.acceleration = sp.acceleration;
+      command.yaw = sp.yaw;
+      command.yaw_rate = sp.yaw_rate;
+      command.track_position = true;
+      hold = vehicle::Command::hold(sp.modality, sp.position, sp.yaw);
+    }
+    const auto status = tabv.step(command);
+    ++step;
+    if (status != vehicle::VehicleStatus::kOk) {
+      error = tabv.meter().status_message;
+      exit_reason = "error";
+      break;
+    }
+    const auto rem = remaining();
+    if (step % traj_every == 0) {
+      const auto s = tabv.state();
+      result.trajectory.push_back({tabv.time_s(), s.body.position.x(), s.body.position.y(), s.body.position.z(),
+                                   yaw_of(s.body.pose()), s.modality, rem.energy, rem.time_s,
+                                   coverage.coverage(), static_cast<int>(stack.frontiers().clusters().size())});
+    }
+    if (budget_running && rem.energy <= 0) {
+      exit_reason = "budget_exhausted";  // energy is hard: it stops where it is (paper-gaps)
+      break;
+    }
+    if (tabv.time_s() >= sim_limit) {
+      exit_reason = "sim_time_limit";
+      break;
+    }
+  }
+
+  const auto& m = tabv.meter();
+  SummaryRow& r = result.summary;
+  r.scene = scene.name;
+  r.scene_seed = static_cast<long long>(o.scene_seed);
+  r.planner = o.planner;
+  r.seed = static_cast<long long>(o.seed);
+  r.sensor = sensor.model.name;
+  r.iterations = o.iterations;
+  r.energy_budget = o.energy_budget;
+  r.time_budget = o.time_budget;
+  r.coverage = coverage.coverage();
+  r.energy_used = m.energy_used - at_start.energy_used;
+  r.ground_time = m.ground_time_s - at_start.ground_time_s;
+  r.air_time = m.air_time_s - at_start.air_time_s;
+  r.time_used = r.ground_time + r.air_time;
+  r.energy_remaining = o.energy_budget - r.energy_used;
+  r.time_remaining = o.time_budget - r.time_used;
+  if (r.air_time > 0) r.modality_ratio = r.ground_time / r.air_time;
+  r.mode_switches = m.mode_switches() - at_start.mode_switches();
+  r.returned_home = returned_home;
+  r.exit_reason = exit_reason;
+  r.collisions = m.collisions - at_start.collisions;
+  r.plan_calls = static_cast<int>(plan_ms.size());
+  double sum = 0;
+  for (double v : plan_ms) sum += v;
+  r.plan_ms_mean = plan_ms.empty() ? 0 : sum / plan_ms.size();
+  r.plan_ms_p95 = percentile(plan_ms, 0.95);
+  r.sim_time = tabv.time_s();
+  r.status = error.empty() ? "ok" : "failed";
+  r.error = error;
+  return result;
+}
+
+}  // namespace tabv::harness

@@ -1,0 +1,82 @@
+#pragma once
+// One closed-loop episode (issue 5, "The episode"): physics at a fixed step, sensing at a
+// fixed rate (scans skipped while the pose has not changed enough to matter), map and frontier
+// updates, the planner on its triggers (Supp. 4), motion planning, control; until the vehicle is
+// home after a return decision, the energy budget is exhausted, or a sim-time limit passes.
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "algorithms/exploration/exploration_stack.hpp"
+#include "harness/summary_row.hpp"
+#include "scenarios/scene.hpp"
+#include "vehicle/tabv.hpp"
+
+namespace tabv::harness {
+
+struct EpisodeOptions {
+  std::string scene = "two_story_house";  ///< built-in name or spec path
+  std::uint64_t scene_seed = 1;
+  std::string planner = "bm-mcts";
+  double energy_budget = 1000;            ///< E_all (Sec. III), energy units
+  double time_budget = 600;               ///< T_all, s
+  std::uint64_t seed = 1;                 ///< planner and everything random in the run
+  int iterations = 0;                     ///< BM-MCTS iterations; 0: the planner's default
+  std::string sensor;                     ///< depth, lidar, livox; empty: the scene's default
+  std::string sensor_engine;              ///< bullet, gl; empty: the sensor's default
+  double sense_hz = 10;                   ///< sensing rate (issue 5 default)
+  double min_scan_translation_m = 0.05;   ///< skip a scan unless the sensor moved this much ...
+  double min_scan_rotation_rad = 0.035;   ///< ... or turned this much (2 deg)
+  double trajectory_interval_s = 1.0;     ///< trajectory.csv row spacing, sim s
+  /// Supp. 4 iii "a predefined time interval" (not given): replan at least this often, sim s.
+  double replan_interval_s = 3.0;
+  double home_tolerance_m = 0.35;
+  /// The home station is a known pad of this radius (ExplorationStack::assume_known_pad), m.
+  double home_pad_radius_m = 1.0;
+  double home_pad_clearance_m = 0.5;         ///< "home" = within this of p_H, rolling and still
+  double sim_time_limit_s = 0;            ///< 0: 2 x time budget + 300 s
+  int max_motion_failures_per_decision = 4;  ///< goals blacklisted before waiting for the map
+  algorithms::ExplorationStackOptions stack;
+  vehicle::TabvOptions vehicle;
+};
+
+struct TrajectoryRow {
+  double t = 0, x = 0, y = 0, z = 0, yaw = 0;
+  vehicle::Modality mode = vehicle::Modality::kTerrestrial;
+  double energy_remaining = 0, time_remaining = 0, coverage = 0;
+  int clusters = 0;
+};
+
+struct DecisionRow {
+  double t = 0;
+  std::string kind, reason;
+  Eigen::Vector3d goal = Eigen::Vector3d::Constant(std::nan(""));
+  double goal_yaw = std::nan("");
+  std::string goal_modality;
+  int iterations = 0, nodes = 0, clusters = 0;
+  double plan_ms = 0;                      ///< wall time of the planner's decide() only
+  double reward_diff = std::nan("");       ///< Fig. 7(e)
+  double expected_energy_remaining = std::nan(""), expected_time_remaining = std::nan("");
+  std::string motion_status;
+  double motion_ms = 0;
+};
+
+struct EpisodeResult {
+  SummaryRow summary;
+  std::vector<TrajectoryRow> trajectory;
+  std::vector<DecisionRow> decisions;
+  scenarios::Scene scene;
+  std::unique_ptr<algorithms::ExplorationStack> stack;  ///< the final map (map.bt, final.png)
+  std::vector<Eigen::Vector3d> path;                    ///< body centre at every sensing tick
+  std::vector<vehicle::Modality> path_modes;
+};
+
+/// Runs one episode. Bad input (unknown scene, planner, sensor, engine; bad budgets) throws
+/// scenarios::InputError before anything runs; a vehicle failure (inside geometry, fell through
+/// the floor) ends the episode with status "failed" and exit_reason "error".
+[[nodiscard]] EpisodeResult run_episode(const EpisodeOptions& options);
+
+}  // namespace tabv::harness

@@ -1,0 +1,76 @@
+#pragma once
+// The experiment spec of `sweep` (CONTRACTS.md "Experiment spec"): a TOML file whose [grid]
+// lists expand, as a Cartesian product in a stable order, into runs. Every unknown key,
+// empty list, negative budget, unknown planner or scene is an InputError (exit 2).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tabv::harness {
+
+/// The parameters of one episode: everything `tabvbench run` needs, nothing else.
+struct RunParams {
+  std::string scene;          ///< as written in the spec: a built-in name or a spec path
+  std::string scene_path;     ///< what `run --scene` receives (a path resolved against the spec)
+  long long scene_seed = 1;
+  std::string planner;
+  double energy = 0;
+  double time = 0;
+  int iterations = 0;         ///< 0: the planner's default (the paper's)
+  std::string sensor;         ///< empty: the scene's default sensor
+  std::string sensor_engine;  ///< empty: the sensor's default engine
+  long long seed = 1;
+
+  /// Derived from the parameters alone (not from the grid position or the machine), so a
+  /// re-run of the same spec finds its finished runs: <scene>_<planner>_e<E>_t<T>_s<seed>_<hash>.
+  [[nodiscard]] std::string run_id() const;
+  /// The canonical text the id hashes: every parameter, fixed order and formatting.
+  [[nodiscard]] std::string canonical() const;
+  /// Arguments of `tabvbench run` for this run (without the program and --out).
+  [[nodiscard]] std::vector<std::string> run_arguments() const;
+};
+
+struct ExperimentLimits {
+  double run_wall_s = 900;     ///< per-run wall-time limit: SIGTERM, then SIGKILL
+  long long run_memory_mb = 2048;  ///< per-run address-space limit (RLIMIT_AS)
+};
+
+struct ExperimentSpec {
+  std::string name;
+  std::filesystem::path file;
+  std::string text;            ///< the spec as read (recorded in the manifest)
+  std::vector<std::string> scenes;
+  std::vector<long long> scene_seeds{1};
+  std::vector<std::string> planners;
+  std::vector<double> energies;
+  std::vector<double> times;
+  std::vector<int> iterations{0};
+  std::vector<std::string> sensors{""};
+  std::vector<std::string> sensor_engines{""};
+  std::vector<long long> seeds;
+  ExperimentLimits limits;
+
+  /// The runs, in a stable order: scene, scene_seed, planner, energy, time, iterations,
+  /// sensor, sensor_engine, seed (the last varies fastest).
+  [[nodiscard]] std::vector<RunParams> expand() const;
+};
+
+/// What a spec may name; checked while loading so a bad name fails before any run starts.
+struct ExperimentVocabulary {
+  std::vector<std::string> planners;
+  std::vector<std::string> builtin_scenes;
+  std::vector<std::string> sensors{"depth", "lidar", "livox"};
+  std::vector<std::string> sensor_engines{"bullet", "gl"};
+};
+
+/// Reads and validates a spec. Throws scenarios::InputError(file, key, problem).
+[[nodiscard]] ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
+                                                  const ExperimentVocabulary& vocabulary);
+
+/// The n-th of `count` deterministic shards (`--shard K/N`, 1-based K): runs whose position
+/// in the expanded list is congruent to K-1 modulo N.
+[[nodiscard]] std::vector<RunParams> shard(const std::vector<RunParams>& runs, int k, int n);
+
+}  // namespace tabv::harness

@@ -1,0 +1,153 @@
+// tabvbench: the command line (CONTRACTS.md "Program"). Each subcommand parses its options
+// here and hands a plain options struct to its command function in harness/.
+//
+// Exit status: 0 success; 1 the work ran but failed; 2 bad input, with one line on stderr
+// naming the file, the key and what is wrong (nothing is written in that case).
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <tuple>
+
+#include "harness/regress.hpp"
+#include "harness/report.hpp"
+#include "harness/run_command.hpp"
+#include "harness/scene_command.hpp"
+#include "harness/sweep.hpp"
+#include "scenarios/input_error.hpp"
+
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+void add_scene_command(CLI::App& app, tabv::harness::SceneCommandOptions& o) {
+  CLI::App* cmd = app.add_subcommand("scene", "Generate a scene: scene.obj, scene.json, scene.png");
+  cmd->add_option("--scene", o.scene, "Built-in scene name or path to a scene spec (.toml)")
+      ->required();
+  cmd->add_option("--seed", o.seed, "Seed for the spec's variable parts")->capture_default_str();
+  cmd->add_option("--out", o.out, "Output folder")->required();
+  cmd->add_option("--resolution", o.resolution_m, "Ground-truth voxel size in metres")
+      ->capture_default_str();
+  cmd->add_flag("!--no-render", o.render, "Skip scene.png");
+}
+
+void add_run_command(CLI::App& app, tabv::harness::RunCommandOptions& o) {
+  auto& e = o.episode;
+  CLI::App* cmd = app.add_subcommand("run", "One seeded episode: summary.csv, trajectory.csv, decisions.csv, final.png, map.bt");
+  cmd->add_option("--scene", e.scene, "Built-in scene name or path to a scene spec (.toml)")->required();
+  cmd->add_option("--scene-seed", e.scene_seed, "Seed of the scene's variable parts")->capture_default_str();
+  cmd->add_option("--planner", e.planner, "bm-mcts, nbv, tsp, uav-only, ugv-only, ugv-cross, fuel")
+      ->capture_default_str();
+  cmd->add_option("--energy", e.energy_budget, "Energy budget E_all (energy units)")->required();
+  cmd->add_option("--time", e.time_budget, "Time budget T_all (s)")->required();
+  cmd->add_option("--seed", e.seed, "Seed of the run (planner and everything random)")->capture_default_str();
+  cmd->add_option("--iterations", e.iterations, "BM-MCTS iterations (default: the paper's comparisons, 10)");
+  cmd->add_option("--sensor", e.sensor, "depth, lidar or livox (default: the scene's)");
+  cmd->add_option("--sensor-engine", e.sensor_engine, "bullet or gl (default: gl for depth, bullet for LiDARs)");
+  cmd->add_option("--sim-time-limit", e.sim_time_limit_s, "Sim-time limit in s (default 2 x time budget + 300)");
+  cmd->add_option("--out", o.out, "Output folder")->required();
+  cmd->add_flag("!--no-render", o.render, "Skip final.png");
+}
+
+void add_sweep_command(CLI::App& app, tabv::harness::SweepOptions& o, std::string& shard) {
+  CLI::App* cmd = app.add_subcommand("sweep", "Run an experiment grid in parallel; resumes by default");
+  cmd->add_option("spec", o.spec, "Experiment spec (.toml)")->required();
+  cmd->add_option("--jobs", o.jobs, "Parallel runs (default: the number of cores)");
+  cmd->add_option("--shard", shard, "Run only shard K of N (K/N, 1-based)");
+  cmd->add_option("--out", o.out, "Output folder")->required();
+  cmd->add_flag("--dry-run", o.dry_run, "List the runs and their commands; run nothing");
+  cmd->add_flag("--allow-mixed-builds", o.allow_mixed_builds, "Resume into a folder made by another build");
+}
+
+void add_report_command(CLI::App& app, tabv::harness::ReportOptions& o) {
+  CLI::App* cmd = app.add_subcommand("report", "Aggregate sweep folders (shards merged) into tables and plots");
+  cmd->add_option("dirs", o.folders, "Sweep folder(s)")->required();
+  cmd->add_option("--out", o.out, "Report folder (default: <first DIR>/report)");
+}
+
+void add_regress_command(CLI::App& app, tabv::harness::RegressOptions& o) {
+  CLI::App* cmd = app.add_subcommand("regress", "Compare two sweeps; exit 1 when a metric regressed");
+  cmd->add_option("--baseline", o.baseline, "Baseline sweep folder")->required();
+  cmd->add_option("--current", o.current, "Current sweep folder")->required();
+  cmd->add_option("--out", o.out, "Markdown report (default: <current>/regress.md)");
+}
+
+// "K/N" -> (K, N); throws InputError on anything else.
+std::pair<int, int> parse_shard(const std::string& s) {
+  const auto slash = s.find('/');
+  try {
+    if (slash != std::string::npos) {
+      std::size_t a = 0, b = 0;
+      const int k = std::stoi(s.substr(0, slash), &a);
+      const int n = std::stoi(s.substr(slash + 1), &b);
+      if (a == slash && b == s.size() - slash - 1) return {k, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw tabv::scenarios::InputError("command line", "--shard", "expected K/N, got '" + s + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Logs go to stderr; stdout carries only what the user asked for (STYLE.md 12).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("tabvbench"));
+  spdlog::set_pattern("[%l] %v");
+
+  CLI::App app{"tabvbench: benchmark harness for terrestrial-aerial bimodal exploration (Gao et al., RA-L 2025)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("tabvbench ") + TABV_GIT_COMMIT);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")
+      ->capture_default_str();
+
+  tabv::harness::SceneCommandOptions scene_options;
+  add_scene_command(app, scene_options);
+  tabv::harness::RunCommandOptions run_options;
+  add_run_command(app, run_options);
+  tabv::harness::SweepOptions sweep_options;
+  std::string shard;
+  add_sweep_command(app, sweep_options, shard);
+  tabv::harness::ReportOptions report_options;
+  add_report_command(app, report_options);
+  tabv::harness::RegressOptions regress_options;
+  add_regress_command(app, regress_options);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "command line: %s\n", e.what());
+    return kExitBadInput;
+  }
+  spdlog::set_level(spdlog::level::from_str(log_level));
+
+  try {
+    if (app.got_subcommand("scene")) return tabv::harness::run_scene_command(scene_options);
+    if (app.got_subcommand("run")) return tabv::harness::run_run_command(run_options);
+    if (app.got_subcommand("sweep")) {
+      if (!shard.empty()) std::tie(sweep_options.shard_k, sweep_options.shard_n) = parse_shard(shard);
+      sweep_options.executable = std::filesystem::read_symlink("/proc/self/exe");
+      return tabv::harness::run_sweep(sweep_options);
+    }
+    if (app.got_subcommand("report")) return tabv::harness::run_report(report_options);
+    if (app.got_subcommand("regress")) return tabv::harness::run_regress(regress_options);
+  } catch (const tabv::scenarios::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitFailure;
+  }
+  return kExitFailure;
+}

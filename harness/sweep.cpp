@@ -1,0 +1,217 @@
+#include "harness/sweep.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "harness/atomic_file.hpp"
+#include "harness/child_process.hpp"
+#include "harness/csv.hpp"
+#include "harness/manifest.hpp"
+#include "algorithms/planner/planner_registry.hpp"
+#include "scenarios/input_error.hpp"
+#include "scenarios/scene_loader.hpp"
+
+namespace tabv::harness {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kMarker = "complete";  // written last into a run folder: its status
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+SummaryRow failed_row(const RunParams& p, const std::string& status, const std::string& error,
+                      double wall_s) {
+  SummaryRow r;
+  r.run_id = p.run_id();
+  r.scene = p.scene;
+  r.scene_seed = p.scene_seed;
+  r.planner = p.planner;
+  r.seed = p.seed;
+  r.sensor = p.sensor;
+  r.iterations = p.iterations;
+  r.energy_budget = p.energy;
+  r.time_budget = p.time;
+  r.exit_reason = "error";
+  r.wall_s = wall_s;
+  r.status = status;
+  r.error = error;
+  return r;
+}
+
+// Moves a finished temp folder into place: the marker is written before the rename, so the
+// final name only ever holds a complete run.
+void publish(const fs::path& temp, const fs::path& final_dir, const std::string& status) {
+  write_file_atomically(temp / kMarker, status + "\n");
+  std::error_code ec;
+  fs::remove_all(final_dir, ec);  // an earlier failed attempt
+  fs::rename(temp, final_dir);
+}
+
+struct Running {
+  RunParams params;
+  fs::path temp;
+  std::unique_ptr<ChildProcess> child;
+};
+
+class Progress {
+ public:
+  Progress(std::size_t total, std::size_t skipped)
+      : total_(total),
+        done_(skipped),
+        skipped_(skipped),
+        tty_(::isatty(STDERR_FILENO)),
+        start_(clock::now()) {}
+
+  void finished(const std::string& run_id, const std::string& status, double wall_s) {
+    ++done_;
+    if (status != "ok") ++failures_;
+    const double elapsed = std::chrono::duration<double>(clock::now() - start_).count();
+    const std::size_t ran = done_ - skipped_;
+    const double eta = ran ? elapsed / ran * (total_ - done_) : 0.0;
+    if (tty_) {
+      std::fprintf(stderr, "\r[%zu/%zu] failures %zu  elapsed %.0f s  ETA %.0f s   ", done_, total_,
+                   failures_, elapsed, eta);
+      if (done_ == total_) std::fprintf(stderr, "\n");
+    } else {
+      std::fprintf(stderr, "[%zu/%zu] %s %s %.2f s\n", done_, total_, run_id.c_str(),
+                   status.c_str(), wall_s);
+    }
+    std::fflush(stderr);
+  }
+  [[nodiscard]] std::size_t failures() const { return failures_; }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  std::size_t total_;
+  std::size_t done_;
+  std::size_t skipped_;
+  std::size_t failures_ = 0;
+  bool tty_;
+  clock::time_point start_;
+};
+
+}  // namespace
+
+BuildInfo this_build() { return {TABV_GIT_COMMIT, TABV_BUILD_TYPE}; }
+
+ExperimentVocabulary default_vocabulary() {
+  ExperimentVocabulary v;
+  v.planners = algorithms::planner_names();
+  v.builtin_scenes = scenarios::builtin_scene_names();
+  return v;
+}
+
+std::optional<std::string> run_status(const fs::path& run_dir) {
+  const auto marker = run_dir / kMarker;
+  if (!fs::exists(marker)) return std::nullopt;
+  std::string s = slurp(marker);
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  return s;
+}
+
+std::vector<SummaryRow> collect_rows(const fs::path& out, const std::vector<RunParams>& runs) {
+  std::vector<SummaryRow> rows;
+  for (const auto& p : runs) {
+    const auto dir = out / "runs" / p.run_id();
+    if (!run_status(dir)) continue;
+    const auto table = parse_csv(slurp(dir / "summary.csv"));
+    for (const auto& fields : table.rows) rows.push_back(parse_summary_row(table.header, fields));
+  }
+  return rows;
+}
+
+int run_sweep(const SweepOptions& options) {
+  const ExperimentSpec spec = load_experiment_spec(options.spec, default_vocabulary());
+  const auto all_runs = spec.expand();
+  const auto runs = shard(all_runs, options.shard_k, options.shard_n);
+  const int jobs = options.jobs > 0 ? options.jobs
+                                    : std::max(1u, std::thread::hardware_concurrency());
+  if (options.jobs < 0) throw scenarios::InputError("command line", "--jobs", "must be positive");
+
+  if (options.dry_run) {
+    for (const auto& p : runs) {
+      std::printf("%s", p.run_id().c_str());
+      for (const auto& a : p.run_arguments()) std::printf(" %s", a.c_str());
+      std::printf("\n");
+    }
+    return 0;
+  }
+
+  // Refuse a folder holding another experiment or another build's results (exit 2).
+  const BuildInfo build = this_build();
+  check_resumable(options.out, spec, build, options.allow_mixed_builds, options.shard_k,
+                  options.shard_n);
+  fs::create_directories(options.out / "runs");
+  Manifest manifest = make_manifest(spec, build, runs, options.shard_k, options.shard_n);
+  write_manifest(options.out, manifest);
+
+  std::deque<RunParams> pending;
+  std::size_t skipped = 0;
+  for (const auto& p : runs) {
+    if (run_status(options.out / "runs" / p.run_id()) == std::optional<std::string>("ok"))
+      ++skipped;
+    else
+      pending.push_back(p);
+  }
+  if (skipped) spdlog::info("sweep: {} of {} runs already complete", skipped, runs.size());
+  Progress progress(runs.size(), skipped);
+  const ChildLimits limits{.wall_s = spec.limits.run_wall_s, .kill_grace_s = 5,
+                           .memory_mb = spec.limits.run_memory_mb};
+
+  std::vector<Running> running;
+  while (!pending.empty() || !running.empty()) {
+    while (!pending.empty() && static_cast<int>(running.size()) < jobs) {
+      Running r;
+      r.params = pending.front();
+      pending.pop_front();
+      r.temp = options.out / "runs" / (r.params.run_id() + ".partial");
+      std::error_code ec;
+      fs::remove_all(r.temp, ec);  // left by a killed sweep
+      fs::create_directories(r.temp);
+      std::vector<std::string> argv = {options.executable.string()};
+      for (const auto& a : r.params.run_arguments()) argv.push_back(a);
+      argv.insert(argv.end(), {"--out", r.temp.string()});
+      r.child = std::make_unique<ChildProcess>(argv, r.temp / "run.log", limits);
+      running.push_back(std::move(r));
+    }
+    bool any = false;
+    for (auto it = running.begin(); it != running.end();) {
+      const auto outcome = it->child->poll();
+      if (!outcome) {
+        ++it;
+        continue;
+      }
+      any = true;
+      const auto final_dir = options.out / "runs" / it->params.run_id();
+      std::string status = "ok";
+      if (!outcome->ok() || !fs::exists(it->temp / "summary.csv")) {
+        status = outcome->kind == ChildOutcome::Kind::kTimedOut ? "timeout" : "failed";
+        std::string error = outcome->describe();
+        if (const auto tail = tail_of_file(it->temp / "run.log"); !tail.empty()) error += ": " + tail;
+        write_file_atomically(it->temp / "summary.csv",
+                              summary_csv({failed_row(it->params, status, error, outcome->wall_s)}));
+      }
+      publish(it->temp, final_dir, status);
+      progress.finished(it->params.run_id(), status, outcome->wall_s);
+      it = running.erase(it);
+    }
+    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+
+  write_file_atomically(options.out / "summary.csv", summary_csv(collect_rows(options.out, runs)));
+  finish_manifest(options.out, manifest);
+  return progress.failures() ? 1 : 0;
+}
+
+}  // namespace tabv::harness

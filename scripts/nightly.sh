@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The nightly regression job (issue 6): build, run the quick nightly sweep
+# (harness/experiments/nightly.toml, under 10 minutes on 2 cores), compare it against the
+# checked-in baseline (results/baselines/nightly/) and write the report.
+#   scripts/nightly.sh [OUT_DIR]        exit 1 when a metric regressed or a run newly failed
+# Refreshing the baseline (after an intended change of behaviour, reviewed):
+#   scripts/nightly.sh && scripts/nightly.sh --refresh-baseline
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${TABV_BUILD_DIR:-$root/build}"
+refresh=0
+if [ "${1:-}" = "--refresh-baseline" ]; then refresh=1; shift; fi
+out="${1:-$root/results/nightly/$(date -u +%Y%m%d-%H%M%S)}"
+baseline="$root/results/baselines/nightly"
+
+"$root/scripts/setup.sh"
+"$root/scripts/build.sh" tabvbench
+
+if [ "$refresh" -eq 1 ]; then
+  # The baseline keeps each run's summary.csv and completion marker plus the manifest: what
+  # `regress` reads. Trajectories, maps and pictures stay out of git.
+  latest="$(ls -d "$root"/results/nightly/*/ 2>/dev/null | sort | tail -n1)"
+  [ -n "$latest" ] || { echo "no nightly sweep to take as baseline; run scripts/nightly.sh first" >&2; exit 2; }
+  rm -rf "$baseline"; mkdir -p "$baseline/runs"
+  cp "$latest/manifest.json" "$latest/summary.csv" "$baseline/"
+  for run in "$latest"/runs/*/; do
+    id="$(basename "$run")"; mkdir -p "$baseline/runs/$id"
+    cp "$run/summary.csv" "$run/complete" "$baseline/runs/$id/"
+  done
+  echo "nightly: baseline refreshed from $latest; commit results/baselines/nightly"
+  exit 0
+fi
+
+"$build/tabvbench" sweep "$root/harness/experiments/nightly.toml" --out "$out" || true
+"$build/tabvbench" report "$out" || true
+"$build/tabvbench" regress --baseline "$baseline" --current "$out" --out "$out/regress.md"

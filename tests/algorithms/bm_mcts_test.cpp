@@ -1,0 +1,297 @@
+// BM-MCTS (Sec. V) on small synthetic instances with unambiguous answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "algorithms/cost/euclidean_path_estimator.hpp"
+#include "algorithms/planner/bm_mcts_planner.hpp"
+#include "algorithms/planner/bm_mcts_tree.hpp"
+#include "algorithms/planner/decision_context.hpp"
+#include "planner_fixtures.hpp"
+
+namespace tabv::algorithms {
+namespace {
+
+using test::aerial;
+using test::ground;
+using test::group;
+
+constexpr int kSeeds = 100;
+
+Decision decide_once(const std::vector<ViewpointGroup>& groups, const PathEstimator& paths,
+                     const Budget& total, const Budget& remaining, int iterations,
+                     std::uint64_t seed, ModalitySet set = ModalitySet::kBimodal) {
+  BmMctsOptions o;
+  o.iterations = iterations;
+  BmMctsPlanner planner("bm-mcts", PlannerCommonOptions{}, o, set, seed);
+  return planner.decide(test::state_of(groups, paths, ViewPose{}, total), remaining);
+}
+
+TEST(BmMctsTest, PicksAMuchRicherGroupAtEqualCostForAlmostEverySeed) {
+  // Two aerial groups 4 m either side of the robot, one ten times richer, two more 8 m out;
+  // the costs to the two near ones are identical. With 90 energy left a branch holds one near
+  // group at most: there is 4.27 m flown (29.9), the other one 8 m further flown (56) leaves
+  // less than rolling home from it (8.5), so it is pruned (Sec. V-E). The order matters and
+  // richer-first is the better branch.
+  const std::vector<ViewpointGroup> groups = {
+      group(1, {aerial(-4, 0, 1.5, 40)}, {}),
+      group(2, {aerial(4, 0, 1.5, 400)}, {}),
+      group(3, {aerial(0, 8, 1.5, 100)}, {}),
+      group(4, {aerial(0, -8, 1.5, 100)}, {}),
+  };
+  const EuclideanPathEstimator paths;
+  for (int iterations : {10, 50, 500}) {
+    int rich = 0;
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+      const Decision d = decide_once(groups, paths, {200, 600}, {90, 600}, iterations, seed);
+      ASSERT_TRUE(d.is_goto());
+      rich += d.goal().cluster_id == 2;
+    }
+    EXPECT_GE(rich, 95) << "the richer group chosen for " << rich << " of " << kSeeds
+                        << " seeds at " << iterations << " iterations";
+  }
+}
+
+TEST(BmMctsTest, AvoidsABranchThatCannotGetHome) {
+  // A rich aerial-only group 8 m away: 57 energy there, 57 back, but only 100 left. A poor
+  // ground group 8 m the other way costs 16 each way.
+  const std::vector<ViewpointGroup> groups = {
+      group(1, {aerial(8, 0, 1.5, 500)}, {}),
+      group(2, {aerial(-8, 0, 1.5, 50)}, {ground(-8, 0, 50)}),
+  };
+  const EuclideanPathEstimator paths;
+  int safe = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const Decision d = decide_once(groups, paths, {1000, 600}, {100, 600}, 20, seed);
+    ASSERT_TRUE(d.is_goto());
+    safe += d.goal().cluster_id == 2 && d.goal().travel_modality == vehicle::Modality::kTerrestrial;
+  }
+  EXPECT_GE(safe, 95);
+}
+
+TEST(BmMctsTest, FullyExpandedTreeDoesNotChangeWithMoreIterations) {
+  // Three groups, each with one AS and one HS viewpoint, all within the 6 m threshold of
+  // each other: a branch picks a group and a strategy at each level, so the tree has
+  // 6 + 6*4 + 6*4*2 = 78 nodes below the root.
+  const std::vector<ViewpointGroup> groups = {
+      group(1, {aerial(2, 0, 1.5, 80)}, {ground(2, 0.5, 60)}),
+      group(2, {aerial(0, 2, 1.5, 70)}, {ground(0.5, 2, 50)}),
+      group(3, {aerial(-2, 0, 1.5, 90)}, {ground(-2, -0.5, 40)}),
+  };
+  const EuclideanPathEstimator paths;
+  const PlannerCommonOptions common;
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, {1000, 600});
+  const DecisionContext ctx(state, {1000, 600}, common, ModalitySet::kBimodal,
+                            ReturnModel::kRecorded);
+  BmMctsOptions o;
+  std::mt19937_64 rng_a(3);
+  BmMctsTree a(ctx, o, rng_a);
+  const int ran = a.search(500);
+  EXPECT_TRUE(a.fully_expanded());
+  EXPECT_EQ(a.size() - 1, 78);
+  EXPECT_LT(ran, 500);
+  std::mt19937_64 rng_b(3);
+  BmMctsTree b(ctx, o, rng_b);
+  EXPECT_EQ(b.search(5000), ran);
+  ASSERT_EQ(a.size(), b.size());
+  for (int i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.node(i).candidate, b.node(i).candidate);
+    EXPECT_EQ(a.node(i).visits, b.node(i).visits);
+    EXPECT_DOUBLE_EQ(a.node(i).ig, b.node(i).ig);
+    EXPECT_DOUBLE_EQ(a.node(i).kappa_energy, b.node(i).kappa_energy);
+  }
+  EXPECT_EQ(a.best_branch(), b.best_branch());
+  // Every full branch visits each group once, with one strategy.
+  EXPECT_EQ(a.best_branch().size(), 3u);
+}
+
+TEST(BmMctsTest, LeafBookkeepingFollowsAlgorithm2) {
+  // One group with one viewpoint: the root's only child is a leaf with n = 1, n_IG = 1,
+  // IG = its IG; the root received n += 1, n_IG += gamma, IG += gamma IG.
+  const std::vector<ViewpointGroup> groups = {group(1, {aerial(3, 0, 1.0, 50)}, {})};
+  const EuclideanPathEstimator paths;
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, {700, 300});
+  const DecisionContext ctx(state, {700, 300}, PlannerCommonOptions{}, ModalitySet::kBimodal,
+                            ReturnModel::kRecorded);
+  std::mt19937_64 rng(1);
+  BmMctsTree tree(ctx, BmMctsOptions{}, rng);
+  tree.search(10);
+  ASSERT_EQ(tree.size(), 2);
+  const TreeNode& leaf = tree.node(1);
+  EXPECT_EQ(leaf.visits, 1);
+  EXPECT_DOUBLE_EQ(leaf.n_ig, 1.0);
+  EXPECT_DOUBLE_EQ(leaf.ig, 50.0);
+  EXPECT_EQ(tree.node(0).visits, 2);
+  EXPECT_DOUBLE_EQ(tree.node(0).n_ig, 1.8);
+  EXPECT_DOUBLE_EQ(tree.node(0).ig, 40.0);
+  // Eq. (7) and (8) by hand: the aerial move costs 3.1623 s and 7 * 3.1623 energy; no group
+  // remains, so the guidance path is just the flight home from the viewpoint's group, 3.1623 m
+  // rolled (no blocked region): 6.3246 s, 6.3246 energy.
+  const double d = std::sqrt(10.0);
+  EXPECT_NEAR(leaf.energy_at_arrival, 700 - 7 * d, 1e-9);
+  EXPECT_NEAR(leaf.time_at_arrival_s, 300 - d, 1e-9);
+  EXPECT_NEAR(leaf.energy_after_return, 700 - 7 * d - 2 * d, 1e-9);
+  EXPECT_NEAR(leaf.time_after_return_s, 300 - d - 2 * d, 1e-9);
+  EXPECT_NEAR(tree.node(0).kappa_energy, kappa_energy(700 - 9 * d, 700), 1e-12);
+}
+
+TEST(BmMctsTest, BackpropagationRulesByHand) {
+  // Two groups of one viewpoint each, IG a = 50 and b = 20: the full tree is root -> {A, B},
+  // A -> B', B -> A'. Alg. 2 literally: IG(A) = a + gamma b, and the root receives
+  // gamma IG(child) per backpropagation with the child's accumulated IG:
+  //   gamma a + gamma b + gamma (a + gamma b) + gamma (b + gamma a).
+  // Discounted-leaf reading: the root receives gamma a, gamma b, gamma^2 b, gamma^2 a.
+  const double a = 50, b = 20, gm = 0.8;
+  const std::vector<ViewpointGroup> groups = {group(1, {aerial(1, 0, 1, 50)}, {}),
+                                              group(2, {aerial(0, 1, 1, 20)}, {})};
+  const EuclideanPathEstimator paths;
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, {700, 300});
+  const DecisionContext ctx(state, {700, 300}, PlannerCommonOptions{}, ModalitySet::kBimodal,
+                            ReturnModel::kRecorded);
+  for (BackpropagationRule rule :
+       {BackpropagationRule::kAlgorithm2, BackpropagationRule::kDiscountedLeaf}) {
+    BmMctsOptions o;
+    o.backpropagation = rule;
+    std::mt19937_64 rng(1);
+    BmMctsTree tree(ctx, o, rng);
+    tree.search(100);
+    ASSERT_TRUE(tree.fully_expanded());
+    ASSERT_EQ(tree.size(), 5);
+    const bool literal = rule == BackpropagationRule::kAlgorithm2;
+    const double root = literal ? gm * a + gm * b + gm * (a + gm * b) + gm * (b + gm * a)
+                                : gm * a + gm * b + gm * gm * b + gm * gm * a;
+    EXPECT_NEAR(tree.node(0).ig, root, 1e-9);
+    EXPECT_NEAR(tree.node(0).n_ig, 1.0 + 4 * gm, 1e-12);
+    for (int c : tree.node(0).children) {
+      const double own = ctx.candidates()[tree.node(c).candidate].ig;
+      EXPECT_NEAR(tree.node(c).ig, own + gm * (a + b - own), 1e-9);
+      EXPECT_NEAR(tree.node(c).n_ig, 1.0 + gm, 1e-12);
+      EXPECT_EQ(tree.node(c).visits, 2);
+    }
+  }
+}
+
+TEST(BmMctsTest, NoReturnedBranchLeavesLessEnergyThanTheCostHome) {
+  const CostModel model;
+  std::mt19937_64 gen(77);
+  std::uniform_real_distribution<double> xy(-12, 12);
+  std::uniform_int_distribution<int> ig(20, 300);
+  EuclideanPathOptions po;
+  po.terrestrial_blocked.emplace_back(Eigen::Vector2d(3, 3), Eigen::Vector2d(7, 7));
+  const EuclideanPathEstimator paths(po);
+  int checked_steps = 0;
+  for (int instance = 0; instance < 30; ++instance) {
+    std::vector<ViewpointGroup> groups;
+    for (int g = 0; g < 8; ++g) {
+      const double x = xy(gen), y = xy(gen);
+      groups.push_back(group(g, {aerial(x, y, 1.5, ig(gen))}, {ground(x + 0.5, y, ig(gen))}));
+    }
+    const double energy = 60.0 + 4.0 * instance;
+    const Decision d = decide_once(groups, paths, {300, 300}, {energy, 300}, 200, instance + 1);
+    if (!d.is_goto()) continue;
+    // Recompute the branch independently: eq. (3)-(4) along it, and the conservative way home
+    // from each step's group (its mean pose) over the estimator's recorded stretches.
+    double e = energy;
+    ViewPose at;
+    for (const PlannedStep& s : d.branch) {
+      const CostModality m = to_cost_modality(s.travel_modality);
+      e -= model
+               .move(paths.length(at.position, s.viewpoint.position, m),
+                     yaw_difference(at.yaw_rad, s.viewpoint.yaw_rad), m)
+               .energy;
+      EXPECT_NEAR(e, s.energy_at_arrival, 1e-9);
+      const ViewpointGroup& g = groups[s.group_index];
+      std::vector<Viewpoint> all = g.as;
+      all.insert(all.end(), g.hs.begin(), g.hs.end());
+      const Cost home = return_cost(paths.return_home(mean_pose(all).position), model);
+      EXPECT_GE(e - home.energy, 0.0) << "instance " << instance;
+      at = s.viewpoint.pose();
+      ++checked_steps;
+    }
+  }
+  EXPECT_GT(checked_steps, 30);
+}
+
+TEST(BmMctsTest, ReturnsHomeWithTheReasonOfSupp4) {
+  const EuclideanPathEstimator paths;
+  // No clusters.
+  EXPECT_EQ(decide_once({}, paths, {700, 300}, {700, 300}, 10, 1).reason,
+            DecisionReason::kNoClusters);
+  // Every group pruned: 30 m away aerial-only, 20 energy left (the robot is at home).
+  const std::vector<ViewpointGroup> far = {group(1, {aerial(30, 0, 1, 100)}, {})};
+  const Decision pruned = decide_once(far, paths, {700, 300}, {20, 300}, 10, 1);
+  EXPECT_EQ(pruned.kind, DecisionKind::kReturnHome);
+  EXPECT_EQ(pruned.reason, DecisionReason::kNoValidNode);
+  EXPECT_GT(pruned.diagnostics.pruned, 0);
+  // Remaining energy not above the cost home from the robot's pose.
+  BmMctsPlanner planner("bm-mcts", PlannerCommonOptions{}, BmMctsOptions{}, ModalitySet::kBimodal,
+                        1);
+  ExplorationState away = test::state_of(far, paths, ViewPose{{10, 0, 0.25}, 0}, {700, 300});
+  // Home is 10 m rolled: 20 energy, 20 s.
+  EXPECT_EQ(planner.decide(away, {20, 300}).reason, DecisionReason::kBudgetReturn);
+  EXPECT_EQ(planner.decide(away, {300, 20}).reason, DecisionReason::kBudgetReturn);
+  EXPECT_EQ(planner.decide(away, {300, 300}).kind, DecisionKind::kGoto);
+}
+
+TEST(BmMctsTest, RestrictedModalitySetsStayInTheirModality) {
+  std::vector<ViewpointGroup> groups;
+  for (int g = 0; g < 6; ++g)
+    groups.push_back(group(g, {aerial(2.0 * g - 5, 3, 1.5, 80)}, {ground(2.0 * g - 5, 2, 60)}));
+  const EuclideanPathEstimator paths;
+  for (int seed = 1; seed <= 5; ++seed) {
+    const Decision air =
+        decide_once(groups, paths, {1000, 600}, {1000, 600}, 100, seed, ModalitySet::kAerialOnly);
+    const Decision rolled = decide_once(groups, paths, {1000, 600}, {1000, 600}, 100, seed,
+                                        ModalitySet::kTerrestrialOnly);
+    ASSERT_TRUE(air.is_goto());
+    ASSERT_TRUE(rolled.is_goto());
+    for (const PlannedStep& s : air.branch) {
+      EXPECT_EQ(s.travel_modality, vehicle::Modality::kAerial);
+      EXPECT_EQ(s.strategy, Strategy::kAerial);
+    }
+    for (const PlannedStep& s : rolled.branch) {
+      EXPECT_EQ(s.travel_modality, vehicle::Modality::kTerrestrial);
+      EXPECT_EQ(s.viewpoint.modality, vehicle::Modality::kTerrestrial);
+    }
+  }
+}
+
+TEST(BmMctsTest, SameSeedSameDecision) {
+  std::vector<ViewpointGroup> groups;
+  std::mt19937_64 gen(5);
+  std::uniform_real_distribution<double> xy(-10, 10);
+  for (int g = 0; g < 20; ++g) {
+    const double x = xy(gen), y = xy(gen);
+    groups.push_back(group(g, {aerial(x, y, 1.5, 50 + g)}, {ground(x, y + 0.5, 30 + 2 * g)}));
+  }
+  const EuclideanPathEstimator paths;
+  const Decision a = decide_once(groups, paths, {700, 300}, {700, 300}, 300, 42);
+  const Decision b = decide_once(groups, paths, {700, 300}, {700, 300}, 300, 42);
+  ASSERT_EQ(a.branch.size(), b.branch.size());
+  for (std::size_t i = 0; i < a.branch.size(); ++i) {
+    EXPECT_EQ(a.branch[i].cluster_id, b.branch[i].cluster_id);
+    EXPECT_EQ(a.branch[i].viewpoint_index, b.branch[i].viewpoint_index);
+  }
+  EXPECT_EQ(a.diagnostics.nodes, b.diagnostics.nodes);
+  EXPECT_EQ(a.diagnostics.iterations, 300);
+}
+
+TEST(BmMctsTest, RewardDifferenceFavoursFlyingWhenTimeIsShortAndRollingWhenEnergyIs) {
+  // Fig. 7(e): one group with an aerial and a terrestrial viewpoint, 10 m away.
+  const std::vector<ViewpointGroup> groups = {
+      group(1, {aerial(10, 0, 1.0, 100)}, {ground(10, 0, 100)})};
+  const EuclideanPathEstimator paths;
+  // Plenty of energy, little time: rolling there (20 s) and back (20 s) eats 40 of 50 s.
+  const Decision hurry = decide_once(groups, paths, {1000, 50}, {1000, 50}, 10, 1);
+  // Plenty of time, little energy: flying there costs 70 of 150.
+  const Decision thrifty = decide_once(groups, paths, {150, 1000}, {150, 1000}, 10, 1);
+  EXPECT_GT(hurry.diagnostics.aerial_minus_terrestrial_reward, 0.0);
+  EXPECT_LT(thrifty.diagnostics.aerial_minus_terrestrial_reward, 0.0);
+  EXPECT_EQ(hurry.goal().travel_modality, vehicle::Modality::kAerial);
+  EXPECT_EQ(thrifty.goal().travel_modality, vehicle::Modality::kTerrestrial);
+}
+
+}  // namespace
+}  // namespace tabv::algorithms

@@ -1,0 +1,241 @@
+// The bimodal motion planner end to end (issue 5, "Bimodal motion planning"; Sec. VI, Supp. 2):
+// plans on hand-built maps, every trajectory sampled densely and checked against the map and
+// the vehicle's limits (motion_worlds.hpp).
+
+#include "algorithms/motion/motion_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "algorithms/motion_worlds.hpp"
+
+namespace tabv::test {
+namespace {
+
+using algorithms::MotionStatus;
+using algorithms::to_string;
+
+const double kMargin = MotionPlannerOptions{}.edge_margin_m;
+
+/// Index of the first / last sample in modality m (-1 if none).
+int first_in(const Sampled& x, Modality m) {
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x.s[i].modality == m) return static_cast<int>(i);
+  return -1;
+}
+int last_in(const Sampled& x, Modality m) {
+  for (std::size_t i = x.size(); i-- > 0;)
+    if (x.s[i].modality == m) return static_cast<int>(i);
+  return -1;
+}
+
+/// The trajectory ends at rest at `body` with `yaw`, in modality m.
+void expect_ends_at(const Sampled& x, const Eigen::Vector3d& body, double yaw, Modality m, double tol = 1e-6) {
+  const TrajectorySample& e = x.s.back();
+  EXPECT_LE((e.position - body).norm(), tol) << e.position.transpose() << " vs " << body.transpose();
+  EXPECT_NEAR(angle_diff(e.yaw, yaw), 0.0, 1e-9);
+  EXPECT_EQ(e.modality, m);
+  EXPECT_EQ(e.velocity.norm(), 0.0);
+}
+
+TEST(MotionPartitionTest, GoalBehindThePartitionWallFliesOverIt) {
+  const auto w = partition_world();
+  const auto plan = w->planner().plan(w->rolling({10, 15, 1}), w->ground_goal({30, 15, 1}, 1.0));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  EXPECT_GT(plan.expansions, 0);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kTerrestrial);
+  ASSERT_TRUE(x.any(Modality::kAerial)) << "the wall cannot be driven through";
+  EXPECT_EQ(x.switches(), 2);  // one take-off, one landing
+  const int up = first_in(x, Modality::kAerial), down = last_in(x, Modality::kAerial);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Eigen::Vector3d& p = x.s[i].position;
+    if (p.x() > 1.95 && p.x() < 2.15) {  // over the wall (x = 2.0 .. 2.1 m, 1.0 m tall)
+      EXPECT_EQ(x.s[i].modality, Modality::kAerial) << "t=" << x.t[i];
+      EXPECT_GT(p.z(), 1.0 + 0.3) << "t=" << x.t[i];
+    }
+    if (x.s[i].modality != Modality::kTerrestrial) continue;
+    // No terrestrial sample crosses the wall: start side before the flight, goal side after.
+    if (static_cast<int>(i) < up) {
+      EXPECT_LT(p.x(), 2.0 - 0.3) << "t=" << x.t[i];
+    }
+    if (static_cast<int>(i) > down) {
+      EXPECT_GT(p.x(), 2.1 + 0.3) << "t=" << x.t[i];
+    }
+  }
+  EXPECT_TRUE(stays_safe(x, *w, kMargin));
+  EXPECT_TRUE(respects_limits(x, w->params()));
+  expect_ends_at(x, w->rest_on({30, 15, 1}), 1.0, Modality::kTerrestrial);
+}
+
+TEST(MotionPartitionTest, GoalOnTheSameSideIsPurelyTerrestrial) {
+  const auto w = partition_world();
+  const auto plan = w->planner().plan(w->rolling({10, 15, 1}, 2.0), w->ground_goal({5, 25, 1}, -1.0));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kTerrestrial);
+  EXPECT_FALSE(x.any(Modality::kAerial));
+  EXPECT_TRUE(stays_safe(x, *w, kMargin));
+  EXPECT_TRUE(respects_limits(x, w->params()));
+  expect_ends_at(x, w->rest_on({5, 25, 1}), -1.0, Modality::kTerrestrial);
+  // A straight, clear line: one turn, one drive, one turn (no detours through cell centres).
+  const auto* pw = dynamic_cast<const algorithms::PiecewiseTrajectory*>(plan.trajectory.get());
+  ASSERT_NE(pw, nullptr);
+  EXPECT_EQ(pw->pieces().size(), 3u);
+}
+
+TEST(MotionPartitionTest, DoorInTheWallIsDrivenThroughInsteadOfFlown) {
+  const auto w = partition_world(Wall::kWithDoor);
+  const auto plan = w->planner().plan(w->rolling({10, 5, 1}), w->ground_goal({30, 5, 1}));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kTerrestrial);
+  EXPECT_FALSE(x.any(Modality::kAerial)) << "a detour through the door is far cheaper than flying";
+  bool through_door = false;
+  for (const auto& s : x.s)
+    through_door = through_door || (s.position.x() > 2.0 && s.position.x() < 2.1 && s.position.y() > 1.0 &&
+                                    s.position.y() < 2.0);
+  EXPECT_TRUE(through_door);
+  EXPECT_TRUE(stays_safe(x, *w, kMargin));
+  EXPECT_TRUE(respects_limits(x, w->params()));
+}
+
+TEST(MotionStairTest, GoingUpTheStairFliesAndNeverRollsOnTheTreads) {
+  const auto w = stair_world();
+  const auto plan = w->planner().plan(w->rolling({8, 10, 1}), w->ground_goal({40, 10, 11}));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kTerrestrial);
+  ASSERT_TRUE(x.any(Modality::kAerial)) << "treads rise more than the step limit";
+  EXPECT_EQ(x.switches(), 2);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x.s[i].modality != Modality::kTerrestrial) continue;
+    const Eigen::Vector3d& p = x.s[i].position;
+    EXPECT_FALSE(p.x() > 2.0 - 0.15 && p.x() < 2.8 + 0.15) << "rolling on the stair at t=" << x.t[i];
+  }
+  // Take-off from the lower floor, landing on the platform.
+  const int up = first_in(x, Modality::kAerial), down = last_in(x, Modality::kAerial);
+  EXPECT_NEAR(x.s[up].position.z(), 0.2, 1e-6);
+  EXPECT_LT(x.s[up].position.x(), 2.0);
+  EXPECT_GT(x.s[down + 1].position.x(), 2.8);
+  EXPECT_TRUE(stays_safe(x, *w, kMargin));
+  EXPECT_TRUE(respects_limits(x, w->params()));
+  expect_ends_at(x, w->rest_on({40, 10, 11}), 0.0, Modality::kTerrestrial);
+}
+
+TEST(MotionStairTest, GoingDownTakesOffBeforeThePlatformEdge) {
+  // Supp. 2, Fig. 4 (T -> T down): the vehicle takes off before the edge instead of rolling off.
+  const auto w = stair_world();
+  const auto plan = w->planner().plan(w->rolling({40, 10, 11}, 3.0), w->ground_goal({8, 10, 1}));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kTerrestrial);
+  ASSERT_TRUE(x.any(Modality::kAerial));
+  const int up = first_in(x, Modality::kAerial);
+  const Eigen::Vector3d takeoff = x.s[up].position;
+  EXPECT_NEAR(takeoff.z(), 1.2, 1e-6);  // still on the platform
+  const std::int32_t cell = stand_cell(*w, takeoff);
+  ASSERT_GE(cell, 0);
+  EXPECT_GE(w->ground().edge_distance(cell), kMargin);
+  EXPECT_GE(takeoff.x(), 2.8 + kMargin);  // the platform's edge is at x = 2.8 m
+  EXPECT_TRUE(stays_safe(x, *w, kMargin));
+  EXPECT_TRUE(respects_limits(x, w->params()));
+  expect_ends_at(x, w->rest_on({8, 10, 1}), 0.0, Modality::kTerrestrial);
+}
+
+TEST(MotionStairTest, LargerEdgeMarginTakesOffFartherFromTheEdge) {
+  const auto w = stair_world();
+  MotionPlannerOptions o;
+  o.edge_margin_m = 0.45;
+  const auto plan = w->planner(o).plan(w->rolling({40, 10, 11}, 3.0), w->ground_goal({8, 10, 1}));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kTerrestrial);
+  const int up = first_in(x, Modality::kAerial);
+  ASSERT_GE(up, 0);
+  EXPECT_GE(x.s[up].position.x(), 2.8 + 0.45);
+  EXPECT_TRUE(stays_safe(x, *w, 0.45));
+}
+
+void expect_aerial_only_after_takeoff(const MotionWorld& w, const MotionStart& start, const MotionGoal& goal) {
+  const auto plan = w.planner().plan(start, goal);
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, start.modality);
+  const int up = first_in(x, Modality::kAerial);
+  ASSERT_GE(up, 0);
+  for (int i = 0; i < up; ++i) {  // before the take-off: not a move, not a turn
+    EXPECT_EQ((x.s[i].position - start.position).norm(), 0.0) << "t=" << x.t[i];
+    EXPECT_NEAR(angle_diff(x.s[i].yaw, start.yaw), 0.0, 1e-12) << "t=" << x.t[i];
+  }
+  for (std::size_t i = up; i < x.size(); ++i) EXPECT_EQ(x.s[i].modality, Modality::kAerial) << "t=" << x.t[i];
+  // One take-off from the ground (the very first sample may already be it), none from the air.
+  EXPECT_EQ(x.switches() + (x.s.front().modality != start.modality), start.modality == Modality::kTerrestrial);
+  EXPECT_TRUE(stays_safe(x, w, kMargin));
+  EXPECT_TRUE(respects_limits(x, w.params()));
+  // Ends at the viewpoint's body cell centre, facing the viewpoint's yaw.
+  const Eigen::Vector3d body = goal.sensor_position - Eigen::Vector3d(0, 0, w.params().sensor_mount_z_m());
+  expect_ends_at(x, w.grid().index_to_coord(*w.grid().coord_to_index(body)), goal.yaw, Modality::kAerial);
+}
+
+TEST(MotionAerialTest, AerialTargetFromTheGroundTakesOffThenOnlyFlies) {
+  const auto w = partition_world();
+  const MotionGoal goal = w->air_goal({3.05, 1.55, 1.55}, 2.0);
+  expect_aerial_only_after_takeoff(*w, w->rolling({10, 15, 1}, 0.3), goal);
+  // Off a cell centre: still no creeping to the centre before the take-off.
+  MotionStart off = w->rolling({10, 15, 1}, -2.5);
+  off.position += Eigen::Vector3d(-0.03, 0.04, 0.0);
+  expect_aerial_only_after_takeoff(*w, off, goal);
+}
+
+TEST(MotionAerialTest, AerialTargetFromTheAirNeverTouchesDown) {
+  const auto w = stair_world();
+  const auto start = w->flying({0.85, 1.05, 1.05}, 1.0);
+  const auto goal = w->air_goal({4.05, 0.95, 1.85}, -2.0);
+  expect_aerial_only_after_takeoff(*w, start, goal);
+  const auto plan = w->planner().plan(start, goal);
+  ASSERT_TRUE(plan.ok());
+  const Sampled x = sample_all(*plan.trajectory, Modality::kAerial);
+  EXPECT_FALSE(x.any(Modality::kTerrestrial));
+  // In the air the turn is spread over the flight: the yaw rate never needs more time than
+  // the flight already takes, so the trajectory is no longer than flying without turning.
+  const auto still = w->planner().plan(w->flying({0.85, 1.05, 1.05}, -2.0), goal);
+  ASSERT_TRUE(still.ok());
+  EXPECT_NEAR(plan.trajectory->duration(), still.trajectory->duration(), 1e-9);
+}
+
+TEST(MotionAerialTest, TerrestrialTargetFromTheAirLandsThenDrives) {
+  const auto w = partition_world();
+  const auto plan = w->planner().plan(w->flying({1.05, 1.55, 1.05}), w->ground_goal({30, 15, 1}));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kAerial);
+  EXPECT_EQ(x.switches(), 1);  // one landing, on the goal's side of the wall
+  const int down = last_in(x, Modality::kAerial);
+  EXPECT_GT(x.s[down + 1].position.x(), 2.1 + 0.3);
+  EXPECT_TRUE(stays_safe(x, *w, kMargin));
+  EXPECT_TRUE(respects_limits(x, w->params()));
+  expect_ends_at(x, w->rest_on({30, 15, 1}), 0.0, Modality::kTerrestrial);
+}
+
+TEST(MotionHoldTest, TransitionsHoldStillForTheControllersTakeOffAndLanding) {
+  const auto w = partition_world();
+  const MotionPlannerOptions o;
+  const auto plan = w->planner(o).plan(w->rolling({10, 15, 1}), w->ground_goal({30, 15, 1}));
+  ASSERT_TRUE(plan.ok());
+  const auto* pw = dynamic_cast<const algorithms::PiecewiseTrajectory*>(plan.trajectory.get());
+  ASSERT_NE(pw, nullptr);
+  int takeoffs = 0, landings = 0;
+  Modality before = Modality::kTerrestrial;
+  for (const auto& piece : pw->pieces()) {
+    if (piece.modality != before) {
+      // Vertical, between rest on the ground and the take-off height above it.
+      EXPECT_LT((piece.p1 - piece.p0).head<2>().norm(), 1e-9);
+      const bool up = piece.modality == Modality::kAerial;
+      (up ? takeoffs : landings)++;
+      EXPECT_GE(piece.duration, up ? o.takeoff_hold_s : o.landing_hold_s);
+      const double rise = up ? piece.p1.z() - piece.p0.z() : piece.p0.z() - piece.p1.z();
+      EXPECT_NEAR(rise, o.takeoff_height_m + 0.05 - w->params().rest_height_m(), 1e-6);
+      EXPECT_NEAR(angle_diff(piece.yaw1, piece.yaw0), 0.0, 1e-12);  // no turn meanwhile
+    }
+    before = piece.modality;
+  }
+  EXPECT_EQ(takeoffs, 1);
+  EXPECT_EQ(landings, 1);
+}
+
+}  // namespace
+}  // namespace tabv::test

@@ -1,0 +1,238 @@
+// The motion planner's search (issue 5): statuses for blocked and unreachable queries, unknown
+// space treated as blocked, determinism, the expansion budget, and many random queries whose
+// every plan is checked against the map and the vehicle's limits.
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "algorithms/motion/bimodal_search.hpp"
+#include "algorithms/motion/motion_planner.hpp"
+#include "algorithms/motion_worlds.hpp"
+
+namespace tabv::test {
+namespace {
+
+using algorithms::MotionPlan;
+using algorithms::MotionStatus;
+using algorithms::to_string;
+
+const double kMargin = MotionPlannerOptions{}.edge_margin_m;
+
+TEST(MotionStatusTest, NamesEveryStatus) {
+  EXPECT_STREQ(to_string(MotionStatus::kOk), "ok");
+  EXPECT_STREQ(to_string(MotionStatus::kStartBlocked), "start_blocked");
+  EXPECT_STREQ(to_string(MotionStatus::kGoalBlocked), "goal_blocked");
+  EXPECT_STREQ(to_string(MotionStatus::kNoPath), "no_path");
+  EXPECT_STREQ(to_string(MotionStatus::kBudgetExhausted), "budget_exhausted");
+}
+
+void expect_status(const MotionPlan& plan, MotionStatus want) {
+  EXPECT_EQ(plan.status, want) << to_string(plan.status) << " instead of " << to_string(want);
+  EXPECT_EQ(plan.trajectory, nullptr);
+  EXPECT_FALSE(plan.ok());
+}
+
+TEST(MotionStatusTest, BlockedStarts) {
+  const auto w = partition_world();
+  const auto planner = w->planner();
+  const MotionGoal goal = w->ground_goal({30, 15, 1});
+  // Rolling 0.85 m above the floor: no ground under the wheels.
+  MotionStart s = w->rolling({10, 15, 1});
+  s.position.z() = 1.05;
+  expect_status(planner.plan(s, goal), MotionStatus::kStartBlocked);
+  // Outside the map.
+  s = w->rolling({10, 15, 1});
+  s.position.x() = -1.0;
+  expect_status(planner.plan(s, goal), MotionStatus::kStartBlocked);
+  // Flying inside the wall (every cell within the snap distance is inflated).
+  expect_status(planner.plan(w->flying({2.05, 1.55, 0.55}), goal), MotionStatus::kStartBlocked);
+}
+
+TEST(MotionStatusTest, BlockedGoals) {
+  const auto w = partition_world();
+  const auto planner = w->planner();
+  const MotionStart start = w->rolling({10, 15, 1});
+  // A terrestrial viewpoint on top of the 1-cell wall: a ridge, not ground.
+  expect_status(planner.plan(start, {Eigen::Vector3d(2.05, 1.55, 1.35), 0.0, Modality::kTerrestrial}),
+                MotionStatus::kGoalBlocked);
+  // A terrestrial viewpoint in mid-air.
+  expect_status(planner.plan(start, {Eigen::Vector3d(3.05, 1.55, 1.5), 0.0, Modality::kTerrestrial}),
+                MotionStatus::kGoalBlocked);
+  // An aerial viewpoint inside the wall, and one outside the map.
+  expect_status(planner.plan(start, w->air_goal({2.05, 1.55, 0.55})), MotionStatus::kGoalBlocked);
+  expect_status(planner.plan(start, w->air_goal({5.5, 1.55, 1.0})), MotionStatus::kGoalBlocked);
+}
+
+TEST(MotionStatusTest, GoalsWithinTheEdgeMarginSnapToTheNearestDrivableCell) {
+  const auto w = partition_world();
+  const MotionStart start = w->rolling({10, 15, 1});
+  // A border cell of the floor is ground but on its segment's edge (ESDF 0); (2, 10) is the
+  // nearest cell at least 0.15 m from the edge, 0.2 m away: within the default 0.3 m snap.
+  const auto plan = w->planner().plan(start, w->ground_goal({0, 10, 1}));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  EXPECT_LE((plan.trajectory->sample(plan.trajectory->duration()).position - w->rest_on({2, 10, 1})).norm(), 1e-9);
+  MotionPlannerOptions o;
+  o.goal_snap_m = 0.1;
+  expect_status(w->planner(o).plan(start, w->ground_goal({0, 10, 1})), MotionStatus::kGoalBlocked);
+}
+
+TEST(MotionStatusTest, NoPathWhenTheWallReachesTheTopOfTheMap) {
+  const auto w = partition_world(Wall::kToTheTop);
+  const auto planner = w->planner();
+  expect_status(planner.plan(w->rolling({10, 15, 1}), w->ground_goal({30, 15, 1})), MotionStatus::kNoPath);
+  expect_status(planner.plan(w->rolling({10, 15, 1}), w->air_goal({3.05, 1.55, 1.05})), MotionStatus::kNoPath);
+  expect_status(planner.plan(w->flying({1.05, 1.55, 1.05}), w->air_goal({3.05, 1.55, 1.05})),
+                MotionStatus::kNoPath);
+}
+
+TEST(MotionStatusTest, UnknownSpaceIsNotFree) {
+  // The space above the wall was never observed: no flight over it.
+  const auto w = partition_world(Wall::kUnknownAbove);
+  const auto planner = w->planner();
+  expect_status(planner.plan(w->rolling({10, 15, 1}), w->ground_goal({30, 15, 1})), MotionStatus::kNoPath);
+  // A viewpoint in the unobserved space is blocked.
+  expect_status(planner.plan(w->rolling({10, 15, 1}), w->air_goal({2.05, 1.55, 1.65})),
+                MotionStatus::kGoalBlocked);
+  // Once observed free, the same query plans.
+  const auto known = partition_world();
+  EXPECT_TRUE(known->planner().plan(known->rolling({10, 15, 1}), known->ground_goal({30, 15, 1})).ok());
+}
+
+std::vector<TrajectorySample> samples(const BimodalTrajectory& t) {
+  std::vector<TrajectorySample> out;
+  for (double s = 0; s <= t.duration() + 0.05; s += 0.05) out.push_back(t.sample(s));
+  return out;
+}
+
+void expect_same(const MotionPlan& a, const MotionPlan& b) {
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a.expansions, b.expansions);
+  ASSERT_EQ(a.trajectory->duration(), b.trajectory->duration());
+  const auto sa = samples(*a.trajectory), sb = samples(*b.trajectory);
+  ASSERT_EQ(sa.size(), sb.size());
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    EXPECT_EQ(sa[i].position, sb[i].position);
+    EXPECT_EQ(sa[i].velocity, sb[i].velocity);
+    EXPECT_EQ(sa[i].yaw, sb[i].yaw);
+    EXPECT_EQ(sa[i].modality, sb[i].modality);
+  }
+}
+
+TEST(MotionSearchTest, DeterministicAcrossCallsAndPlanners) {
+  const auto w = stair_world();
+  const MotionStart start = w->rolling({8, 10, 1});
+  const MotionGoal goal = w->ground_goal({40, 10, 11});
+  const auto p1 = w->planner();
+  const auto p2 = w->planner();
+  const MotionPlan a = p1.plan(start, goal);
+  expect_same(a, p1.plan(start, goal));
+  expect_same(a, p2.plan(start, goal));
+}
+
+TEST(MotionSearchTest, ExpansionBudgetIsRespectedExactly) {
+  const auto w = partition_world();
+  const MotionStart start = w->rolling({10, 15, 1});
+  const MotionGoal goal = w->ground_goal({30, 15, 1});
+  const MotionPlan full = w->planner().plan(start, goal);
+  ASSERT_TRUE(full.ok());
+  const int needed = full.expansions;
+  ASSERT_GT(needed, 10);
+  EXPECT_LE(needed, MotionPlannerOptions{}.max_expansions);
+
+  MotionPlannerOptions o;
+  o.max_expansions = needed;  // just enough: the same plan
+  expect_same(full, w->planner(o).plan(start, goal));
+  o.max_expansions = needed - 1;
+  MotionPlan short_one = w->planner(o).plan(start, goal);
+  expect_status(short_one, MotionStatus::kBudgetExhausted);
+  EXPECT_EQ(short_one.expansions, needed - 1);
+  o.max_expansions = 10;  // a tiny budget
+  short_one = w->planner(o).plan(start, goal);
+  expect_status(short_one, MotionStatus::kBudgetExhausted);
+  EXPECT_EQ(short_one.expansions, 10);
+}
+
+TEST(MotionSearchTest, AerialMovesArePenalisedOnlyTowardTerrestrialTargets) {
+  const auto w = partition_world();
+  const algorithms::BimodalSearch search(w->grid(), w->ground(), w->views(), w->params(), {});
+  // A ground cell far from walls and edges is drivable and has a take-off cell 0.5 m above it.
+  const std::int32_t g = w->index({10, 15, 1});
+  EXPECT_TRUE(search.drivable(g));
+  EXPECT_EQ(search.takeoff_cell(g), w->index({10, 15, 6}));
+  EXPECT_FALSE(search.drivable(w->index({18, 15, 1})));  // within 0.3 m of the wall
+  EXPECT_FALSE(search.drivable(w->index({1, 15, 1})));   // within the edge margin (map border)
+  EXPECT_FALSE(search.flyable(w->index({10, 15, 3})));   // 0.3 m above the floor: inflated
+  EXPECT_TRUE(search.flyable(w->index({10, 15, 4})));
+  // Toward a terrestrial goal on the same side the search never leaves the ground.
+  const auto r = search.search({g, Modality::kTerrestrial}, {w->index({5, 25, 1}), Modality::kTerrestrial}, false);
+  ASSERT_EQ(r.status, MotionStatus::kOk);
+  for (const auto& p : r.path) EXPECT_EQ(p.modality, Modality::kTerrestrial);
+  // Toward an aerial goal above the same cell, only a take-off and aerial moves.
+  const auto a = search.search({g, Modality::kTerrestrial}, {w->index({5, 25, 8}), Modality::kAerial}, true);
+  ASSERT_EQ(a.status, MotionStatus::kOk);
+  EXPECT_EQ(a.path.front().modality, Modality::kTerrestrial);
+  for (std::size_t i = 1; i < a.path.size(); ++i) EXPECT_EQ(a.path[i].modality, Modality::kAerial);
+  EXPECT_EQ(a.path[1].cell, search.takeoff_cell(g));
+}
+
+/// Random drivable ground cells and flyable cells of a world.
+struct Places {
+  std::vector<std::int32_t> ground, air;
+};
+Places places(const MotionWorld& w) {
+  const algorithms::BimodalSearch search(w.grid(), w.ground(), w.views(), w.params(), {});
+  Places p;
+  for (std::int32_t i = 0; i < w.grid().cell_count(); ++i) {
+    if (search.drivable(i)) p.ground.push_back(i);
+    if (search.flyable(i)) p.air.push_back(i);
+  }
+  return p;
+}
+
+void random_queries(const MotionWorld& w, std::uint64_t seed, int count) {
+  const Places pl = places(w);
+  ASSERT_FALSE(pl.ground.empty());
+  ASSERT_FALSE(pl.air.empty());
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> yaw(-3.14, 3.14);
+  auto pick = [&](const std::vector<std::int32_t>& v) { return v[rng() % v.size()]; };
+  const auto planner = w.planner();
+  int ok = 0;
+  for (int q = 0; q < count; ++q) {
+    const bool start_air = rng() % 3 == 0, goal_air = rng() % 2 == 0;
+    const Eigen::Vector3i sc = w.grid().index_to_cell(pick(start_air ? pl.air : pl.ground));
+    const Eigen::Vector3i gc = w.grid().index_to_cell(pick(goal_air ? pl.air : pl.ground));
+    const MotionStart start = start_air ? w.flying(centre(sc), yaw(rng)) : w.rolling(sc, yaw(rng));
+    const MotionGoal goal = goal_air ? w.air_goal(centre(gc), yaw(rng)) : w.ground_goal(gc, yaw(rng));
+    const MotionPlan plan = planner.plan(start, goal);
+    SCOPED_TRACE("query " + std::to_string(q) + ": " + to_string(plan.status));
+    if (!plan.ok()) {
+      // Every drivable and flyable cell of these worlds is reachable from every other.
+      ADD_FAILURE() << "no plan from " << sc.transpose() << " to " << gc.transpose();
+      continue;
+    }
+    ++ok;
+    const Sampled x = sample_all(*plan.trajectory, start.modality, 0.02);
+    EXPECT_TRUE(stays_safe(x, w, kMargin));
+    EXPECT_TRUE(respects_limits(x, w.params()));
+    EXPECT_EQ(x.s.back().modality, goal.modality);
+    if (goal_air && start_air) {
+      EXPECT_FALSE(x.any(Modality::kTerrestrial));
+    }
+  }
+  EXPECT_EQ(ok, count);
+}
+
+TEST(MotionSearchTest, RandomQueriesOnThePartitionMapAreSafeAndWithinLimits) {
+  random_queries(*partition_world(), 11, 12);
+}
+
+TEST(MotionSearchTest, RandomQueriesOnTheStairMapAreSafeAndWithinLimits) {
+  random_queries(*stair_world(), 12, 12);
+}
+
+}  // namespace
+}  // namespace tabv::test

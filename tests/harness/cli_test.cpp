@@ -1,0 +1,90 @@
+// The command line's contract (CONTRACTS.md): exit status 2 and one line on stderr for bad
+// input, nothing written to the output folder; --help lists the options and exits 0.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tests/support/temp_dir.hpp"
+
+namespace tabv::test {
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string stderr_text;
+};
+
+Result run_tabvbench(const std::string& args, const std::filesystem::path& dir) {
+  const auto err = dir / "stderr.txt";
+  const std::string cmd =
+      std::string(TABV_BINARY_DIR) + "/tabvbench " + args + " >/dev/null 2>" + err.string();
+  const int raw = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream in(err);
+  r.stderr_text.assign(std::istreambuf_iterator<char>(in), {});
+  return r;
+}
+
+int line_count(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(CliTest, HelpExitsZero) {
+  TempDir dir;
+  EXPECT_EQ(run_tabvbench("--help", dir.path()).status, 0);
+  EXPECT_EQ(run_tabvbench("scene --help", dir.path()).status, 0);
+}
+
+TEST(CliTest, UnknownOptionIsBadInputWithOneLine) {
+  TempDir dir;
+  const auto r = run_tabvbench("scene --scene two_story_house --out x --bogus 3", dir.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(line_count(r.stderr_text), 1) << r.stderr_text;
+}
+
+TEST(CliTest, UnknownSceneIsBadInputAndWritesNothing) {
+  TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto r = run_tabvbench("scene --scene no_such_scene --out " + out.string(), dir.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(line_count(r.stderr_text), 1) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("no_such_scene"), std::string::npos) << r.stderr_text;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliTest, MalformedSpecNamesFileAndKeyAndWritesNothing) {
+  TempDir dir;
+  const auto spec = dir.path() / "bad.toml";
+  std::ofstream(spec) << "name = \"bad\"\nno_such_key = 3\n";
+  const auto out = dir.path() / "out";
+  const auto r = run_tabvbench("scene --scene " + spec.string() + " --out " + out.string(), dir.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(line_count(r.stderr_text), 1) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("bad.toml"), std::string::npos) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("no_such_key"), std::string::npos) << r.stderr_text;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliTest, SceneWritesObjJsonAndPng) {
+  TempDir dir;
+  const auto out = dir.path() / "house";
+  const auto r = run_tabvbench("scene --scene two_story_house --seed 3 --out " + out.string(), dir.path());
+  ASSERT_EQ(r.status, 0) << r.stderr_text;
+  for (const char* f : {"scene.obj", "scene.json", "scene.png"})
+    EXPECT_GT(std::filesystem::file_size(out / f), 100u) << f;
+  // No temp files are left behind.
+  for (const auto& e : std::filesystem::directory_iterator(out))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+}  // namespace
+}  // namespace tabv::test

@@ -1,0 +1,100 @@
+#include "harness/experiment_spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+
+#include "scenarios/input_error.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace tabv::harness {
+namespace {
+
+const ExperimentVocabulary kVocab{.planners = {"bm-mcts", "nbv"},
+                                  .builtin_scenes = {"office_partition", "two_story_house"}};
+
+std::filesystem::path write_spec(const test::TempDir& dir, const std::string& text) {
+  const auto p = dir.path() / "exp.toml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+const char* kValid = R"(name = "fig8"
+[grid]
+scene = ["office_partition"]
+planner = ["bm-mcts", "nbv"]
+energy = [200, 300]
+time = [100]
+seeds = 3
+)";
+
+TEST(ExperimentSpecTest, ExpandsTheGridInAStableOrder) {
+  test::TempDir dir;
+  const auto spec = load_experiment_spec(write_spec(dir, kValid), kVocab);
+  const auto runs = spec.expand();
+  ASSERT_EQ(runs.size(), 2u * 2u * 3u);
+  EXPECT_EQ(runs[0].planner, "bm-mcts");
+  EXPECT_EQ(runs[0].seed, 1);
+  EXPECT_EQ(runs[1].seed, 2);  // seed varies fastest
+  EXPECT_EQ(runs[3].energy, 300);
+  EXPECT_EQ(runs.back().planner, "nbv");
+  std::set<std::string> ids;
+  for (const auto& r : runs) ids.insert(r.run_id());
+  EXPECT_EQ(ids.size(), runs.size()) << "run ids must be unique";
+}
+
+TEST(ExperimentSpecTest, RunIdDependsOnParametersOnly) {
+  RunParams a{.scene = "office_partition", .planner = "bm-mcts", .energy = 200, .time = 100, .seed = 2};
+  RunParams b = a;
+  EXPECT_EQ(a.run_id(), b.run_id());
+  b.iterations = 100;
+  EXPECT_NE(a.run_id(), b.run_id());
+  EXPECT_EQ(a.run_id().rfind("office_partition_bm-mcts_e200_t100_s2_", 0), 0u) << a.run_id();
+}
+
+TEST(ExperimentSpecTest, ShardsPartitionTheRuns) {
+  test::TempDir dir;
+  const auto runs = load_experiment_spec(write_spec(dir, kValid), kVocab).expand();
+  std::multiset<std::string> all;
+  for (int k = 1; k <= 5; ++k)
+    for (const auto& r : shard(runs, k, 5)) all.insert(r.run_id());
+  EXPECT_EQ(all.size(), runs.size());
+  EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), runs.size());
+  EXPECT_THROW(shard(runs, 0, 2), scenarios::InputError);
+  EXPECT_THROW(shard(runs, 3, 2), scenarios::InputError);
+}
+
+struct BadCase {
+  std::string text;
+  std::string key;
+};
+
+TEST(ExperimentSpecTest, BadInputNamesTheKey) {
+  const std::vector<BadCase> cases = {
+      {"name = \"x\"\nbogus = 1\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[1]\ntime=[1]\nseeds=1\n", "bogus"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[]\ntime=[1]\nseeds=1\n", "grid.energy"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[-5]\ntime=[1]\nseeds=1\n", "grid.energy[0]"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"magic\"]\nenergy=[1]\ntime=[1]\nseeds=1\n", "grid.planner[0]"},
+      {"name = \"x\"\n[grid]\nscene=[\"atlantis\"]\nplanner=[\"nbv\"]\nenergy=[1]\ntime=[1]\nseeds=1\n", "grid.scene[0]"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[1]\ntime=[\"long\"]\nseeds=1\n", "grid.time[0]"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[1]\ntime=[1]\nseeds=0\n", "grid.seeds"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[1]\ntime=[1]\nseeds=1\nwhat=2\n", "grid.what"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[1]\ntime=[1]\nseeds=1\n[limits]\nrun_wall_s=-1\n", "limits.run_wall_s"},
+      {"[grid]\nscene=[\"office_partition\"]\n", "name"},
+      {"name = \"x\"\n[grid\n", "(syntax)"},
+  };
+  for (const auto& c : cases) {
+    test::TempDir dir;
+    try {
+      (void)load_experiment_spec(write_spec(dir, c.text), kVocab);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const scenarios::InputError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+      EXPECT_NE(std::string(e.what()).find("exp.toml"), std::string::npos);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tabv::harness

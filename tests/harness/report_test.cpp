@@ -1,0 +1,136 @@
+// report and regress over hand-made sweep folders (manifest + run folders), so the statistics
+// and the bookkeeping are checked against numbers chosen here.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "harness/atomic_file.hpp"
+#include "harness/experiment_spec.hpp"
+#include "harness/regress.hpp"
+#include "harness/report.hpp"
+#include "harness/summary_row.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace tabv::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FakeRun {
+  RunParams params;
+  std::string status = "ok";  // "missing": no folder at all
+  double coverage = 0.9;
+};
+
+// A sweep folder as `sweep` leaves it.
+void make_sweep(const fs::path& dir, const std::vector<FakeRun>& runs) {
+  nlohmann::json m;
+  m["experiment"] = "fake";
+  m["spec"] = "name = \"fake\"";
+  m["build"] = {{"commit", "test"}, {"build_type", "Release"}};
+  m["runs"] = nlohmann::json::array();
+  for (const auto& r : runs) {
+    m["runs"].push_back({{"run_id", r.params.run_id()}, {"params", r.params.canonical()}});
+    if (r.status == "missing") continue;
+    const auto rd = dir / "runs" / r.params.run_id();
+    fs::create_directories(rd);
+    SummaryRow row;
+    row.run_id = r.params.run_id();
+    row.planner = r.params.planner;
+    row.seed = r.params.seed;
+    row.energy_budget = r.params.energy;
+    row.time_budget = r.params.time;
+    row.coverage = r.coverage;
+    row.ground_time = 10;
+    row.air_time = 5;
+    row.modality_ratio = 2;
+    row.returned_home = true;
+    row.status = r.status;
+    write_file_atomically(rd / "summary.csv", summary_csv({row}));
+    write_file_atomically(rd / "complete", r.status + "\n");
+  }
+  fs::create_directories(dir);
+  write_file_atomically(dir / "manifest.json", m.dump());
+}
+
+RunParams params(const std::string& planner, double energy, long long seed) {
+  return {.scene = "office_partition", .planner = planner, .energy = energy, .time = 100, .seed = seed};
+}
+
+TEST(ReportTest, GroupsByCellAndCountsFailuresSeparately) {
+  test::TempDir dir;
+  make_sweep(dir.path(), {{params("bm-mcts", 200, 1), "ok", 0.8},
+                          {params("bm-mcts", 200, 2), "ok", 0.9},
+                          {params("bm-mcts", 200, 3), "failed", 0.0},
+                          {params("bm-mcts", 300, 1), "ok", 0.7},
+                          {params("bm-mcts", 300, 2), "missing", 0.0}});
+  const auto expected = expected_runs({dir.path()});
+  const auto cells = build_cells(expected, read_rows(expected));
+  ASSERT_EQ(cells.size(), 2u);
+  EXPECT_EQ(cells[0].expected, 3);
+  EXPECT_EQ(cells[0].ok_rows.size(), 2u);
+  EXPECT_EQ(cells[0].failed, 1);
+  EXPECT_NEAR(cells[0].metrics.at("coverage").mean, 0.85, 1e-12);  // the failure is not averaged in
+  EXPECT_EQ(cells[1].missing, 1);
+  EXPECT_EQ(run_report({.folders = {dir.path()}}), 1);  // incomplete: exit 1, report still written
+  EXPECT_TRUE(fs::exists(dir.path() / "report" / "cells.csv"));
+  EXPECT_TRUE(fs::exists(dir.path() / "report" / "report.md"));
+}
+
+TEST(ReportTest, MergesShardFolders) {
+  test::TempDir a, b;
+  make_sweep(a.path(), {{params("nbv", 200, 1)}, {params("nbv", 200, 2), "missing"}});
+  make_sweep(b.path(), {{params("nbv", 200, 2)}});
+  const auto expected = expected_runs({a.path(), b.path()});
+  const auto cells = build_cells(expected, read_rows(expected));
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_EQ(cells[0].ok_rows.size(), 2u);
+  EXPECT_EQ(cells[0].missing, 0);
+}
+
+TEST(RegressTest, IdenticalSweepsDoNotRegress) {
+  test::TempDir a, b;
+  std::vector<FakeRun> runs;
+  for (int s = 1; s <= 8; ++s) runs.push_back({params("bm-mcts", 200, s), "ok", 0.8 + 0.01 * s});
+  make_sweep(a.path(), runs);
+  make_sweep(b.path(), runs);
+  const auto r = compare_sweeps({.baseline = a.path(), .current = b.path()});
+  EXPECT_FALSE(r.regressed());
+  EXPECT_TRUE(r.changed_runs.empty());
+}
+
+TEST(RegressTest, ConsistentLargeDropIsARegressionAndTinyOneIsNot) {
+  test::TempDir a, b, c;
+  std::vector<FakeRun> base, worse, tiny;
+  for (int s = 1; s <= 8; ++s) {
+    base.push_back({params("bm-mcts", 200, s), "ok", 0.8 + 0.01 * s});
+    worse.push_back({params("bm-mcts", 200, s), "ok", 0.7 + 0.01 * s - 0.001 * s});
+    tiny.push_back({params("bm-mcts", 200, s), "ok", 0.8 + 0.01 * s - 0.001});
+  }
+  make_sweep(a.path(), base);
+  make_sweep(b.path(), worse);
+  make_sweep(c.path(), tiny);
+  const auto r = compare_sweeps({.baseline = a.path(), .current = b.path()});
+  EXPECT_TRUE(r.regressed());
+  EXPECT_EQ(r.changed_runs.size(), 8u);
+  // 8 pairs all lower: exact two-sided p = 2/256; significant, but below the effect threshold.
+  const auto t = compare_sweeps({.baseline = a.path(), .current = c.path()});
+  EXPECT_FALSE(t.regressed());
+  EXPECT_EQ(t.changed_runs.size(), 8u);  // the tripwire still sees every changed seed
+}
+
+TEST(RegressTest, NewFailuresAreTheirOwnCategory) {
+  test::TempDir a, b;
+  make_sweep(a.path(), {{params("nbv", 200, 1)}, {params("nbv", 200, 2)}});
+  make_sweep(b.path(), {{params("nbv", 200, 1)}, {params("nbv", 200, 2), "failed"}});
+  const auto r = compare_sweeps({.baseline = a.path(), .current = b.path()});
+  ASSERT_EQ(r.new_failures.size(), 1u);
+  EXPECT_TRUE(r.regressed());
+  EXPECT_EQ(run_regress({.baseline = a.path(), .current = b.path(), .out = b.path() / "r.md"}), 1);
+  EXPECT_TRUE(fs::exists(b.path() / "r.md"));
+}
+
+}  // namespace
+}  // namespace tabv::harness
