@@ -264,6 +264,9 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
         goal_cells = cluster ? cluster->cells : std::vector<std::int32_t>{};
         return;
       }
+      // Only the goal's own failures rule the goal out; a start the planner cannot leave
+      // (e.g. still unmapped ground under the wheels) is retried after the interval.
+      if (plan.status == algorithms::MotionStatus::kStartBlocked) break;
       blacklist.insert({goal.cluster_id, static_cast<int>(goal.strategy), goal.viewpoint_index});
     }
     // Every try failed: hold still and let the map grow until the next interval.
@@ -302,7 +305,8 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
           plan_home(row);
           result.decisions.push_back(row);
         }
-      } else if (finished || goal_covered_fraction() > 0.5 || t - last_decision_t >= o.replan_interval_s) {
+      } else if ((finished && (trajectory || t - last_decision_t >= o.retry_interval_s)) ||
+                 goal_covered_fraction() > 0.5 || t - last_decision_t >= o.replan_interval_s) {
         // Supp. 4: trajectory finished, goal cluster > 50% covered, or the interval elapsed.
         decide();
       }

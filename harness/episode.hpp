@@ -33,6 +33,8 @@ struct EpisodeOptions {
   double trajectory_interval_s = 1.0;     ///< trajectory.csv row spacing, sim s
   /// Supp. 4 iii "a predefined time interval" (not given): replan at least this often, sim s.
   double replan_interval_s = 3.0;
+  /// After a decision that produced no trajectory, wait this long before deciding again, sim s.
+  double retry_interval_s = 1.0;
   double home_tolerance_m = 0.35;
   /// The home station is a known pad of this radius (ExplorationStack::assume_known_pad), m.
   double home_pad_radius_m = 1.0;

@@ -154,6 +154,7 @@ void GlScene::draw_depth(const Eigen::Matrix4f& view, const Eigen::Matrix4f& pro
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glDisable(GL_CULL_FACE);  // a sensor sees a wall's back face too (as the Bullet rays do)
   glDisable(GL_BLEND);
+  glDisable(GL_POLYGON_OFFSET_FILL);  // exact depths
   glDisable(GL_CLIP_PLANE0);
   glDisable(GL_CLIP_PLANE1);
   glEnable(GL_DEPTH_TEST);

@@ -72,8 +72,7 @@ AerialWrench AerialController::update(const Command& command, const RigidState& 
 
   // Position -> velocity -> acceleration, each clipped to the aerial limits (Sec. VII-A).
   Eigen::Vector3d v_des = command.velocity;
-  if (command.track_position)
-    v_des += gains_.position_per_s * (command.position - state.position);
+  if (command.track_position) v_des += gains_.position_per_s * (command.position - state.position);
   v_des = clip_norm(v_des, params_.max_speed_aerial_mps);
   const Eigen::Vector3d v_ahead = state.linear_velocity + gains_.velocity_lead_s * last_accel_;
   Eigen::Vector3d a_des = gains_.velocity_per_s * (v_des - v_ahead);

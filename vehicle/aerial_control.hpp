@@ -17,16 +17,16 @@ namespace tabv::vehicle {
 
 /// Gains (chosen: each loop about 3-4x faster than the one around it).
 struct AerialGains {
-  double position_per_s = 1.5;      ///< velocity demand per metre of position error
-  double velocity_per_s = 4.0;      ///< acceleration demand per m/s of velocity error
+  double position_per_s = 1.5;  ///< velocity demand per metre of position error
+  double velocity_per_s = 4.0;  ///< acceleration demand per m/s of velocity error
   /// The velocity loop compares v_des with the velocity predicted this far ahead from the
   /// thrust already applied (lead for the attitude loop's lag): keeps the speed within ~1%
   /// of v_A,max instead of overshooting it while accelerating.
   double velocity_lead_s = 0.1;
   double attitude_natural_freq_radps = 15.0;  ///< attitude loop, per axis
   double attitude_damping = 0.9;
-  double yaw_per_s = 2.0;           ///< yaw-rate demand per rad of yaw error
-  double max_tilt_deg = 35.0;       ///< cap on the thrust vector's tilt from vertical
+  double yaw_per_s = 2.0;      ///< yaw-rate demand per rad of yaw error
+  double max_tilt_deg = 35.0;  ///< cap on the thrust vector's tilt from vertical
   double max_thrust_to_weight = 2.0;
 
   /// Throws std::invalid_argument naming the first field that is not finite and positive.

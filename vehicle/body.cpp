@@ -19,8 +19,8 @@ Eigen::Vector3d to_eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
 void require_positive(const char* name, double value) {
   if (!std::isfinite(value) || value <= 0.0)
-    throw std::invalid_argument(std::string("BodyOptions.") + name + " = " +
-                                std::to_string(value) + " must be finite and > 0");
+    throw std::invalid_argument(std::string("BodyOptions.") + name + " = " + std::to_string(value) +
+                                " must be finite and > 0");
 }
 
 btTransform to_bt(const Eigen::Isometry3d& pose) {
@@ -54,9 +54,9 @@ Body::Body(scenarios::World& world, const VehicleParams& params, const Eigen::Is
                                 ? options_.ccd_swept_sphere_radius_m
                                 : 0.8 * params_.wheel_radius_m;
   if (ccd_radius > params_.wheel_radius_m)
-    throw std::invalid_argument("BodyOptions.ccd_swept_sphere_radius_m = " +
-                                std::to_string(ccd_radius) + " exceeds the wheel radius " +
-                                std::to_string(params_.wheel_radius_m));
+    throw std::invalid_argument(
+        "BodyOptions.ccd_swept_sphere_radius_m = " + std::to_string(ccd_radius) +
+        " exceeds the wheel radius " + std::to_string(params_.wheel_radius_m));
 
   // btCapsuleShape's axis is its local y: the axle. Its height is the distance between the
   // two hemisphere centres (the wheels).
@@ -130,7 +130,8 @@ void Body::collect_contacts() {
       // m_normalWorldOnB points from B towards A; we want it from the building into us.
       const btVector3 normal = ours_is_a ? pt.m_normalWorldOnB : -pt.m_normalWorldOnB;
       const btVector3& on_us = ours_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
-      const btVector3& on_building = ours_is_a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA();
+      const btVector3& on_building =
+          ours_is_a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA();
       ContactPoint c;
       c.position = to_eigen(on_building);
       c.normal = to_eigen(normal).normalized();

@@ -31,8 +31,8 @@ struct Command {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();      ///< body centre, m
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< m/s, world frame
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< m/s^2 (aerial feedforward)
-  double yaw = 0.0;        ///< rad about world z
-  double yaw_rate = 0.0;   ///< rad/s (feedforward)
+  double yaw = 0.0;                                        ///< rad about world z
+  double yaw_rate = 0.0;                                   ///< rad/s (feedforward)
   bool track_position = true;
 
   /// Hold `position` and `yaw` in `mode`.

@@ -14,9 +14,9 @@ namespace tabv::vehicle {
 struct ContactPoint {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< on the building surface, world, m
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   ///< unit, from the building into the body
-  double depth_m = 0.0;          ///< penetration depth, >= 0 (0 when just touching)
-  double normal_force_n = 0.0;   ///< the solver's normal impulse / step, N (>= 0)
-  double height_m = 0.0;         ///< along body z from the body centre (negative: below it)
+  double depth_m = 0.0;         ///< penetration depth, >= 0 (0 when just touching)
+  double normal_force_n = 0.0;  ///< the solver's normal impulse / step, N (>= 0)
+  double height_m = 0.0;        ///< along body z from the body centre (negative: below it)
 };
 
 /// Contacts of one physics step.

@@ -11,11 +11,16 @@ namespace tabv::vehicle {
 
 const char* to_string(Phase p) {
   switch (p) {
-    case Phase::kRolling: return "rolling";
-    case Phase::kTakingOff: return "taking_off";
-    case Phase::kFlying: return "flying";
-    case Phase::kLanding: return "landing";
-    case Phase::kFalling: return "falling";
+    case Phase::kRolling:
+      return "rolling";
+    case Phase::kTakingOff:
+      return "taking_off";
+    case Phase::kFlying:
+      return "flying";
+    case Phase::kLanding:
+      return "landing";
+    case Phase::kFalling:
+      return "falling";
   }
   return "unknown";
 }
@@ -40,8 +45,8 @@ void TransitionOptions::validate() const {
   check("fall_drop_m", fall_drop_m);
 }
 
-Controller::Controller(const VehicleParams& params, const ControllerOptions& options,
-                       Phase initial, const RigidState& state)
+Controller::Controller(const VehicleParams& params, const ControllerOptions& options, Phase initial,
+                       const RigidState& state)
     : params_(params),
       options_(options),
       ground_(params, options.ground),
@@ -100,8 +105,7 @@ void Controller::ramp_rotors(bool on, double dt_s) {
                     : std::max(0.0, rotor_level_ - dt_s / t.spin_down_s);
 }
 
-Command Controller::aerial_reference(const Command& command, const RigidState& state,
-                                     double dt_s) {
+Command Controller::aerial_reference(const Command& command, const RigidState& state, double dt_s) {
   const TransitionOptions& t = options_.transitions;
   Command ref;
   ref.mode = Modality::kAerial;
@@ -122,8 +126,8 @@ Command Controller::aerial_reference(const Command& command, const RigidState& s
         ref.yaw = anchor_yaw_;
         return ref;
       }
-      const bool low = ground_distance_m_ &&
-                       *ground_distance_m_ - params_.wheel_radius_m < t.land_slow_height_m;
+      const bool low =
+          ground_distance_m_ && *ground_distance_m_ - params_.wheel_radius_m < t.land_slow_height_m;
       const double speed = low ? t.land_slow_speed_mps : t.land_speed_mps;
       descent_z_ = std::max(descent_z_ - speed * dt_s, state.position.z() - 0.3);
       if (command.track_position) {
@@ -169,8 +173,7 @@ Actuation Controller::actuate(const Command& command, const RigidState& state,
   Actuation a;
   if (phase_ == Phase::kRolling) {
     const DriveSetpoint sp = ground_.update(command, state, dt_s);
-    const WheelForces w =
-        wheel_forces(contacts, state, sp, params_, options_.ground.wheels, dt_s);
+    const WheelForces w = wheel_forces(contacts, state, sp, params_, options_.ground.wheels, dt_s);
     a.force = w.force;
     a.torque = Eigen::Vector3d(0, 0, w.yaw_torque_nm);
     a.upright_lock = true;
@@ -180,8 +183,8 @@ Actuation Controller::actuate(const Command& command, const RigidState& state,
 
   a.upright_lock = false;
   ramp_rotors(!(phase_ == Phase::kLanding && touched_down_), dt_s);
-  const double cap = rotor_level_ * options_.aerial.max_thrust_to_weight * params_.mass_kg *
-                     gravity.norm();
+  const double cap =
+      rotor_level_ * options_.aerial.max_thrust_to_weight * params_.mass_kg * gravity.norm();
   const Command ref = aerial_reference(command, state, dt_s);
   const AerialWrench w = aerial_.update(ref, state, gravity, cap, dt_s);
   a.force = w.force;
@@ -209,8 +212,8 @@ void Controller::observe(const RigidState& state, const ContactReport& contacts,
   }
   // Settled on the wheels: in ground contact for a while, no longer bouncing (the wheels
   // may still roll: after a fall the body keeps its forward speed).
-  const bool settled = ground_contact_s_ >= t.settle_s &&
-                       std::abs(state.linear_velocity.z()) < t.settle_speed_mps;
+  const bool settled =
+      ground_contact_s_ >= t.settle_s && std::abs(state.linear_velocity.z()) < t.settle_speed_mps;
   const bool ground_below =
       ground_distance_m && *ground_distance_m <= params_.wheel_radius_m + t.fall_drop_m;
   const bool lost_ground = no_contact_s_ >= t.fall_detect_s && !ground_below;

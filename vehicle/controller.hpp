@@ -42,18 +42,18 @@ enum class Phase : std::uint8_t { kRolling, kTakingOff, kFlying, kLanding, kFall
 
 /// Timings and speeds of the mode transitions (all chosen; the paper gives none).
 struct TransitionOptions {
-  double spin_up_s = 0.3;          ///< rotors from rest to full thrust available
-  double spin_down_s = 0.3;        ///< full thrust to rest, after touchdown
-  double takeoff_climb_m = 0.4;    ///< straight climb from the take-off point before tracking
-  double climb_speed_mps = 0.5;    ///< during that climb
-  double takeoff_timeout_s = 4.0;  ///< start tracking anyway if the climb is blocked
-  double land_speed_mps = 0.4;     ///< descent speed
+  double spin_up_s = 0.3;             ///< rotors from rest to full thrust available
+  double spin_down_s = 0.3;           ///< full thrust to rest, after touchdown
+  double takeoff_climb_m = 0.4;       ///< straight climb from the take-off point before tracking
+  double climb_speed_mps = 0.5;       ///< during that climb
+  double takeoff_timeout_s = 4.0;     ///< start tracking anyway if the climb is blocked
+  double land_speed_mps = 0.4;        ///< descent speed
   double land_slow_height_m = 0.25;   ///< wheels this close to the ground: descend slower
   double land_slow_speed_mps = 0.15;  ///< the slower descent speed
-  double settle_s = 0.2;           ///< ground contact held this long = resting on the wheels
-  double settle_speed_mps = 0.1;   ///< and moving up or down slower than this
-  double fall_detect_s = 0.05;     ///< ground contact lost this long while rolling ...
-  double fall_drop_m = 0.05;       ///< ... with no ground within wheel radius + this below
+  double settle_s = 0.2;              ///< ground contact held this long = resting on the wheels
+  double settle_speed_mps = 0.1;      ///< and moving up or down slower than this
+  double fall_detect_s = 0.05;        ///< ground contact lost this long while rolling ...
+  double fall_drop_m = 0.05;          ///< ... with no ground within wheel radius + this below
 
   /// Throws std::invalid_argument naming the first field that is not finite and positive.
   void validate() const;
@@ -69,8 +69,8 @@ struct ControllerOptions {
 struct Actuation {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< world, N, at the centre of mass
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< world, N m
-  bool upright_lock = true;  ///< Body::set_upright_lock
-  double thrust_n = 0.0;     ///< rotor thrust (0 with the rotors off)
+  bool upright_lock = true;                          ///< Body::set_upright_lock
+  double thrust_n = 0.0;                             ///< rotor thrust (0 with the rotors off)
 };
 
 /// Transition events since the last take_events().
@@ -121,12 +121,12 @@ class Controller {
   Phase phase_;
   double phase_time_s_ = 0.0;
   double rotor_level_ = 0.0;
-  double ground_contact_s_ = 0.0;   // continuous ground contact
-  double no_contact_s_ = 0.0;       // continuous lack of ground contact
-  bool touched_down_ = false;       // landing: wheels have touched
+  double ground_contact_s_ = 0.0;                     // continuous ground contact
+  double no_contact_s_ = 0.0;                         // continuous lack of ground contact
+  bool touched_down_ = false;                         // landing: wheels have touched
   Eigen::Vector3d anchor_ = Eigen::Vector3d::Zero();  // take-off point / landing hold point
   double anchor_yaw_ = 0.0;
-  double descent_z_ = 0.0;          // landing: the descending height setpoint
+  double descent_z_ = 0.0;                   // landing: the descending height setpoint
   std::optional<double> ground_distance_m_;  // last probe
   PhaseEvents events_;
 };

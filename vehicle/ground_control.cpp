@@ -54,9 +54,10 @@ DriveSetpoint GroundController::update(const Command& command, const RigidState&
     const double e_y = -s * d.x() + c * d.y();
     const double e_psi = wrap_angle(ref_yaw - yaw);
     speed = ref_speed * std::cos(e_psi) + gains_.along_track_per_s * e_x;
-    yaw_rate = ref_yaw_rate +
-               ref_speed * (gains_.cross_track_per_m2 * e_y + gains_.heading_per_m * std::sin(e_psi)) +
-               gains_.heading_at_rest_per_s * std::sin(e_psi);
+    yaw_rate =
+        ref_yaw_rate +
+        ref_speed * (gains_.cross_track_per_m2 * e_y + gains_.heading_per_m * std::sin(e_psi)) +
+        gains_.heading_at_rest_per_s * std::sin(e_psi);
   } else {
     speed = command.velocity.x() * c + command.velocity.y() * s;
     yaw_rate = command.yaw_rate;

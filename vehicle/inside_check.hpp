@@ -13,7 +13,7 @@ namespace tabv::vehicle {
 /// returns how many first hit a triangle from its back side (0..6). Rays that hit nothing
 /// count as front. Thread-safe: btBvhTriangleMeshShape::performRaycast only reads (it is
 /// merely not declared const).
-[[nodiscard]] int back_facing_axis_hits(btBvhTriangleMeshShape& mesh,
-                                        const Eigen::Vector3d& point, double max_distance_m);
+[[nodiscard]] int back_facing_axis_hits(btBvhTriangleMeshShape& mesh, const Eigen::Vector3d& point,
+                                        double max_distance_m);
 
 }  // namespace tabv::vehicle

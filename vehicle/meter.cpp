@@ -9,9 +9,12 @@ namespace tabv::vehicle {
 
 const char* to_string(VehicleStatus s) {
   switch (s) {
-    case VehicleStatus::kOk: return "ok";
-    case VehicleStatus::kInsideGeometry: return "inside_geometry";
-    case VehicleStatus::kFellThroughFloor: return "fell_through_floor";
+    case VehicleStatus::kOk:
+      return "ok";
+    case VehicleStatus::kInsideGeometry:
+      return "inside_geometry";
+    case VehicleStatus::kFellThroughFloor:
+      return "fell_through_floor";
   }
   return "unknown";
 }
@@ -19,8 +22,8 @@ const char* to_string(VehicleStatus s) {
 void MeterOptions::validate() const {
   const auto check = [](const char* name, double v) {
     if (!std::isfinite(v) || v < 0.0)
-      throw std::invalid_argument(std::string("MeterOptions.") + name + " = " +
-                                  std::to_string(v) + " must be finite and >= 0");
+      throw std::invalid_argument(std::string("MeterOptions.") + name + " = " + std::to_string(v) +
+                                  " must be finite and >= 0");
   };
   check("collision_min_speed_mps", collision_min_speed_mps);
   check("collision_debounce_s", collision_debounce_s);

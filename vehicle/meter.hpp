@@ -37,15 +37,15 @@ struct MeterOptions {
 
 /// Everything the meter has counted: the summary.csv columns it feeds.
 struct MeterReading {
-  double energy_used = 0.0;   ///< sum of P_M x dt (energy units, or J with Watts)
-  double ground_time_s = 0.0; ///< time on the wheels
-  double air_time_s = 0.0;    ///< time airborne, including take-offs, landings and falls
+  double energy_used = 0.0;    ///< sum of P_M x dt (energy units, or J with Watts)
+  double ground_time_s = 0.0;  ///< time on the wheels
+  double air_time_s = 0.0;     ///< time airborne, including take-offs, landings and falls
   int take_offs = 0;
   int landings = 0;
-  int falls = 0;              ///< ground contact lost while rolling (rolled off an edge)
-  int collisions = 0;         ///< debounced wall/ceiling impacts
+  int falls = 0;       ///< ground contact lost while rolling (rolled off an edge)
+  int collisions = 0;  ///< debounced wall/ceiling impacts
   VehicleStatus status = VehicleStatus::kOk;
-  std::string status_message; ///< what failed, where and when (empty while kOk)
+  std::string status_message;  ///< what failed, where and when (empty while kOk)
 
   [[nodiscard]] double time_used_s() const { return ground_time_s + air_time_s; }
   /// Take-offs plus landings (paper-gaps "Metrics").

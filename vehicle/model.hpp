@@ -77,19 +77,19 @@ struct Scan {
 /// by the paper. Geometry: a capsule cage whose axis is the wheel axle (body y), so the cage's
 /// rounded ends are the two wheels: 0.3 m wide, 0.2 m long and tall.
 struct VehicleParams {
-  double mass_kg = 1.85;               ///< Sec. VII-B (real platform)
-  double wheel_radius_m = 0.1;         ///< chosen; also the cage's half-height (height 0.2 m)
-  double body_half_width_m = 0.15;     ///< chosen; half the axle length (cage width 0.3 m)
+  double mass_kg = 1.85;            ///< Sec. VII-B (real platform)
+  double wheel_radius_m = 0.1;      ///< chosen; also the cage's half-height (height 0.2 m)
+  double body_half_width_m = 0.15;  ///< chosen; half the axle length (cage width 0.3 m)
   /// Sensor height above the ground surface while rolling (paper-gaps); the sensor is fixed to
   /// the body, sensor_mount_z_m() above its centre.
   double sensor_height_ground_m = 0.25;
-  double max_speed_terrestrial_mps = 0.5;      ///< v_T,max (Sec. VII-A)
-  double max_speed_aerial_mps = 1.0;           ///< v_A,max (Sec. VII-A)
-  double max_yaw_rate_terrestrial_radps = 1.0; ///< omega_T,max (not given; paper-gaps)
-  double max_yaw_rate_aerial_radps = 1.0;      ///< omega_A,max (not given; paper-gaps)
-  double max_accel_terrestrial_mps2 = 1.0;     ///< chosen: 0.5 s from rest to v_T,max
-  double max_accel_aerial_mps2 = 2.0;          ///< chosen: 0.5 s to v_A,max, ~11 deg of tilt
-  double max_yaw_accel_radps2 = 3.0;           ///< chosen, both modalities
+  double max_speed_terrestrial_mps = 0.5;       ///< v_T,max (Sec. VII-A)
+  double max_speed_aerial_mps = 1.0;            ///< v_A,max (Sec. VII-A)
+  double max_yaw_rate_terrestrial_radps = 1.0;  ///< omega_T,max (not given; paper-gaps)
+  double max_yaw_rate_aerial_radps = 1.0;       ///< omega_A,max (not given; paper-gaps)
+  double max_accel_terrestrial_mps2 = 1.0;      ///< chosen: 0.5 s from rest to v_T,max
+  double max_accel_aerial_mps2 = 2.0;           ///< chosen: 0.5 s to v_A,max, ~11 deg of tilt
+  double max_yaw_accel_radps2 = 3.0;            ///< chosen, both modalities
   /// P_T, P_A in energy units per second (Sec. VII-A: 1 and 7). For the real platform's
   /// numbers set 90 and 648 (Watts, Sec. VII-B): the meter then reports Joules.
   double power_terrestrial = 1.0;
@@ -140,13 +140,13 @@ struct VehicleParams {
                                     std::to_string(field) + " must be finite and > 0");
     });
     if (sensor_height_ground_m <= wheel_radius_m)
-      throw std::invalid_argument("VehicleParams.sensor_height_ground_m = " +
-                                  std::to_string(sensor_height_ground_m) +
-                                  " must exceed wheel_radius_m = " + std::to_string(wheel_radius_m));
+      throw std::invalid_argument(
+          "VehicleParams.sensor_height_ground_m = " + std::to_string(sensor_height_ground_m) +
+          " must exceed wheel_radius_m = " + std::to_string(wheel_radius_m));
     if (body_half_width_m < wheel_radius_m)
-      throw std::invalid_argument("VehicleParams.body_half_width_m = " +
-                                  std::to_string(body_half_width_m) +
-                                  " must be >= wheel_radius_m = " + std::to_string(wheel_radius_m));
+      throw std::invalid_argument(
+          "VehicleParams.body_half_width_m = " + std::to_string(body_half_width_m) +
+          " must be >= wheel_radius_m = " + std::to_string(wheel_radius_m));
   }
 
   bool operator==(const VehicleParams&) const = default;

@@ -13,10 +13,10 @@ namespace tabv::vehicle {
 
 /// Pose and velocities of the body centre (= centre of mass), world frame, SI units.
 struct RigidState {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();         ///< m
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();               ///< m
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< body -> world
-  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();  ///< m/s
-  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero(); ///< rad/s, world frame
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();        ///< m/s
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       ///< rad/s, world frame
 
   /// Heading of the body x axis about world z, rad in (-pi, pi].
   [[nodiscard]] double yaw() const {

@@ -13,13 +13,13 @@ namespace {
 
 const TabvOptions& validated(const TabvOptions& o) {
   if (!std::isfinite(o.inside_check_interval_s) || o.inside_check_interval_s <= 0.0)
-    throw std::invalid_argument("TabvOptions.inside_check_interval_s = " +
-                                std::to_string(o.inside_check_interval_s) +
-                                " must be finite and > 0");
+    throw std::invalid_argument(
+        "TabvOptions.inside_check_interval_s = " + std::to_string(o.inside_check_interval_s) +
+        " must be finite and > 0");
   if (!std::isfinite(o.fell_through_margin_m) || o.fell_through_margin_m < 0.0)
-    throw std::invalid_argument("TabvOptions.fell_through_margin_m = " +
-                                std::to_string(o.fell_through_margin_m) +
-                                " must be finite and >= 0");
+    throw std::invalid_argument(
+        "TabvOptions.fell_through_margin_m = " + std::to_string(o.fell_through_margin_m) +
+        " must be finite and >= 0");
   return o;
 }
 
@@ -118,8 +118,8 @@ void Tabv::check_failures() {
   const double floor_z = body_.world_bounds().min().z() - options_.fell_through_margin_m;
   if (p.z() < floor_z) {
     meter_.fail(VehicleStatus::kFellThroughFloor,
-                "vehicle fell through the floor: " + where(p, time_s_) + " is below z = " +
-                    std::to_string(floor_z) + " (scene bounding box minus " +
+                "vehicle fell through the floor: " + where(p, time_s_) +
+                    " is below z = " + std::to_string(floor_z) + " (scene bounding box minus " +
                     std::to_string(options_.fell_through_margin_m) + " m)");
   } else if (steps_ % inside_check_every_ == 0) {
     // Two consecutive positive checks: a single one can be a grazing ray on an edge.
@@ -143,8 +143,7 @@ VehicleState Tabv::state() const {
 }
 
 Eigen::Isometry3d Tabv::sensor_pose() const {
-  return body_.state().pose() *
-         Eigen::Translation3d(0.0, 0.0, options_.params.sensor_mount_z_m());
+  return body_.state().pose() * Eigen::Translation3d(0.0, 0.0, options_.params.sensor_mount_z_m());
 }
 
 }  // namespace tabv::vehicle

@@ -72,9 +72,9 @@ WheelForces wheel_forces(const ContactReport& contacts, const RigidState& state,
   // Yaw: differential wheel speeds; each wheel's push is at most half the grip, at
   // body_half_width_m from the centre, so the torque is at most mu x N x half width.
   const double izz = principal_inertia(params).z();
-  const double torque = izz * (setpoint.yaw_accel_radps2 +
-                               gains.yaw_rate_gain_per_s *
-                                   (setpoint.yaw_rate_radps - state.angular_velocity.z()));
+  const double torque =
+      izz * (setpoint.yaw_accel_radps2 +
+             gains.yaw_rate_gain_per_s * (setpoint.yaw_rate_radps - state.angular_velocity.z()));
   const double torque_limit = mu * load_n * params.body_half_width_m;
   out.yaw_torque_nm = std::clamp(torque, -torque_limit, torque_limit);
   return out;

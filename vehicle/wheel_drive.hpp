@@ -5,6 +5,8 @@
 //   - traction along the heading, from a speed servo on the forward speed;
 //   - side grip that cancels the lateral velocity (the nonholonomic constraint);
 //   - a yaw torque from differential wheel speeds.
+// Traction and side grip are each limited to mu x N (no friction-circle coupling between
+// them: a simplification; the demands of tracking at 0.5 m/s stay far below the grip).
 // Tangential to a floor means horizontal; tangential to the edge of a low step means tilted
 // upward, so the wheels climb an edge whose normal is steep enough (tan(tilt) <= mu: about
 // 0.3 x wheel radius for mu = 1) and are stopped by anything higher (stairs, walls: their
@@ -21,10 +23,10 @@ namespace tabv::vehicle {
 
 /// What the ground controller asks of the wheels for one step.
 struct DriveSetpoint {
-  double speed_mps = 0.0;           ///< forward speed along the heading (signed)
-  double accel_mps2 = 0.0;          ///< its rate of change (feedforward)
-  double yaw_rate_radps = 0.0;      ///< about world z
-  double yaw_accel_radps2 = 0.0;    ///< its rate of change (feedforward)
+  double speed_mps = 0.0;         ///< forward speed along the heading (signed)
+  double accel_mps2 = 0.0;        ///< its rate of change (feedforward)
+  double yaw_rate_radps = 0.0;    ///< about world z
+  double yaw_accel_radps2 = 0.0;  ///< its rate of change (feedforward)
 };
 
 /// Servo gains of the wheel motors (chosen: stiff against a ramped setpoint, well inside the

@@ -15,8 +15,8 @@ namespace tabv::algorithms {
 [[nodiscard]] Eigen::Vector3d cells_mean(const OccupancyGrid& grid, std::span<const std::int32_t> cells);
 
 /// One representative per block of `factor`^3 cells (blocks aligned to the world origin in
-/// key space): the block's cell nearest the centroid of its cells, ties to the lower index.
-/// Returned ascending. factor <= 1 returns the cells themselves (sorted).
+/// key space: floor((key - 32768) / factor) per axis): the block's cell nearest the centroid
+/// of its cells, ties to the lower index. Returned ascending; factor <= 1 returns the cells.
 [[nodiscard]] std::vector<std::int32_t> downsample_cells(const OccupancyGrid& grid,
                                                          std::span<const std::int32_t> cells,
                                                          int factor);
@@ -25,25 +25,15 @@ namespace tabv::algorithms {
 /// flipped so that the cells' free 6-neighbours lie on its positive side and their unknown
 /// 6-neighbours on its negative side, in sum (i.e. it points toward known space).
 [[nodiscard]] Eigen::Vector3d oriented_normal(const OccupancyGrid& grid,
-                                              std::span<const std::int32_t> cells,
-                                              const Eigen::Vector3d& mean);
-
-/// One piece of a split frontier region.
-struct FrontierPiece {
-  std::vector<std::int32_t> cells;        ///< ascending
-  std::vector<std::int32_t> downsampled;  ///< downsample_cells(cells, down_sample)
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();  ///< cells_mean(cells)
-};
+                                              std::span<const std::int32_t> cells);
 
 /// FUEL's horizontal split, recursively: while some downsampled cell of a piece lies more than
 /// options.max_cluster_radius_xy_m from the piece's mean in xy, cut the piece in two by the
 /// sign of (cell - mean) . first principal axis of the downsampled cells' xy covariance.
-/// Returns the pieces in a deterministic order; one piece if no split was needed.
-[[nodiscard]] std::vector<FrontierPiece> split_cluster_xy(const OccupancyGrid& grid,
-                                                          std::vector<std::int32_t> cells,
-                                                          const FrontierOptions& options);
-
-/// A cluster from a piece: cells, downsampled and mean moved in, bbox and normal computed.
-[[nodiscard]] FrontierCluster make_cluster(const OccupancyGrid& grid, int id, FrontierPiece piece);
+/// Returns one cluster per piece (id -1, covered_cells 0; cells ascending, mean, bbox,
+/// downsampled with options.down_sample, oriented normal), in a deterministic order.
+[[nodiscard]] std::vector<FrontierCluster> split_cluster_xy(const OccupancyGrid& grid,
+                                                            std::vector<std::int32_t> cells,
+                                                            const FrontierOptions& options);
 
 }  // namespace tabv::algorithms

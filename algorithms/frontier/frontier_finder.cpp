@@ -6,12 +6,10 @@
 #include <utility>
 
 #include "algorithms/frontier/cluster_geometry.hpp"
+#include "algorithms/frontier/sort_indices.hpp"
 
 namespace tabv::algorithms {
 namespace {
-
-const Eigen::Vector3i kFaceOffsets[6] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0},
-                                         {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
 
 void validate(const FrontierOptions& o) {
   if (o.min_cluster_cells < 1)
@@ -36,8 +34,8 @@ FrontierFinder::FrontierFinder(const OccupancyGrid& grid, const FrontierOptions&
       for (int dx = -1; dx <= 1; ++dx)
         if (dx != 0 || dy != 0 || dz != 0)
           neighbour_offsets_[k++] = dx * grid.stride(0) + dy * grid.stride(1) + dz * grid.stride(2);
-  frontier_.assign(n, 0);
-  owner_.assign(n, -1);
+  label_.assign(n, kNotFrontier);
+  visited_mark_.assign(n, 0);
   std::vector<std::int32_t> seeds;
   Eigen::Vector3i cell;
   for (cell.z() = 0; cell.z() < grid.dims().z(); ++cell.z()) {
@@ -45,7 +43,7 @@ FrontierFinder::FrontierFinder(const OccupancyGrid& grid, const FrontierOptions&
       for (cell.x() = 0; cell.x() < grid.dims().x(); ++cell.x()) {
         const std::int32_t i = grid.cell_to_index(cell);
         if (compute_frontier(i, cell)) {
-          frontier_[i] = kFrontier;
+          label_[i] = kUngrouped;
           ++frontier_count_;
           seeds.push_back(i);
         }
@@ -71,19 +69,27 @@ FrontierUpdate FrontierFinder::update(const MapUpdate& map_update) {
   FrontierUpdate result;
   if (map_update.changed.empty()) return result;
 
-  // 1. Frontier flags of the changed cells and, where a cell stopped being unknown, of its
+  // 1. Frontier status of the changed cells and, where a cell stopped being unknown, of its
   //    6-neighbours (a free <-> occupied change leaves the neighbours' status alone). Each
-  //    cell is evaluated once (kVisited).
-  std::vector<std::int32_t> lost, gained;
+  //    cell is evaluated once. A region with a cell that stopped being frontier dies.
+  std::vector<std::int32_t> gained;
+  std::vector<int> dead;
   auto recompute = [&](std::int32_t i, const Eigen::Vector3i& cell) {
-    const std::uint8_t before = frontier_[i];
-    if (before & kVisited) return;
+    if (visited_mark_[i]) return;
+    visited_mark_[i] = 1;
     visited_.push_back(i);
-    const std::uint8_t now = compute_frontier(i, cell) ? kFrontier : 0;
-    frontier_[i] = now | kVisited;
-    if (now == before) return;
-    frontier_count_ += now ? 1 : -1;
-    (now ? gained : lost).push_back(i);
+    const bool was = label_[i] != kNotFrontier;
+    const bool now = compute_frontier(i, cell);
+    if (now == was) return;
+    if (now) {
+      label_[i] = kUngrouped;
+      ++frontier_count_;
+      gained.push_back(i);
+    } else {
+      if (label_[i] >= 0) dead.push_back(label_[i]);
+      label_[i] = kNotFrontier;
+      --frontier_count_;
+    }
   };
   const bool know_previous = map_update.previous.size() == map_update.changed.size();
   const Eigen::Vector3i& dims = grid_.dims();
@@ -105,15 +111,11 @@ FrontierUpdate FrontierFinder::update(const MapUpdate& map_update) {
       }
     }
   }
-  for (const std::int32_t i : visited_) frontier_[i] &= kFrontier;
+  for (const std::int32_t i : visited_) visited_mark_[i] = 0;
   visited_.clear();
 
-  // 2. Dissolve every region with a cell that changed or stopped being frontier.
-  std::vector<int> dead;
-  for (const std::int32_t c : lost)
-    if (owner_[c] >= 0) dead.push_back(owner_[c]);
-  for (const std::int32_t c : map_update.changed)
-    if (owner_[c] >= 0) dead.push_back(owner_[c]);
+  // 2. Dissolve the dead regions (any cell changed or stopped being frontier; a frontier cell
+  //    whose state changed stops being one, as it was free).
   std::sort(dead.begin(), dead.end());
   dead.erase(std::unique(dead.begin(), dead.end()), dead.end());
   std::vector<std::int32_t> seeds = std::move(gained);
@@ -143,10 +145,13 @@ int FrontierFinder::allocate_region() {
 void FrontierFinder::dissolve(int slot, std::vector<std::int32_t>* seeds, FrontierUpdate* result) {
   Region& region = regions_[slot];
   if (!region.alive) return;
-  for (const std::int32_t c : region.cells) {
-    owner_[c] = -1;
-    if (seeds != nullptr && (frontier_[c] & kFrontier)) seeds->push_back(c);
-  }
+  auto release = [&](const std::vector<std::int32_t>& cells) {
+    for (const std::int32_t c : cells) {
+      if (label_[c] == kNotFrontier) continue;  // lost this update
+      label_[c] = kUngrouped;
+      if (seeds != nullptr) seeds->push_back(c);
+    }
+  };
   if (region.cluster_id >= 0) {
     const auto it = std::lower_bound(
         clusters_.begin(), clusters_.end(), region.cluster_id,
@@ -155,9 +160,12 @@ void FrontierFinder::dissolve(int slot, std::vector<std::int32_t>* seeds, Fronti
       throw std::logic_error("FrontierFinder: region without its cluster " +
                              std::to_string(region.cluster_id));
     if (result == nullptr) throw std::logic_error("FrontierFinder: dissolving a cluster without a result");
+    release(it->cells);
     FrontierCluster removed = std::move(*it);  // *it keeps its id: clusters_ stays sorted
     refresh_coverage(removed);
     result->removed.push_back(std::move(removed));
+  } else {
+    release(region.cells);
   }
   region.alive = false;
   region.cluster_id = -1;
@@ -166,31 +174,31 @@ void FrontierFinder::dissolve(int slot, std::vector<std::int32_t>* seeds, Fronti
 }
 
 void FrontierFinder::regrow(std::vector<std::int32_t>& seeds, FrontierUpdate& result) {
-  std::sort(seeds.begin(), seeds.end());
+  sort_indices(seeds);
   seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
   for (const std::int32_t s : seeds)
-    if ((frontier_[s] & kFrontier) && owner_[s] < 0) grow(s, result);
+    if (label_[s] == kUngrouped) grow(s, result);
 }
 
 void FrontierFinder::grow(std::int32_t seed, FrontierUpdate& result) {
   const int slot = allocate_region();
   queue_.clear();
   queue_.push_back(seed);
-  owner_[seed] = slot;
+  label_[seed] = slot;
+  std::int32_t* const label = label_.data();
   auto visit = [&](std::int32_t ni) {
-    if (!(frontier_[ni] & kFrontier)) return;
-    const int owner = owner_[ni];
-    if (owner == slot) return;
-    if (owner < 0) {
-      owner_[ni] = slot;
+    const std::int32_t l = label[ni];
+    if (l == kNotFrontier || l == slot) return;
+    if (l == kUngrouped) {
+      label[ni] = slot;
       queue_.push_back(ni);
-    } else if (regions_[owner].cluster_id < 0) {
+    } else if (regions_[l].cluster_id < 0) {
       // A small region touching new frontier cells joins them.
-      std::vector<std::int32_t> absorbed = std::move(regions_[owner].cells);
-      regions_[owner].cells.clear();
-      dissolve(owner, nullptr, nullptr);  // frees the slot; its cells are ours now
+      std::vector<std::int32_t> absorbed = std::move(regions_[l].cells);
+      regions_[l].cells.clear();
+      dissolve(l, nullptr, nullptr);  // frees the slot (no cells left to release)
       for (const std::int32_t x : absorbed) {
-        owner_[x] = slot;
+        label[x] = slot;
         queue_.push_back(x);
       }
     }
@@ -215,25 +223,25 @@ void FrontierFinder::grow(std::int32_t seed, FrontierUpdate& result) {
   result.grown_cells += static_cast<std::int32_t>(queue_.size());
 
   std::vector<std::int32_t> cells = queue_;
+  sort_indices(cells);
   if (static_cast<int>(cells.size()) < options_.min_cluster_cells) {
-    std::sort(cells.begin(), cells.end());
     Region& region = regions_[slot];
     region.cells = std::move(cells);
     region.cluster_id = -1;
     region.alive = true;
     return;
   }
-  std::vector<FrontierPiece> pieces = split_cluster_xy(grid_, std::move(cells), options_);  // sorts
+  std::vector<FrontierCluster> pieces = split_cluster_xy(grid_, std::move(cells), options_);
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const int s = k == 0 ? slot : allocate_region();
-    for (const std::int32_t c : pieces[k].cells) owner_[c] = s;
+    for (const std::int32_t c : pieces[k].cells) label_[c] = s;
     Region& region = regions_[s];
-    region.cells = pieces[k].cells;
+    region.cells.clear();  // a cluster's cells live in the cluster
     region.cluster_id = next_id_++;
     region.alive = true;
+    pieces[k].id = region.cluster_id;
     result.added_ids.push_back(region.cluster_id);
-    // ids increase: clusters_ stays sorted
-    clusters_.push_back(make_cluster(grid_, region.cluster_id, std::move(pieces[k])));
+    clusters_.push_back(std::move(pieces[k]));  // ids increase: clusters_ stays sorted
   }
 }
 
@@ -244,8 +252,8 @@ const FrontierCluster* FrontierFinder::find(int id) const {
 }
 
 int FrontierFinder::cluster_id_of(std::int32_t index) const {
-  const int owner = owner_[index];
-  return owner >= 0 ? regions_[owner].cluster_id : -1;
+  const int slot = label_[index];
+  return slot >= 0 ? regions_[slot].cluster_id : -1;
 }
 
 std::vector<std::vector<std::int32_t>> FrontierFinder::small_regions() const {
@@ -262,7 +270,7 @@ std::int32_t FrontierFinder::covered_count(const FrontierCluster& cluster) const
     if (c < 0 || c >= grid_.cell_count())
       throw std::out_of_range("cluster " + std::to_string(cluster.id) + " has cell index " +
                               std::to_string(c) + " outside this grid");
-    covered += (frontier_[c] & kFrontier) ? 0 : 1;
+    covered += label_[c] == kNotFrontier ? 1 : 0;
   }
   return covered;
 }

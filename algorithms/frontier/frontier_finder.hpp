@@ -40,7 +40,7 @@ class FrontierFinder {
   /// Brings frontiers and clusters up to date with one grid update.
   FrontierUpdate update(const MapUpdate& map_update);
 
-  [[nodiscard]] bool is_frontier(std::int32_t index) const { return (frontier_[index] & kFrontier) != 0; }
+  [[nodiscard]] bool is_frontier(std::int32_t index) const { return label_[index] != kNotFrontier; }
   [[nodiscard]] std::int32_t frontier_count() const { return frontier_count_; }
 
   /// The current clusters, ascending id.
@@ -50,7 +50,7 @@ class FrontierFinder {
   /// Id of the cluster holding the cell; -1 for a non-frontier cell or one in a small region.
   [[nodiscard]] int cluster_id_of(std::int32_t index) const;
   /// Whether the cell belongs to any region (cluster or small region).
-  [[nodiscard]] bool is_grouped(std::int32_t index) const { return owner_[index] >= 0; }
+  [[nodiscard]] bool is_grouped(std::int32_t index) const { return label_[index] >= 0; }
   /// The small regions (each ascending, fewer than min_cluster_cells cells), for inspection.
   [[nodiscard]] std::vector<std::vector<std::int32_t>> small_regions() const;
 
@@ -65,12 +65,14 @@ class FrontierFinder {
 
  private:
   struct Region {
-    std::vector<std::int32_t> cells;  ///< ascending
+    std::vector<std::int32_t> cells;  ///< a small region's cells, ascending (a cluster's: in it)
     int cluster_id = -1;              ///< -1: a small region (not a cluster)
     bool alive = false;
   };
 
-  enum Flag : std::uint8_t { kFrontier = 1, kVisited = 2 };
+  /// label_ values below 0; >= 0 is the slot of the region holding a frontier cell.
+  static constexpr std::int32_t kNotFrontier = -2;
+  static constexpr std::int32_t kUngrouped = -1;  ///< frontier, not yet in a region
 
   /// The definition, for the cell at `index` with local coordinates `cell`.
   [[nodiscard]] bool compute_frontier(std::int32_t index, const Eigen::Vector3i& cell) const;
@@ -85,8 +87,10 @@ class FrontierFinder {
 
   const OccupancyGrid& grid_;
   FrontierOptions options_;
-  std::vector<std::uint8_t> frontier_;  ///< per cell: kFrontier; kVisited only inside update()
-  std::vector<std::int32_t> owner_;     ///< per cell: region slot, -1 if none
+  /// Per cell: kNotFrontier, kUngrouped or its region's slot. One array for both facts, as
+  /// region growing reads both for 26 neighbours per cell.
+  std::vector<std::int32_t> label_;
+  std::vector<std::uint8_t> visited_mark_;  ///< per cell, 1 only inside update()
   std::vector<Region> regions_;
   std::vector<int> free_slots_;
   std::vector<FrontierCluster> clusters_;  ///< ascending id
@@ -94,7 +98,7 @@ class FrontierFinder {
   int next_id_ = 0;
   std::int32_t neighbour_offsets_[26];  ///< index offsets of the 26 neighbours
   std::vector<std::int32_t> queue_;    ///< scratch for grow()
-  std::vector<std::int32_t> visited_;  ///< scratch for update(): cells marked kVisited
+  std::vector<std::int32_t> visited_;  ///< scratch for update(): cells with visited_mark_ set
 };
 
 }  // namespace tabv::algorithms

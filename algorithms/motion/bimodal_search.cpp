@@ -117,6 +117,7 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
   land_hi.z() += takeoff_cells_;
   const double air_extra = std::max(0.0, per_m_air - h_per_m);
   const double w = options_.heuristic_weight;  // > 1: weighted A*
+  const bool reopen_never = w > 1.0;
   const auto heuristic = [&](std::int32_t cell, Modality m) {
     const Eigen::Vector3i c = map_.index_to_cell(cell);
     const double h = (c - goal_c).cast<double>().norm() * res * h_per_m;
@@ -140,9 +141,11 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
   auto relax = [&](std::int32_t from, float g_from, std::int32_t cell, Modality m, double cost) {
     const std::int32_t id = node_id(cell, m);
     const auto g = static_cast<float>(g_from + cost);
-    // A closed node is reopened if reached cheaper: the landing bound below is admissible but
-    // not everywhere consistent, and reopening keeps the search optimal.
-    if (nodes.seen(id) && nodes.g(id) <= g) return;
+    // With the plain heuristic (w = 1) a closed node is reopened if reached cheaper: the
+    // landing bound is admissible but not everywhere consistent, and reopening keeps the
+    // search optimal. Weighted A* (w > 1) never reopens, as usual: re-expansions would cost
+    // more than they save (bench_motion), for a path a little further from the w bound.
+    if (nodes.seen(id) && (nodes.g(id) <= g || (reopen_never && nodes.closed(id)))) return;
     nodes.open(id, g, from);
     open.push({static_cast<float>(g + heuristic(cell, m)), g, id});
   };

@@ -67,20 +67,23 @@ struct MotionPlannerOptions {
   /// Time the trajectory gives the controller's take-off and landing transitions (the
   /// trajectory rises / descends vertically at the take-off cell meanwhile), s. With
   /// vehicle/controller.hpp's TransitionOptions defaults a take-off is 0.3 s spin-up + 0.4 m at
-  /// 0.5 m/s = 1.1 s before the controller tracks again; a landing from the take-off height
-  /// (body 0.55 m above the surface) is 0.2 m at 0.4 m/s + 0.25 m at 0.15 m/s + 0.3 s
-  /// spin-down = 2.5 s before the wheels have settled, plus the descent's tracking lag. The
+  /// 0.5 m/s = 1.1 s before the controller tracks again (1.2 s measured in Bullet); a landing
+  /// from the take-off height (body 0.55 m above the surface) descends at 0.4 then 0.15 m/s
+  /// and spins down for 0.3 s: the wheels had settled 2.0 s after it started (measured). The
   /// trajectory's next terrestrial piece must not start before the vehicle rolls.
   double takeoff_hold_s = 1.5;
-  double landing_hold_s = 3.0;
+  double landing_hold_s = 2.5;
   /// Goal tolerance: a goal cell that is blocked is replaced by the nearest free cell within this, m.
   double goal_snap_m = 0.3;
   /// Search budget: at most this many node expansions (determinism: no wall-clock limit).
   int max_expansions = 400000;
   /// Weight on the search heuristic: 1 finds the cheapest path; w > 1 (weighted A*) a path at
-  /// most w times as costly with far fewer expansions where walls make the straight-line
-  /// bound loose (bench_motion).
-  double heuristic_weight = 1.0;
+  /// most w times as costly, with far fewer expansions where walls make the straight-line
+  /// bound loose. 1.5 (chosen; the paper's search is not A* on a grid anyway): bench_motion's
+  /// flight between rooms of a 15 x 15 x 6 m map expands 37k instead of 177k nodes (6x faster)
+  /// for a trajectory as long. A take-off plus a landing alone cost ~200 (the cost of ~100 m of
+  /// driving), so the bound only lets a needless flight replace a drive of over ~65 m.
+  double heuristic_weight = 1.5;
 
   /// Throws std::invalid_argument naming the first bad field: a negative or non-finite value,
   /// a non-positive aerial_penalty or takeoff_height_m, or heuristic_weight below 1.

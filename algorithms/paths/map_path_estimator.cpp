@@ -113,7 +113,17 @@ void MapPathEstimator::invalidate_cluster(int id) {
 void MapPathEstimator::clear_cache() { cache_.clear(); }
 
 TopoRoute MapPathEstimator::route_home(const Eigen::Vector3d& from) const {
-  return topo_route(graph_, from, options_.home);
+  // The home station joins the graph at the node nearest to it, without a visibility test:
+  // p_H is a point on the floor (inside the floor's surface cell or the slab below it), and
+  // the robot departed from there, so that stretch is known.
+  const std::vector<int> near = graph_.nearby(options_.home, graph_.options().attach_radius_m);
+  if (near.empty()) return {};
+  const TopoNode& last = graph_.node(near.front());
+  TopoRoute route = topo_route(graph_, from, last.position);
+  if (!route.found) return route;
+  route.stretches.push_back({last.position, options_.home, last.modality});
+  route.length_m += route.stretches.back().length_m();
+  return route;
 }
 
 ReturnLegs MapPathEstimator::return_home(const Eigen::Vector3d& from) const {

@@ -27,7 +27,9 @@
 // are recomputed only for new clusters).
 //
 // return_home(from): the topo-graph route from `from` to the home station, each stretch in the
-// modality recorded there (Supp. 4 ii), split into rolled and flown lengths.
+// modality recorded there (Supp. 4 ii), split into rolled and flown lengths. The home station
+// joins the graph at its nearest node (within attach_radius_m), with no visibility test: it is
+// a point on the floor, where the robot departed.
 //
 // Const queries mutate only caches and search scratch: not thread-safe.
 

@@ -23,8 +23,9 @@ namespace tabv::algorithms {
 
 struct VoxelSearchOptions {
   /// Node expansions before the search gives up with kBudgetExhausted. Replaces the paper's
-  /// "time threshold" (Supp. 3.2 i; not given): ~2-5 ms of search here.
-  int max_expansions = 20000;
+  /// "time threshold" (Supp. 3.2 i; not given). 8000 expansions: about 1-2 ms of one core,
+  /// enough for a detour through a door within dis_thres (tests/bench/bench_paths.cpp).
+  int max_expansions = 8000;
   double box_margin_m = 1.5;  ///< search box = bbox(a, b) grown by this, m (not given)
   /// Terrestrial search: how far below a query point its ground cell may be, m. Covers a
   /// rolling sensor (0.25 m) and a hovering vehicle over the floor it would land on.

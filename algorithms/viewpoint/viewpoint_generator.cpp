@@ -4,10 +4,17 @@
 #include <utility>
 
 #include "algorithms/viewpoint/coverage_greedy.hpp"
+#include "algorithms/viewpoint/lazy_greedy.hpp"
 #include "algorithms/viewpoint/raw_viewpoints.hpp"
 
 namespace tabv::algorithms {
 namespace {
+
+/// The direction from `p` to the cluster mean: where the yaw search starts.
+double reference_yaw(const FrontierCluster& cluster, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d to_mean = cluster.mean - p;
+  return std::atan2(to_mean.y(), to_mean.x());
+}
 
 /// Scores positions and keeps those that see enough of the cluster.
 void score(const VisibilityEvaluator& visibility, const std::vector<Eigen::Vector3d>& positions,
@@ -15,9 +22,7 @@ void score(const VisibilityEvaluator& visibility, const std::vector<Eigen::Vecto
            const CoverageTargets& targets, int min_visible,
            std::vector<ViewpointCoverage>& out) {
   for (const Eigen::Vector3d& p : positions) {
-    const Eigen::Vector3d to_mean = cluster.mean - p;
-    const double reference_yaw = std::atan2(to_mean.y(), to_mean.x());
-    ViewpointCoverage c = visibility.evaluate(p, modality, targets, reference_yaw);
+    ViewpointCoverage c = visibility.evaluate(p, modality, targets, reference_yaw(cluster, p));
     if (c.viewpoint.ig >= min_visible && c.viewpoint.ig > 0) out.push_back(std::move(c));
   }
 }
@@ -27,6 +32,26 @@ void append(const std::vector<ViewpointCoverage>& pool, const std::vector<Greedy
             std::vector<Viewpoint>& out) {
   for (const GreedyPick& pick : picks) {
     Viewpoint v = pool[pick.candidate].viewpoint;
+    v.gain = pick.gain;
+    out.push_back(v);
+  }
+}
+
+/// A lazily scored pool of positions.
+LazyPool lazy_pool(const VisibilityEvaluator& visibility, const CoverageTargets& targets,
+                   vehicle::Modality modality, std::vector<Eigen::Vector3d> positions,
+                   const FrontierCluster& cluster, int min_visible) {
+  std::vector<double> yaws;
+  yaws.reserve(positions.size());
+  for (const Eigen::Vector3d& p : positions) yaws.push_back(reference_yaw(cluster, p));
+  return LazyPool(visibility, targets, modality, std::move(positions), std::move(yaws),
+                  min_visible);
+}
+
+/// Appends the lazily picked candidates, with their gains, to a strategy's viewpoints.
+void append(LazyPool& pool, const std::vector<GreedyPick>& picks, std::vector<Viewpoint>& out) {
+  for (const GreedyPick& pick : picks) {
+    Viewpoint v = pool.evaluated(pick.candidate)->viewpoint;
     v.gain = pick.gain;
     out.push_back(v);
   }
@@ -66,6 +91,33 @@ ViewpointGroup ViewpointGenerator::select(int cluster_id, const RawViewpoints& r
   append(raw.ground, greedy_cover(raw.ground, weights, stop, hs_state), group.hs);
   if (!options_.hs_excludes_as_viewpoints) air_taken.assign(raw.air.size(), 0);
   append(raw.air, greedy_cover(raw.air, weights, stop, hs_state, &air_taken), group.hs);
+
+  update_means(group);
+  return group;
+}
+
+ViewpointGroup ViewpointGenerator::generate(const FrontierCluster& cluster) const {
+  // select(raw_viewpoints(cluster)) with the rays of each candidate cast only when the lazy
+  // greedy needs them (lazy_greedy.hpp): the same group, tested against the eager path.
+  const CoverageTargets targets = make_targets(grid_, cluster, options_);
+  LazyPool ground = lazy_pool(visibility_, targets, vehicle::Modality::kTerrestrial,
+                              sample_terrestrial_positions(grid_, world_, cluster, options_),
+                              cluster, options_.min_visible_cells);
+  LazyPool air = lazy_pool(visibility_, targets, vehicle::Modality::kAerial,
+                           sample_aerial_positions(grid_, world_, cluster, options_), cluster,
+                           options_.min_visible_cells);
+  const GreedyStop stop{options_.coverage_target, options_.min_gain_fraction};
+  ViewpointGroup group;
+  group.cluster_id = cluster.id;
+
+  std::vector<std::uint8_t> air_taken(air.size(), 0);  // AS, lines 4-12
+  CoverageState as_state = CoverageState::empty_for(targets);
+  append(air, lazy_greedy_cover(air, stop, as_state, &air_taken), group.as);
+
+  CoverageState hs_state = CoverageState::empty_for(targets);  // HS, lines 13-28
+  append(ground, lazy_greedy_cover(ground, stop, hs_state), group.hs);
+  if (!options_.hs_excludes_as_viewpoints) air_taken.assign(air.size(), 0);
+  append(air, lazy_greedy_cover(air, stop, hs_state, &air_taken), group.hs);
 
   update_means(group);
   return group;

@@ -42,10 +42,9 @@ class ViewpointGenerator {
   /// IG and its greedy gain), cluster_id set, means updated.
   [[nodiscard]] ViewpointGroup select(int cluster_id, const RawViewpoints& raw) const;
 
-  /// Alg. 1: select(cluster.id, raw_viewpoints(cluster)).
-  [[nodiscard]] ViewpointGroup generate(const FrontierCluster& cluster) const {
-    return select(cluster.id, raw_viewpoints(cluster));
-  }
+  /// Alg. 1: the same group as select(cluster.id, raw_viewpoints(cluster)), computed with the
+  /// lazy greedy (lazy_greedy.hpp), which casts the rays of far fewer candidates.
+  [[nodiscard]] ViewpointGroup generate(const FrontierCluster& cluster) const;
 
   [[nodiscard]] const ViewpointOptions& options() const { return options_; }
   [[nodiscard]] const VisibilityEvaluator& visibility() const { return visibility_; }

@@ -1,5 +1,7 @@
 #include "algorithms/viewpoint/visibility.hpp"
 
+#include "algorithms/viewpoint/yaw_optimizer.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -7,7 +9,6 @@
 #include <string>
 #include <utility>
 
-#include "algorithms/viewpoint/yaw_optimizer.hpp"
 
 namespace tabv::algorithms {
 namespace {
@@ -154,22 +155,67 @@ bool VisibilityEvaluator::line_of_sight(const Eigen::Vector3f& from,
   return clear;
 }
 
-void VisibilityEvaluator::yaw_windows(const Eigen::Vector3d& position, vehicle::Modality modality,
+void VisibilityEvaluator::fov_windows(const Eigen::Vector3d& position, vehicle::Modality modality,
                                       const CoverageTargets& targets,
                                       std::vector<YawWindow>& out) const {
   out.clear();
-  const vehicle::SensorModel& model = sensor(modality);
   const FovGeometry& fov = modality == vehicle::Modality::kAerial ? aerial_fov_ : terrestrial_fov_;
-  const double range_sq = model.max_range_m * model.max_range_m;
-  const Eigen::Vector3f from = position.cast<float>();
+  const double range = sensor(modality).max_range_m;
+  const double range_sq = range * range;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const Eigen::Vector3d offset = targets.centres[i].cast<double>() - position;
     if (offset.squaredNorm() > range_sq) continue;
-    const auto half_width = fov.yaw_half_width(offset);  // cheap tests before the ray
+    const auto half_width = fov.yaw_half_width(offset);
     if (!half_width) continue;
-    if (!line_of_sight(from, targets.centres[i])) continue;
     out.push_back({static_cast<std::int32_t>(i), std::atan2(offset.y(), offset.x()), *half_width});
   }
+}
+
+void VisibilityEvaluator::keep_in_sight(const Eigen::Vector3d& position,
+                                        const CoverageTargets& targets,
+                                        std::vector<YawWindow>& windows) const {
+  const Eigen::Vector3f from = position.cast<float>();
+  const auto end = std::remove_if(windows.begin(), windows.end(), [&](const YawWindow& w) {
+    return !line_of_sight(from, targets.centres[static_cast<std::size_t>(w.target)]);
+  });
+  windows.erase(end, windows.end());
+}
+
+void VisibilityEvaluator::yaw_windows(const Eigen::Vector3d& position, vehicle::Modality modality,
+                                      const CoverageTargets& targets,
+                                      std::vector<YawWindow>& out) const {
+  fov_windows(position, modality, targets, out);  // the cheap tests before the rays
+  keep_in_sight(position, targets, out);
+}
+
+YawChoice VisibilityEvaluator::choose_yaw(std::span<const YawWindow> windows,
+                                          vehicle::Modality modality,
+                                          std::span<const std::int32_t> weights,
+                                          double reference_yaw_rad) const {
+  if (full_circle(sensor(modality))) {
+    YawChoice choice{wrap_angle(reference_yaw_rad), 0};  // any yaw sees the same: face the cluster
+    for (const YawWindow& w : windows) choice.ig += weights[static_cast<std::size_t>(w.target)];
+    return choice;
+  }
+  YawChoice choice = best_yaw(windows, weights, reference_yaw_rad, options_.yaw_step_deg * kDegToRad);
+  choice.ig = std::max(0, choice.ig);
+  return choice;
+}
+
+ViewpointCoverage VisibilityEvaluator::coverage_from(const Eigen::Vector3d& position,
+                                                     vehicle::Modality modality,
+                                                     std::span<const YawWindow> visible_windows,
+                                                     const CoverageTargets& targets,
+                                                     double reference_yaw_rad) const {
+  const YawChoice choice = choose_yaw(visible_windows, modality, targets.weights, reference_yaw_rad);
+  ViewpointCoverage result;
+  result.viewpoint.position = position;
+  result.viewpoint.yaw_rad = choice.yaw_rad;
+  result.viewpoint.modality = modality;
+  result.viewpoint.ig = choice.ig;
+  for (const YawWindow& w : visible_windows)
+    if (window_contains(w, choice.yaw_rad)) result.visible.push_back(w.target);
+  return result;
 }
 
 ViewpointCoverage VisibilityEvaluator::evaluate(const Eigen::Vector3d& position,
@@ -178,22 +224,7 @@ ViewpointCoverage VisibilityEvaluator::evaluate(const Eigen::Vector3d& position,
                                                 double reference_yaw_rad) const {
   std::vector<YawWindow> windows;
   yaw_windows(position, modality, targets, windows);
-  YawChoice choice;
-  if (full_circle(sensor(modality))) {
-    choice.yaw_rad = wrap_angle(reference_yaw_rad);  // any yaw sees the same: face the cluster
-    for (const YawWindow& w : windows) choice.ig += targets.weights[static_cast<std::size_t>(w.target)];
-  } else {
-    choice = best_yaw(windows, targets.weights, reference_yaw_rad,
-                      options_.yaw_step_deg * kDegToRad);
-  }
-  ViewpointCoverage result;
-  result.viewpoint.position = position;
-  result.viewpoint.yaw_rad = choice.yaw_rad;
-  result.viewpoint.modality = modality;
-  result.viewpoint.ig = std::max(0, choice.ig);
-  for (const YawWindow& w : windows)
-    if (window_contains(w, choice.yaw_rad)) result.visible.push_back(w.target);
-  return result;
+  return coverage_from(position, modality, windows, targets, reference_yaw_rad);
 }
 
 }  // namespace tabv::algorithms

@@ -75,6 +75,12 @@ struct FovGeometry {
 [[nodiscard]] bool in_field_of_view(const vehicle::SensorModel& sensor,
                                     const Eigen::Vector3d& offset, double yaw_rad);
 
+/// A chosen yaw and the IG it gives (yaw_optimizer.hpp).
+struct YawChoice {
+  double yaw_rad = 0.0;  ///< in (-pi, pi]
+  std::int32_t ig = 0;   ///< summed weight of the windows holding yaw_rad
+};
+
 /// A raw viewpoint with its IG-maximising yaw and the targets seen at that yaw.
 struct ViewpointCoverage {
   Viewpoint viewpoint;                ///< position, yaw, modality, ig (gain stays 0)
@@ -99,14 +105,38 @@ class VisibilityEvaluator {
   /// a cell outside the grid counts as unknown).
   [[nodiscard]] bool line_of_sight(const Eigen::Vector3f& from, const Eigen::Vector3f& to) const;
 
-  /// The windows (appended to `out`, cleared first) of the targets visible from `position`
-  /// in `modality` for some yaw: within the sensor's range, inside its vertical FoV, and in
-  /// line of sight. Ascending target index.
+  /// The windows (`out`, cleared first) of the targets visible from `position` in `modality`
+  /// for some yaw: within the sensor's range, inside its vertical FoV, and in line of sight.
+  /// Ascending target index. = fov_windows, then keep_in_sight.
   void yaw_windows(const Eigen::Vector3d& position, vehicle::Modality modality,
                    const CoverageTargets& targets, std::vector<YawWindow>& out) const;
 
-  /// The viewpoint at `position` in `modality` with the yaw maximising IG (yaw_optimizer.hpp;
-  /// candidate yaws start from `reference_yaw_rad`, the direction to the cluster mean).
+  /// The cheap part of yaw_windows (no rays): range and vertical FoV only. An upper bound on
+  /// what yaw_windows returns, used by the lazy greedy (lazy_greedy.hpp).
+  void fov_windows(const Eigen::Vector3d& position, vehicle::Modality modality,
+                   const CoverageTargets& targets, std::vector<YawWindow>& out) const;
+
+  /// The ray part of yaw_windows: drops the windows whose target is not in line of sight.
+  void keep_in_sight(const Eigen::Vector3d& position, const CoverageTargets& targets,
+                     std::vector<YawWindow>& windows) const;
+
+  /// The yaw maximising the windows' weight (yaw_optimizer.hpp; candidates from
+  /// `reference_yaw_rad`, the direction to the cluster mean); a 360 deg sensor faces the
+  /// reference and counts every window.
+  [[nodiscard]] YawChoice choose_yaw(std::span<const YawWindow> windows, vehicle::Modality modality,
+                                     std::span<const std::int32_t> weights,
+                                     double reference_yaw_rad) const;
+
+  /// The viewpoint at `position` with the yaw chosen over its visible windows and the
+  /// targets seen at that yaw.
+  [[nodiscard]] ViewpointCoverage coverage_from(const Eigen::Vector3d& position,
+                                                vehicle::Modality modality,
+                                                std::span<const YawWindow> visible_windows,
+                                                const CoverageTargets& targets,
+                                                double reference_yaw_rad) const;
+
+  /// The viewpoint at `position` in `modality` with the yaw maximising IG:
+  /// coverage_from(yaw_windows(...)).
   [[nodiscard]] ViewpointCoverage evaluate(const Eigen::Vector3d& position,
                                            vehicle::Modality modality,
                                            const CoverageTargets& targets,

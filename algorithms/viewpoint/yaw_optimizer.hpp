@@ -12,11 +12,6 @@
 
 namespace tabv::algorithms {
 
-struct YawChoice {
-  double yaw_rad = 0.0;  ///< in (-pi, pi]
-  std::int32_t ig = 0;   ///< summed weight of the windows holding yaw_rad
-};
-
 /// `rad` wrapped into (-pi, pi].
 [[nodiscard]] double wrap_angle(double rad);
 

@@ -175,6 +175,13 @@ TEST(MapPathEstimatorTest, ReturnHomeSplitsTheTopoRouteByRecordedModality) {
   EXPECT_NEAR(legs.aerial_m, 2.0 * std::hypot(1.0, 0.5), 1e-9);
   const TopoRoute r = est.route_home(from);
   EXPECT_NEAR(legs.terrestrial_m + legs.aerial_m, r.length_m, 1e-9);
+  // A home station given on the floor surface (inside no free cell) joins at its nearest node.
+  PathEstimateOptions on_floor;
+  on_floor.home = Eigen::Vector3d(0.55, 1.05, 0.1);
+  const MapPathEstimator floor_home(s.views, s.graph, on_floor);
+  const ReturnLegs from_floor = floor_home.return_home(from);
+  ASSERT_TRUE(from_floor.feasible);
+  EXPECT_NEAR(from_floor.terrestrial_m, 20.0 + 0.25, 1e-9);  // + the node's 0.25 m to the pad
   // From beyond every node's reach: no way home is known.
   EXPECT_FALSE(est.return_home({30.0, 1.0, 0.5}).feasible);
 }

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -192,14 +194,16 @@ Places places(const MotionWorld& w) {
   return p;
 }
 
-void random_queries(const MotionWorld& w, std::uint64_t seed, int count) {
+void random_queries(const MotionWorld& w, std::uint64_t seed, int count, double weight) {
   const Places pl = places(w);
   ASSERT_FALSE(pl.ground.empty());
   ASSERT_FALSE(pl.air.empty());
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> yaw(-3.14, 3.14);
   auto pick = [&](const std::vector<std::int32_t>& v) { return v[rng() % v.size()]; };
-  const auto planner = w.planner();
+  MotionPlannerOptions o;
+  o.heuristic_weight = weight;
+  const auto planner = w.planner(o);
   int ok = 0;
   for (int q = 0; q < count; ++q) {
     const bool start_air = rng() % 3 == 0, goal_air = rng() % 2 == 0;
@@ -227,11 +231,36 @@ void random_queries(const MotionWorld& w, std::uint64_t seed, int count) {
 }
 
 TEST(MotionSearchTest, RandomQueriesOnThePartitionMapAreSafeAndWithinLimits) {
-  random_queries(*partition_world(), 11, 12);
+  const auto w = partition_world();
+  random_queries(*w, 11, 12, 1.0);  // optimal A*
+  random_queries(*w, 11, 12, MotionPlannerOptions{}.heuristic_weight);
 }
 
 TEST(MotionSearchTest, RandomQueriesOnTheStairMapAreSafeAndWithinLimits) {
-  random_queries(*stair_world(), 12, 12);
+  const auto w = stair_world();
+  random_queries(*w, 12, 12, 1.0);
+  random_queries(*w, 12, 12, MotionPlannerOptions{}.heuristic_weight);
+}
+
+TEST(MotionSearchTest, OptionsAreValidated) {
+  const auto w = partition_world();
+  EXPECT_NO_THROW(MotionPlannerOptions{}.validate());
+  auto bad = [&](auto&& edit, const std::string& field) {
+    MotionPlannerOptions o;
+    edit(o);
+    try {
+      (void)w->planner(o);
+      ADD_FAILURE() << field << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  bad([](MotionPlannerOptions& o) { o.heuristic_weight = 0.5; }, "heuristic_weight");
+  bad([](MotionPlannerOptions& o) { o.aerial_penalty = 0.0; }, "aerial_penalty");
+  bad([](MotionPlannerOptions& o) { o.edge_margin_m = -0.1; }, "edge_margin_m");
+  bad([](MotionPlannerOptions& o) { o.takeoff_height_m = 0.0; }, "takeoff_height_m");
+  bad([](MotionPlannerOptions& o) { o.landing_hold_s = std::nan(""); }, "landing_hold_s");
+  bad([](MotionPlannerOptions& o) { o.max_expansions = -1; }, "max_expansions");
 }
 
 }  // namespace

@@ -90,6 +90,14 @@ TEST(ViewpointCacheTest, FollowsTheFrontierFinderThroughAScanSequence) {
 
     for (const int id : generated) {
       const ViewpointGroup& g = *cache.find(id);
+      // The lazy greedy's group equals scoring every candidate first.
+      const ViewpointGroup eager = gen.select(id, gen.raw_viewpoints(*finder.find(id)));
+      ASSERT_EQ(g.as.size(), eager.as.size());
+      ASSERT_EQ(g.hs.size(), eager.hs.size());
+      for (std::size_t i = 0; i < g.hs.size(); ++i) {
+        EXPECT_EQ(g.hs[i].position, eager.hs[i].position);
+        EXPECT_EQ(g.hs[i].gain, eager.hs[i].gain);
+      }
       for (const Viewpoint& v : g.as) {
         EXPECT_EQ(v.modality, Modality::kAerial);
         EXPECT_TRUE(views.aerial_free(v.position)) << v.position.transpose();

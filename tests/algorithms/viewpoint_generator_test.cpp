@@ -330,6 +330,46 @@ TEST(ViewpointGeneratorTest, GreedyOnRealCandidatesReachesOneMinusInvEOfBruteFor
   }
 }
 
+/// generate() (lazy greedy) against select(raw_viewpoints()) (every candidate scored).
+void expect_same_group(const ViewpointGroup& lazy, const ViewpointGroup& eager) {
+  EXPECT_EQ(lazy.cluster_id, eager.cluster_id);
+  for (const auto& [a, b] : {std::pair{&lazy.as, &eager.as}, std::pair{&lazy.hs, &eager.hs}}) {
+    ASSERT_EQ(a->size(), b->size());
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      EXPECT_EQ((*a)[i].position, (*b)[i].position);
+      EXPECT_EQ((*a)[i].yaw_rad, (*b)[i].yaw_rad);
+      EXPECT_EQ((*a)[i].modality, (*b)[i].modality);
+      EXPECT_EQ((*a)[i].ig, (*b)[i].ig);
+      EXPECT_EQ((*a)[i].gain, (*b)[i].gain);
+    }
+  }
+}
+
+TEST(ViewpointGeneratorTest, LazyGenerationEqualsEvaluatingEveryCandidate) {
+  const ExploredScene pillar = pillar_scene(1.6);
+  const ExploredScene face(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(8, 8, 2.5)), [](const Vector3d& c) {
+    if (c.z() < 0.1) return Fill::kOccupied;
+    if (in_box(c, {4.0, 2.0, 1.0}, {4.3, 5.0, 2.5})) return Fill::kOccupied;  // an occluder
+    if (in_box(c, {5.0, 0.0, 0.1}, {8.0, 8.0, 2.5})) return Fill::kUnknown;
+    return Fill::kFree;
+  });
+  int groups = 0;
+  for (const ExploredScene* s : {&pillar, &face}) {
+    for (const char* sensor : {"depth", "lidar", "livox"}) {
+      for (const bool literal : {false, true}) {
+        ViewpointOptions options;
+        options.hs_excludes_as_viewpoints = literal;
+        const ViewpointGenerator gen(s->grid, s->world, vehicle::sensor_by_name(sensor), options);
+        for (const FrontierCluster& c : s->finder.clusters()) {
+          expect_same_group(gen.generate(c), gen.select(c.id, gen.raw_viewpoints(c)));
+          ++groups;
+        }
+      }
+    }
+  }
+  EXPECT_GT(groups, 12);
+}
+
 TEST(ViewpointGeneratorTest, GenerationIsDeterministic) {
   const ExploredScene s = pillar_scene(1.6);
   const FrontierCluster& cluster = s.cluster_at({3.05, 3.05, 1.55});

@@ -45,12 +45,15 @@ inline bool in_box(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Ei
 inline algorithms::FrontierCluster make_cluster(const algorithms::OccupancyGrid& grid,
                                                 std::vector<std::int32_t> cells, int id,
                                                 int down_sample = 3) {
-  std::sort(cells.begin(), cells.end());
-  algorithms::FrontierPiece piece;
-  piece.downsampled = algorithms::downsample_cells(grid, cells, down_sample);
-  piece.mean = algorithms::cells_mean(grid, cells);
-  piece.cells = std::move(cells);
-  return algorithms::make_cluster(grid, id, std::move(piece));
+  // The frontier finder's own geometry: one piece (no split) of the given cells.
+  algorithms::FrontierOptions options;
+  options.down_sample = down_sample;
+  options.max_cluster_radius_xy_m = 1e6;
+  std::vector<algorithms::FrontierCluster> pieces =
+      algorithms::split_cluster_xy(grid, std::move(cells), options);
+  algorithms::FrontierCluster c = std::move(pieces.at(0));
+  c.id = id;
+  return c;
 }
 
 /// Ground cells listed by hand (cell -> surface height); a position is blocked in either view

@@ -190,7 +190,8 @@ BENCHMARK(BM_MapUpdate)->Unit(benchmark::kMillisecond)->Iterations(3);
 void BM_MapAndFrontierUpdate(benchmark::State& state) {
   const Sequence& seq = sequence();
   std::vector<double> total_us, frontier_us;
-  std::size_t clusters = 0, changed = 0, touched = 0, removed_cells = 0, added_cells = 0;
+  std::size_t clusters = 0, changed = 0, touched = 0, removed_cells = 0, added_cells = 0,
+              grown = 0;
   for (auto _ : state) {
     state.PauseTiming();
     auto grid = std::make_unique<OccupancyGrid>(seq.box);
@@ -208,6 +209,7 @@ void BM_MapAndFrontierUpdate(benchmark::State& state) {
       changed += update.changed.size();
       touched += static_cast<std::size_t>(update.updated_cells);
       for (const auto& r : fu.removed) removed_cells += r.cells.size();
+      grown += static_cast<std::size_t>(fu.grown_cells);
       for (const int id : fu.added_ids) added_cells += finder->find(id)->cells.size();
     }
     clusters = finder->clusters().size();
@@ -220,6 +222,7 @@ void BM_MapAndFrontierUpdate(benchmark::State& state) {
   state.counters["cells_changed_per_frame"] = static_cast<double>(changed) / frames;
   state.counters["cluster_cells_regrown_per_frame"] = static_cast<double>(added_cells) / frames;
   state.counters["cluster_cells_dropped_per_frame"] = static_cast<double>(removed_cells) / frames;
+  state.counters["cells_grown_per_frame"] = static_cast<double>(grown) / frames;
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * seq.scans.size()));
   state.SetLabel(seq.label);
 }

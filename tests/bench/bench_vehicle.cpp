@@ -36,9 +36,8 @@ void BM_RollingStep(benchmark::State& state) {
   Tabv tabv(world, Tabv::on_ground(scene().home, 0.0));
   // Command velocities are world-frame: turn the velocity with the heading (yaw = 0.5 t).
   const auto command_at = [](double t) {
-    return Command::move(Modality::kTerrestrial, 0.5 * Eigen::Vector3d(std::cos(0.5 * t),
-                                                                       std::sin(0.5 * t), 0),
-                         0.5);
+    return Command::move(Modality::kTerrestrial,
+                         0.5 * Eigen::Vector3d(std::cos(0.5 * t), std::sin(0.5 * t), 0), 0.5);
   };
   while (tabv.time_s() < 2.0) tabv.step(command_at(tabv.time_s()));
   for (auto _ : state) tabv.step(command_at(tabv.time_s()));

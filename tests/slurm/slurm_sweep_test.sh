@@ -12,6 +12,7 @@ for c in slurmctld slurmd munged sbatch squeue sinfo; do
   command -v "$c" >/dev/null || [ -x "/usr/sbin/$c" ] || { echo "missing $c (scripts/setup.sh installs slurm-wlm munge)"; exit 1; }
 done
 work="$(mktemp -d /tmp/tabv-slurm-XXXXXX)"
+chmod 755 "$work"  # munged runs as the munge user and must reach its folder
 conf="$work/etc"; mkdir -p "$conf" "$work/spool" "$work/state" "$work/log"
 pids=()
 cleanup() {
@@ -77,7 +78,7 @@ spec="$work/exp.toml"
 cat > "$spec" <<SPEC
 name = "slurm-test"
 [grid]
-scene = ["$src/tests/data/two_rooms.toml"]
+scene = ["$src/harness/experiments/scenes/two_rooms.toml"]
 planner = ["bm-mcts", "nbv"]
 energy = [400]
 time = [200]

@@ -101,9 +101,9 @@ TEST(BodyTest, RestsOnItsWheelsAtWheelRadiusCarryingItsWeight) {
 
 TEST(BodyTest, UprightLockLevelsTheBodyAndKeepsOnlyTheYawRate) {
   scenarios::World world(test::long_room());
-  const Eigen::Isometry3d tilted =
-      Eigen::Translation3d(0, 0, 1) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
-      Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX());
+  const Eigen::Isometry3d tilted = Eigen::Translation3d(0, 0, 1) *
+                                   Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
+                                   Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX());
   Body body(world, {}, tilted);
   body.set_upright_lock(true);
   EXPECT_NEAR(body.state().yaw(), 0.7, 1e-6);

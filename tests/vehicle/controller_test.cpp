@@ -14,6 +14,7 @@
 #include "scenarios/world.hpp"
 #include "vehicle/tabv.hpp"
 #include "vehicle/vehicle_rooms.hpp"
+#include "vehicle/wheel_drive.hpp"
 
 namespace tabv::vehicle {
 namespace {
@@ -22,8 +23,9 @@ using CommandAt = std::function<Command(double t)>;
 using Observer = std::function<void(const Tabv&)>;
 
 /// Steps `tabv` for `duration_s` with command(t), calling `observe` after every step.
-void follow(Tabv& tabv, const CommandAt& command, double duration_s,
-            const Observer& observe = [](const Tabv&) {}) {
+void follow(
+    Tabv& tabv, const CommandAt& command, double duration_s,
+    const Observer& observe = [](const Tabv&) {}) {
   const double t0 = tabv.time_s();
   while (tabv.time_s() - t0 < duration_s - 1e-9) {
     tabv.step(command(tabv.time_s() - t0));
@@ -57,6 +59,45 @@ TEST(ControllerTest, PhasesMapToTheRealModality) {
     EXPECT_EQ(modality_of(p), Modality::kAerial) << to_string(p);
 }
 
+TEST(WheelDriveTest, PushesAlongTheFloorWithinTheGripAndCancelsSideSlip) {
+  const VehicleParams p;
+  ContactReport floor;
+  ContactPoint c;
+  c.normal = Eigen::Vector3d::UnitZ();
+  c.normal_force_n = p.mass_kg * 9.81;
+  c.height_m = -p.wheel_radius_m;
+  floor.points.push_back(c);
+  RigidState s;  // heading +x, sliding sideways at 0.02 m/s
+  s.linear_velocity = {0.0, 0.02, 0.0};
+  const WheelDriveGains g;
+  const double dt = 1.0 / 240;
+  DriveSetpoint sp;
+  sp.speed_mps = 0.05;
+  WheelForces f = wheel_forces(floor, s, sp, p, g, dt);
+  EXPECT_NEAR(f.force.x(), p.mass_kg * g.speed_gain_per_s * 0.05, 1e-9);
+  EXPECT_NEAR(f.force.y(), -p.mass_kg * 0.02 / dt, 1e-6);  // cancels the slip in one step
+  EXPECT_NEAR(f.force.z(), 0.0, 1e-12);                    // tangential only
+  EXPECT_FALSE(f.traction_limited);
+  sp.speed_mps = 5.0;  // far beyond the grip: mu N
+  f = wheel_forces(floor, s, sp, p, g, dt);
+  EXPECT_NEAR(f.force.x(), p.wheel_friction * c.normal_force_n, 1e-9);
+  EXPECT_TRUE(f.traction_limited);
+  s.linear_velocity.y() = 0.5;  // a slide the grip cannot stop in one step: at most mu N
+  f = wheel_forces(floor, s, sp, p, g, dt);
+  EXPECT_NEAR(f.force.y(), -p.wheel_friction * c.normal_force_n, 1e-9);
+  EXPECT_EQ(wheel_forces({}, s, sp, p, g, dt).force, Eigen::Vector3d::Zero());  // in the air
+}
+
+TEST(GroundDriveTest, SensorSitsAQuarterMetreAboveTheGroundWhileRolling) {
+  scenarios::World world(test::long_room());
+  Tabv tabv(world, Tabv::on_ground({1, 0, 0}, 0.3));
+  tabv.run_for(Command::hold(Modality::kTerrestrial, {1, 0, 0.1}, 0.3), 0.5);
+  const Eigen::Isometry3d sensor = tabv.sensor_pose();
+  EXPECT_NEAR(sensor.translation().z(), 0.25, 0.005);
+  const Eigen::Vector3d forward = sensor.linear() * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(std::atan2(forward.y(), forward.x()), 0.3, 1e-3);
+}
+
 TEST(GroundDriveTest, TracksAStraightLineAtTheSpeedLimitOnItsWheels) {
   scenarios::World world(test::long_room());
   Tabv tabv(world, Tabv::on_ground({0, 0, 0}, 0.0));
@@ -81,11 +122,16 @@ TEST(GroundDriveTest, SpeedAndYawRateAreClippedToTheTerrestrialLimits) {
   scenarios::World world(test::long_room());
   Tabv tabv(world, Tabv::on_ground({0, 0, 0}, 0.0));
   double max_speed = 0.0, max_rate = 0.0;
-  follow(tabv, [](double) { return Command::move(Modality::kTerrestrial, {3, 0, 0}, 4.0); }, 6.0,
-         [&](const Tabv& t) {
-           max_speed = std::max(max_speed, speed_of(t));
-           max_rate = std::max(max_rate, std::abs(t.state().body.angular_velocity.z()));
-         });
+  follow(
+      tabv,
+      [](double) {
+        return Command::move(Modality::kTerrestrial, {3, 0, 0}, 4.0);
+      },
+      6.0,
+      [&](const Tabv& t) {
+        max_speed = std::max(max_speed, speed_of(t));
+        max_rate = std::max(max_rate, std::abs(t.state().body.angular_velocity.z()));
+      });
   EXPECT_LT(max_speed, 0.5 * 1.01);
   EXPECT_GT(max_speed, 0.5 * 0.98);
   EXPECT_LT(max_rate, 1.0 * 1.02);
@@ -107,10 +153,15 @@ TEST(GroundDriveTest, TurnsInPlaceToTheCommandedYaw) {
   scenarios::World world(test::long_room());
   Tabv tabv(world, Tabv::on_ground({1, 0, 0}, 0.0));
   double max_rate = 0.0;
-  follow(tabv, [](double) { return Command::hold(Modality::kTerrestrial, {1, 0, 0.1}, 2.0); },
-         6.0, [&](const Tabv& t) {
-           max_rate = std::max(max_rate, std::abs(t.state().body.angular_velocity.z()));
-         });
+  follow(
+      tabv,
+      [](double) {
+        return Command::hold(Modality::kTerrestrial, {1, 0, 0.1}, 2.0);
+      },
+      6.0,
+      [&](const Tabv& t) {
+        max_rate = std::max(max_rate, std::abs(t.state().body.angular_velocity.z()));
+      });
   EXPECT_NEAR(tabv.state().body.yaw(), 2.0, 0.03);
   EXPECT_LT((tabv.state().body.position - Eigen::Vector3d(1, 0, 0.1)).norm(), 0.03);
   EXPECT_LT(max_rate, 1.02);
@@ -155,6 +206,7 @@ TEST_P(GroundWallTest, StopsAtTheWallWithoutCrossingIt) {
   EXPECT_GT(max_x + p.wheel_radius_m, 6.0 - 0.02);  // it did reach the wall
   EXPECT_EQ(tabv.phase(), Phase::kRolling);
   EXPECT_EQ(tabv.meter().collisions, 1);
+  test::expect_energy_invariant(tabv.meter(), p, tabv.time_s());
 }
 
 INSTANTIATE_TEST_SUITE_P(UpToTerrestrialMax, GroundWallTest, ::testing::Values(0.1, 0.25, 0.5));
@@ -182,6 +234,7 @@ TEST_P(AerialWallTest, StopsAtTheWallWithoutCrossingIt) {
   EXPECT_GT(max_x + p.wheel_radius_m, 6.0 - 0.05);
   EXPECT_EQ(tabv.phase(), Phase::kFlying);
   EXPECT_EQ(tabv.meter().collisions, 1);
+  test::expect_energy_invariant(tabv.meter(), p, tabv.time_s());
 }
 
 INSTANTIATE_TEST_SUITE_P(UpToAerialMax, AerialWallTest, ::testing::Values(0.25, 0.5, 1.0));
@@ -190,8 +243,12 @@ TEST(AerialTest, SpeedIsClippedToTheAerialLimit) {
   scenarios::World world(test::long_room());
   Tabv tabv(world, Tabv::in_air({0, 0, 1.5}, 0.0));
   double max_speed = 0.0;
-  follow(tabv, [](double) { return Command::move(Modality::kAerial, {3, 0, 0}); }, 8.0,
-         [&](const Tabv& t) { max_speed = std::max(max_speed, speed_of(t)); });
+  follow(
+      tabv,
+      [](double) {
+        return Command::move(Modality::kAerial, {3, 0, 0});
+      },
+      8.0, [&](const Tabv& t) { max_speed = std::max(max_speed, speed_of(t)); });
   EXPECT_LT(max_speed, 1.0 * 1.02);
   EXPECT_GT(max_speed, 1.0 * 0.98);
   EXPECT_NEAR(tabv.state().body.position.z(), 1.5, 0.05);
@@ -204,9 +261,9 @@ TEST(AerialTest, ReachesAndHoldsASetpointWithinTenCentimetres) {
   const Command hold = Command::hold(Modality::kAerial, goal, 0.0);
   tabv.run_for(hold, 10.0);
   double worst = 0.0;
-  follow(tabv, [&](double) { return hold; }, 5.0, [&](const Tabv& t) {
-    worst = std::max(worst, (t.state().body.position - goal).norm());
-  });
+  follow(
+      tabv, [&](double) { return hold; }, 5.0,
+      [&](const Tabv& t) { worst = std::max(worst, (t.state().body.position - goal).norm()); });
   EXPECT_LT(worst, 0.1);
   EXPECT_EQ(tabv.phase(), Phase::kFlying);
 }
@@ -215,10 +272,15 @@ TEST(AerialTest, TracksYawAtNoMoreThanTheYawRateLimit) {
   scenarios::World world(test::long_room());
   Tabv tabv(world, Tabv::in_air({2, 0, 1.5}, 0.0));
   double max_rate = 0.0;
-  follow(tabv, [](double) { return Command::hold(Modality::kAerial, {2, 0, 1.5}, 2.5); }, 5.0,
-         [&](const Tabv& t) {
-           max_rate = std::max(max_rate, std::abs(t.state().body.angular_velocity.z()));
-         });
+  follow(
+      tabv,
+      [](double) {
+        return Command::hold(Modality::kAerial, {2, 0, 1.5}, 2.5);
+      },
+      5.0,
+      [&](const Tabv& t) {
+        max_rate = std::max(max_rate, std::abs(t.state().body.angular_velocity.z()));
+      });
   EXPECT_NEAR(tabv.state().body.yaw(), 2.5, 0.03);
   EXPECT_LT(max_rate, 1.0 * 1.05);
   EXPECT_LT((tabv.state().body.position - Eigen::Vector3d(2, 0, 1.5)).norm(), 0.05);
@@ -249,7 +311,7 @@ TEST_P(StepTest, AStepHigherThanHalfTheWheelRadiusBlocksRolling) {
 // 1.0 m: the office's partition wall; 0.17 m: a stair riser; 0.06 m: just above r / 2.
 INSTANTIATE_TEST_SUITE_P(Heights, StepTest, ::testing::Values(1.0, 0.3, 0.17, 0.06));
 
-TEST(StepTest, ALowThresholdIsClimbed) {
+TEST(StepClimbTest, ALowThresholdIsClimbed) {
   scenarios::TriangleMesh mesh = test::long_room();
   test::add_solid_box(mesh, {4, -3, 0}, {6, 3, 0.02});
   scenarios::World world(mesh);
@@ -272,11 +334,12 @@ TEST(LedgeTest, RollingOffALedgeFallsAndIsRecorded) {
   EXPECT_TRUE(fell);
   EXPECT_EQ(tabv.meter().falls, 1);
   EXPECT_EQ(tabv.meter().mode_switches(), 0);
-  EXPECT_GT(tabv.meter().air_time_s, 0.3);  // airborne while falling
+  EXPECT_GT(tabv.meter().air_time_s, 0.3);   // airborne while falling
   EXPECT_EQ(tabv.phase(), Phase::kRolling);  // back on its wheels below
   EXPECT_NEAR(tabv.state().body.position.z(), 0.1, 0.01);
   EXPECT_GT(tabv.state().body.position.x(), 4.0);
   EXPECT_TRUE(tabv.meter().ok());
+  test::expect_energy_invariant(tabv.meter(), tabv.params(), tabv.time_s());
 }
 
 TEST(LedgeTest, AFallFromASecondStoreyLandsOnTheFloorBelowWithoutTunnelling) {
@@ -302,20 +365,30 @@ TEST(TransitionTest, TakeOffThenLandCountsTwoSwitchesAndMetersTheTransitionsAsAi
 
   const double t_request = tabv.time_s();
   double climbed_at = -1.0;
-  follow(tabv, [](double) { return Command::hold(Modality::kAerial, {2, 0, 1.2}, 0.0); }, 6.0,
-         [&](const Tabv& t) {
-           if (climbed_at < 0 && t.state().body.position.z() > 0.15) climbed_at = t.time_s();
-         });
+  follow(
+      tabv,
+      [](double) {
+        return Command::hold(Modality::kAerial, {2, 0, 1.2}, 0.0);
+      },
+      6.0,
+      [&](const Tabv& t) {
+        if (climbed_at < 0 && t.state().body.position.z() > 0.15) climbed_at = t.time_s();
+      });
   EXPECT_GT(climbed_at - t_request, 0.3);  // rotors spin up first: take-off takes time
   EXPECT_NEAR(tabv.state().body.position.z(), 1.2, 0.1);
   EXPECT_EQ(tabv.phase(), Phase::kFlying);
 
   const double t_land = tabv.time_s();
   double rolling_at = -1.0;
-  follow(tabv, [](double) { return Command::hold(Modality::kTerrestrial, {2, 0, 0.1}, 0.0); },
-         8.0, [&](const Tabv& t) {
-           if (rolling_at < 0 && t.phase() == Phase::kRolling) rolling_at = t.time_s();
-         });
+  follow(
+      tabv,
+      [](double) {
+        return Command::hold(Modality::kTerrestrial, {2, 0, 0.1}, 0.0);
+      },
+      8.0,
+      [&](const Tabv& t) {
+        if (rolling_at < 0 && t.phase() == Phase::kRolling) rolling_at = t.time_s();
+      });
   ASSERT_GT(rolling_at, 0.0) << "never landed";
   EXPECT_GT(rolling_at - t_land, 1.0);  // landing takes time too
   const MeterReading& m = tabv.meter();

@@ -136,8 +136,8 @@ TEST(VehicleMeterTest, EnergyMatchesGroundAndAirTimeThroughAMixedMission) {
   };
   double t0 = tabv.time_s();
   while (tabv.time_s() - t0 < 8.0) tabv.step(drive(1, 1.1, tabv.time_s() - t0));  // off the edge
-  tabv.run_for(Command::hold(Modality::kAerial, {6, 0, 1.5}, 0.0), 6.0);   // take off, fly
-  tabv.run_for(Command::hold(Modality::kTerrestrial, {6, 0, 0.1}, 0.0), 6.0);  // land
+  tabv.run_for(Command::hold(Modality::kAerial, {6, 0, 1.5}, 0.0), 6.0);          // take off, fly
+  tabv.run_for(Command::hold(Modality::kTerrestrial, {6, 0, 0.1}, 0.0), 6.0);     // land
   t0 = tabv.time_s();
   while (tabv.time_s() - t0 < 4.0) tabv.step(drive(6, 0.1, tabv.time_s() - t0));
   const MeterReading& m = tabv.meter();

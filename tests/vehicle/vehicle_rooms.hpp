@@ -26,8 +26,8 @@ inline void add_solid_box(scenarios::TriangleMesh& mesh, const Eigen::Vector3d& 
 inline scenarios::TriangleMesh long_room() { return box_room({-2, -3, 0}, {18, 3, 3}); }
 
 /// energy_used == P_T x ground_time + P_A x air_time (+- 0.5%, issue 5), and the times add up.
-inline void expect_energy_invariant(const vehicle::MeterReading& r,
-                                    const vehicle::VehicleParams& p, double elapsed_s) {
+inline void expect_energy_invariant(const vehicle::MeterReading& r, const vehicle::VehicleParams& p,
+                                    double elapsed_s) {
   const double expected = p.power_terrestrial * r.ground_time_s + p.power_aerial * r.air_time_s;
   EXPECT_NEAR(r.energy_used, expected, 0.005 * expected + 1e-9);
   EXPECT_NEAR(r.time_used_s(), elapsed_s, 1e-6);
