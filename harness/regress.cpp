@@ -42,8 +42,8 @@ bool RegressResult::regressed() const {
 }
 
 RegressResult compare_sweeps(const RegressOptions& o) {
-  const auto base_expected = expected_runs({o.baseline});
-  const auto cur_expected = expected_runs({o.current});
+  auto base_expected = expected_runs({o.baseline});
+  auto cur_expected = expected_runs({o.current});
   const auto base_rows = read_rows(base_expected);
   const auto cur_rows = read_rows(cur_expected);
   RegressResult result;

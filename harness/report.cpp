@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -103,13 +104,24 @@ std::string cell_key(const std::map<std::string, std::string>& params) {
   return key;
 }
 
-std::map<std::string, SummaryRow> read_rows(const std::vector<ExpectedRun>& expected) {
+std::map<std::string, SummaryRow> read_rows(std::vector<ExpectedRun>& expected) {
+  std::vector<fs::path> folders;
+  for (const auto& e : expected)
+    if (std::find(folders.begin(), folders.end(), e.folder) == folders.end()) folders.push_back(e.folder);
   std::map<std::string, SummaryRow> rows;
-  for (const auto& e : expected) {
-    const auto file = e.folder / "runs" / e.run_id / "summary.csv";
-    if (!fs::exists(e.folder / "runs" / e.run_id / "complete") || !fs::exists(file)) continue;
-    const auto table = parse_csv(slurp(file));
-    if (!table.rows.empty()) rows[e.run_id] = parse_summary_row(table.header, table.rows[0]);
+  for (auto& e : expected) {
+    std::vector<fs::path> order{e.folder};
+    for (const auto& f : folders)
+      if (f != e.folder) order.push_back(f);
+    for (const auto& folder : order) {
+      const auto dir = folder / "runs" / e.run_id;
+      if (!fs::exists(dir / "complete") || !fs::exists(dir / "summary.csv")) continue;
+      const auto table = parse_csv(slurp(dir / "summary.csv"));
+      if (table.rows.empty()) continue;
+      rows[e.run_id] = parse_summary_row(table.header, table.rows[0]);
+      e.folder = folder;
+      break;
+    }
   }
   return rows;
 }
@@ -148,7 +160,7 @@ std::vector<Cell> build_cells(const std::vector<ExpectedRun>& expected,
 int run_report(const ReportOptions& options) {
   if (options.folders.empty())
     throw scenarios::InputError("command line", "DIR", "name at least one sweep folder");
-  const auto expected = expected_runs(options.folders);
+  auto expected = expected_runs(options.folders);
   const auto rows = read_rows(expected);
   const auto cells = build_cells(expected, rows);
   const fs::path out = options.out.empty() ? options.folders.front() / "report" : options.out;

@@ -46,8 +46,10 @@ struct Cell {
 [[nodiscard]] std::vector<Cell> build_cells(const std::vector<ExpectedRun>& expected,
                                             const std::map<std::string, SummaryRow>& rows);
 
-/// Reads every expected run's summary row that exists (key: run_id).
-[[nodiscard]] std::map<std::string, SummaryRow> read_rows(const std::vector<ExpectedRun>& expected);
+/// Reads every expected run's summary row that exists (key: run_id), looking for each run in
+/// every folder of `expected` (a shard re-run elsewhere still counts), and points each run's
+/// `folder` at the one its finished row came from.
+[[nodiscard]] std::map<std::string, SummaryRow> read_rows(std::vector<ExpectedRun>& expected);
 
 struct ReportOptions {
   std::vector<std::filesystem::path> folders;

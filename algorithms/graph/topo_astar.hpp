@@ -23,10 +23,10 @@ struct TopoStretch {
 
 struct TopoRoute {
   bool found = false;
-  double length_m = 0.0;          ///< sum of the stretches, m (0 when not found)
-  std::vector<int> nodes;         ///< graph nodes visited, in order
+  double length_m = 0.0;               ///< sum of the stretches, m (0 when not found)
+  std::vector<int> nodes;              ///< graph nodes visited, in order
   std::vector<TopoStretch> stretches;  ///< a -> first node, edges, last node -> b
-  int expansions = 0;             ///< nodes expanded by the search
+  int expansions = 0;                  ///< nodes expanded by the search
 };
 
 /// Shortest path between two nodes (A*, Euclidean heuristic). Precondition: valid ids.

@@ -22,7 +22,8 @@ namespace {
 void TopoGraphOptions::validate() const {
   if (!(node_spacing_m > 0.0)) bad("node_spacing_m", node_spacing_m, "> 0");
   if (!(connect_radius_m > 0.0)) bad("connect_radius_m", connect_radius_m, "> 0");
-  if (!(graph_distance_thres_m >= 0.0)) bad("graph_distance_thres_m", graph_distance_thres_m, ">= 0");
+  if (!(graph_distance_thres_m >= 0.0))
+    bad("graph_distance_thres_m", graph_distance_thres_m, ">= 0");
   if (!(attach_radius_m > 0.0)) bad("attach_radius_m", attach_radius_m, "> 0");
   if (attach_candidates < 1) bad("attach_candidates", attach_candidates, ">= 1");
 }
@@ -43,7 +44,8 @@ std::int64_t TopoGraph::bucket_key(const Eigen::Vector3i& b) const {
   return ((b.x() + kOffset) << 42) | ((b.y() + kOffset) << 21) | (b.z() + kOffset);
 }
 
-std::optional<int> TopoGraph::add_pose(const Eigen::Vector3d& position, vehicle::Modality modality) {
+std::optional<int> TopoGraph::add_pose(const Eigen::Vector3d& position,
+                                       vehicle::Modality modality) {
   if (!nodes_.empty() && (position - nodes_.back().position).norm() < options_.node_spacing_m)
     return std::nullopt;
   return add_node(position, modality);
@@ -114,11 +116,11 @@ bool TopoGraph::visible(const Eigen::Vector3d& a, const Eigen::Vector3d& b) cons
   const auto end = grid_.coord_to_index(b);
   if (!end || !grid_.coord_to_index(a) || grid_.state(*end) != CellState::kFree) return false;
   bool free = true;
-  const bool ok = grid_.tracer().trace(a.cast<float>(), b.cast<float>(),
-                                       [&](const octomap::OcTreeKey& k) {
-                                         free = grid_.state(k) == CellState::kFree;
-                                         return free;
-                                       });
+  const bool ok =
+      grid_.tracer().trace(a.cast<float>(), b.cast<float>(), [&](const octomap::OcTreeKey& k) {
+        free = grid_.state(k) == CellState::kFree;
+        return free;
+      });
   return ok && free;
 }
 

@@ -27,8 +27,8 @@ namespace tabv::algorithms {
 
 /// Topo-graph parameters; the paper gives none of these values (Supp. 3.1 names the rule).
 struct TopoGraphOptions {
-  double node_spacing_m = 1.0;          ///< distance along the path between nodes, m
-  double connect_radius_m = 3.0;        ///< "predefined Euclidean distance threshold", m
+  double node_spacing_m = 1.0;    ///< distance along the path between nodes, m
+  double connect_radius_m = 3.0;  ///< "predefined Euclidean distance threshold", m
   /// "the topological distance between them on the existing graph exceeds a threshold", m.
   /// Above connect_radius_m, so that nodes of one straight stretch are never cross-linked.
   double graph_distance_thres_m = 5.0;
@@ -56,7 +56,7 @@ struct TopoEdge {
 };
 
 struct TopoNode {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< where the robot was, m
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();            ///< where the robot was, m
   vehicle::Modality modality = vehicle::Modality::kTerrestrial;  ///< modality used there
   std::vector<TopoEdge> edges;
 };
@@ -74,7 +74,9 @@ class TopoGraph {
   int add_node(const Eigen::Vector3d& position, vehicle::Modality modality);
 
   [[nodiscard]] const std::vector<TopoNode>& nodes() const { return nodes_; }
-  [[nodiscard]] const TopoNode& node(int id) const { return nodes_.at(static_cast<std::size_t>(id)); }
+  [[nodiscard]] const TopoNode& node(int id) const {
+    return nodes_.at(static_cast<std::size_t>(id));
+  }
   [[nodiscard]] int size() const { return static_cast<int>(nodes_.size()); }
   [[nodiscard]] bool empty() const { return nodes_.empty(); }
   [[nodiscard]] std::size_t edge_count() const;  ///< undirected edges

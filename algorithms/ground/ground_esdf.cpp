@@ -21,16 +21,18 @@ void transform_1d(const std::vector<float>& f, std::vector<float>& d, std::vecto
     if (f[q] >= kFar) continue;  // no parabola from an unreachable sample
     while (k >= 0) {
       const int p = v[k];
-      const float s = ((f[q] + float(q) * float(q)) - (f[p] + float(p) * float(p))) /
-                      (2.0f * float(q - p));
+      const float s =
+          ((f[q] + float(q) * float(q)) - (f[p] + float(p) * float(p))) / (2.0f * float(q - p));
       if (s > z[k]) break;
       --k;
     }
     ++k;
     v[k] = q;
-    z[k] = k == 0 ? -std::numeric_limits<float>::infinity()
-                  : ((f[q] + float(q) * float(q)) - (f[v[k - 1]] + float(v[k - 1]) * float(v[k - 1]))) /
-                        (2.0f * float(q - v[k - 1]));
+    z[k] =
+        k == 0
+            ? -std::numeric_limits<float>::infinity()
+            : ((f[q] + float(q) * float(q)) - (f[v[k - 1]] + float(v[k - 1]) * float(v[k - 1]))) /
+                  (2.0f * float(q - v[k - 1]));
   }
   if (k < 0) {
     std::fill(d.begin(), d.end(), kFar);

@@ -137,7 +137,8 @@ bool GroundSegments::still_connected(int id, std::span<const std::int32_t> lost)
         }
       });
     }
-    const Eigen::Vector3i margin(kLocalMargin, kLocalMargin, kLocalMargin * std::max(1, max_step_cells_));
+    const Eigen::Vector3i margin(kLocalMargin, kLocalMargin,
+                                 kLocalMargin * std::max(1, max_step_cells_));
     lo -= margin;
     hi += margin;
     // BFS from one target over the segment's cells inside the box; all targets reached?

@@ -108,7 +108,8 @@ GroundUpdate GroundSegments::update(const MapUpdate& map_update) {
   std::vector<std::int32_t> candidates;
   for (const std::int32_t changed : map_update.changed) {
     const Eigen::Vector3i c = grid_.index_to_cell(changed);
-    for (int dz = -(headroom_cells_ - 1); dz <= 1; ++dz) queue(c + Eigen::Vector3i(0, 0, dz), candidates);
+    for (int dz = -(headroom_cells_ - 1); dz <= 1; ++dz)
+      queue(c + Eigen::Vector3i(0, 0, dz), candidates);
   }
   unqueue(candidates);
   std::vector<std::int32_t> surface_changed;

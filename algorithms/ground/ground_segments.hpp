@@ -170,7 +170,12 @@ class GroundSegments {
   enum Bits : std::uint8_t { kConsistent = 1, kSurface = 2 };
   /// Per-cell scratch bits, all zero between calls.
   enum Scratch : std::uint8_t {
-    kQueued = 1, kTracked = 2, kWasGround = 4, kVisited = 8, kLost = 16, kTarget = 32
+    kQueued = 1,
+    kTracked = 2,
+    kWasGround = 4,
+    kVisited = 8,
+    kLost = 16,
+    kTarget = 32
   };
 
   [[nodiscard]] bool compute_consistent(std::int32_t index) const;  ///< from the kSurface bits
@@ -214,7 +219,8 @@ void GroundSegments::for_each_ground_cell(const Eigen::AlignedBox3d& box, Visit&
   Eigen::Vector3i lo, hi;
   for (int i = 0; i < 3; ++i) {
     lo[i] = std::max(0, static_cast<int>(std::ceil((box.min()[i] - origin[i]) / r - 1e-9)));
-    hi[i] = std::min(dims[i] - 1, static_cast<int>(std::floor((box.max()[i] - origin[i]) / r + 1e-9)));
+    hi[i] =
+        std::min(dims[i] - 1, static_cast<int>(std::floor((box.max()[i] - origin[i]) / r + 1e-9)));
     if (lo[i] > hi[i]) return;
   }
   for (int z = lo.z(); z <= hi.z(); ++z)

@@ -36,8 +36,8 @@ std::vector<Eigen::Vector3i> body_kernel(double radius_m, double resolution_m, i
 
 void InflationOptions::validate() const {
   if (!(aerial_radius_m >= 0.0))
-    throw std::invalid_argument("InflationOptions.aerial_radius_m = " +
-                                std::to_string(aerial_radius_m) + ": must be >= 0");
+    throw std::invalid_argument(
+        "InflationOptions.aerial_radius_m = " + std::to_string(aerial_radius_m) + ": must be >= 0");
   if (!(terrestrial_radius_m >= 0.0))
     throw std::invalid_argument("InflationOptions.terrestrial_radius_m = " +
                                 std::to_string(terrestrial_radius_m) + ": must be >= 0");
@@ -64,8 +64,7 @@ std::uint8_t InflatedViews::wanted(std::int32_t index) const {
   if (grid_.state(index) != CellState::kOccupied) return 0;
   const Eigen::Vector3i c = grid_.index_to_cell(index);
   // Supports ground (the cell directly above is a ground cell): not inflated (Fig. 3(b)).
-  const bool support =
-      c.z() + 1 < grid_.dims().z() && ground_.is_ground(index + grid_.stride(2));
+  const bool support = c.z() + 1 < grid_.dims().z() && ground_.is_ground(index + grid_.stride(2));
   return support ? kAerial : kAerial | kBody;
 }
 
@@ -104,8 +103,8 @@ bool InflatedViews::aerial_line_free(const Eigen::Vector3d& a, const Eigen::Vect
   const auto end = grid_.coord_to_index(b);
   if (!end || !grid_.coord_to_index(a) || !aerial_free(*end)) return false;
   bool free = true;
-  const bool ok = grid_.tracer().trace(
-      a.cast<float>(), b.cast<float>(), [&](const octomap::OcTreeKey& k) {
+  const bool ok =
+      grid_.tracer().trace(a.cast<float>(), b.cast<float>(), [&](const octomap::OcTreeKey& k) {
         free = grid_.contains(k) && aerial_free(grid_.key_to_index(k));
         return free;
       });

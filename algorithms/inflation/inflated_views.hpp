@@ -47,8 +47,8 @@ class InflatedViews {
   InflatedViews(const OccupancyGrid& grid, const GroundSegments& ground,
                 const InflationOptions& options = {});
 
-  /// Brings both views up to date after `grid` returned `map_update` and `ground.update(map_update)`
-  /// returned `ground_update` (call in that order, every update).
+  /// Brings both views up to date after `grid` returned `map_update` and
+  /// `ground.update(map_update)` returned `ground_update` (call in that order, every update).
   void update(const MapUpdate& map_update, const GroundUpdate& ground_update);
 
   // ---- Aerial view -----------------------------------------------------------------------
@@ -97,11 +97,11 @@ class InflatedViews {
   const OccupancyGrid& grid_;
   const GroundSegments& ground_;
   InflationOptions options_;
-  std::vector<Eigen::Vector3i> aerial_ball_;   ///< cell offsets of the aerial kernel
-  std::vector<Eigen::Vector3i> body_kernel_;   ///< xy disc x dz in [-(headroom - 1), 0]
-  std::vector<std::uint16_t> aerial_count_;    ///< aerial view: balls covering the cell
-  std::vector<std::uint16_t> body_count_;      ///< terrestrial view: kernels covering the cell
-  std::vector<std::uint8_t> applied_;          ///< per cell: Applied bits in effect
+  std::vector<Eigen::Vector3i> aerial_ball_;  ///< cell offsets of the aerial kernel
+  std::vector<Eigen::Vector3i> body_kernel_;  ///< xy disc x dz in [-(headroom - 1), 0]
+  std::vector<std::uint16_t> aerial_count_;   ///< aerial view: balls covering the cell
+  std::vector<std::uint16_t> body_count_;     ///< terrestrial view: kernels covering the cell
+  std::vector<std::uint8_t> applied_;         ///< per cell: Applied bits in effect
 };
 
 }  // namespace tabv::algorithms

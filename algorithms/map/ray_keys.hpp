@@ -5,9 +5,9 @@
 // Mirrors OctoMap 1.9 (OcTreeBaseImpl.h/.hxx): key = floor(coord / res) + 32768
 // (coordToKeyChecked) and computeRayKeys (Amanatides & Woo 3-D DDA), with the same float /
 // double mix of arithmetic, so that the keys agree bit for bit (tests/algorithms/
-// ray_keys_test.cpp compares both on random rays). Being inline and tree-free, it avoids
-// KeyRay's copies: ~0.1 us per 3.5 m ray against 0.36 us for computeRayKeys
-// (../shared/notes/dependencies.md).
+// ray_keys_test.cpp compares both on random rays). The grid's walk (trace_indices) keeps the
+// DDA state in registers and steps a linear index: ~0.16 us per 3.5 m ray against ~0.35 us
+// for computeRayKeys (tests/bench/bench_map.cpp, BM_RayKeys).
 
 #include <Eigen/Core>
 #include <cmath>

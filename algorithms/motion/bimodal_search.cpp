@@ -13,9 +13,13 @@ namespace {
 
 using vehicle::Modality;
 
-std::int32_t node_id(std::int32_t cell, Modality m) { return cell * 2 + (m == Modality::kAerial ? 1 : 0); }
+std::int32_t node_id(std::int32_t cell, Modality m) {
+  return cell * 2 + (m == Modality::kAerial ? 1 : 0);
+}
 std::int32_t node_cell(std::int32_t id) { return id / 2; }
-Modality node_modality(std::int32_t id) { return (id & 1) ? Modality::kAerial : Modality::kTerrestrial; }
+Modality node_modality(std::int32_t id) {
+  return (id & 1) ? Modality::kAerial : Modality::kTerrestrial;
+}
 
 struct Entry {
   float f;
@@ -43,8 +47,14 @@ void SearchScratch::begin(std::size_t nodes) {
 BimodalSearch::BimodalSearch(const OccupancyGrid& map, const GroundSegments& ground,
                              const InflatedViews& views, const vehicle::VehicleParams& params,
                              const MotionPlannerOptions& options, SearchScratch* scratch)
-    : map_(map), ground_(ground), views_(views), params_(params), options_(options), scratch_(scratch) {
-  takeoff_cells_ = std::max(1, static_cast<int>(std::lround(options.takeoff_height_m / map.resolution())));
+    : map_(map),
+      ground_(ground),
+      views_(views),
+      params_(params),
+      options_(options),
+      scratch_(scratch) {
+  takeoff_cells_ =
+      std::max(1, static_cast<int>(std::lround(options.takeoff_height_m / map.resolution())));
 }
 
 bool BimodalSearch::drivable(std::int32_t cell) const {
@@ -92,7 +102,8 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
   const double switch_cost = options_.mode_switch_cost_s * pa * air_factor;
   // A take-off climbs takeoff_height at the controller's climb speed (vehicle/controller.hpp,
   // TransitionOptions::climb_speed_mps = 0.5 m/s), metered as aerial.
-  const double takeoff_cost = switch_cost + options_.takeoff_height_m / kClimbSpeedMps * pa * air_factor;
+  const double takeoff_cost =
+      switch_cost + options_.takeoff_height_m / kClimbSpeedMps * pa * air_factor;
   // A landing descends the same height in the air.
   const double landing_cost = switch_cost + options_.takeoff_height_m * per_m_air;
   // Admissible lower bounds on the cost to go (Euclidean distance at the cheapest rate, plus
@@ -124,7 +135,9 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
     if (!goal_rolls) return w * h;
     if (m == Modality::kAerial) {
       const Eigen::Vector3i out = (land_lo - c).cwiseMax(c - land_hi).cwiseMax(0);
-      return w * (h + switch_cost + std::min(air_extra * out.cast<double>().norm() * res, landing_cost + takeoff_cost));
+      return w *
+             (h + switch_cost +
+              std::min(air_extra * out.cast<double>().norm() * res, landing_cost + takeoff_cost));
     }
     return w * (ground_.segment_id(cell) == goal_segment ? h : h + 2.0 * switch_cost);
   };
@@ -160,7 +173,8 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
         if (dx || dy || dz)
-          air_moves.push_back({{dx, dy, dz}, res * std::sqrt(double(dx * dx + dy * dy + dz * dz)) * per_m_air});
+          air_moves.push_back(
+              {{dx, dy, dz}, res * std::sqrt(double(dx * dx + dy * dy + dz * dz)) * per_m_air});
 
   while (!open.empty()) {
     const Entry e = open.top();
@@ -183,7 +197,8 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
         // diagonal move needs both cells it passes between drivable too (no corner cutting).
         std::int32_t next[3][3];
         for (int dx = -1; dx <= 1; ++dx)
-          for (int dy = -1; dy <= 1; ++dy) next[dx + 1][dy + 1] = (dx || dy) ? ground_neighbour(c, dx, dy) : -1;
+          for (int dy = -1; dy <= 1; ++dy)
+            next[dx + 1][dy + 1] = (dx || dy) ? ground_neighbour(c, dx, dy) : -1;
         for (int dx = -1; dx <= 1; ++dx)
           for (int dy = -1; dy <= 1; ++dy) {
             const std::int32_t ni = next[dx + 1][dy + 1];
@@ -210,7 +225,8 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
         const Eigen::Vector3i g = c - Eigen::Vector3i(0, 0, takeoff_cells_);
         if (map_.contains_cell(g)) {
           const std::int32_t gi = map_.cell_to_index(g);
-          if (drivable(gi) && takeoff_cell(gi) == cell) relax(e.id, e.g, gi, Modality::kTerrestrial, landing_cost);
+          if (drivable(gi) && takeoff_cell(gi) == cell)
+            relax(e.id, e.g, gi, Modality::kTerrestrial, landing_cost);
         }
       }
     }
@@ -219,7 +235,8 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
     result.status = MotionStatus::kNoPath;
     return result;
   }
-  for (std::int32_t id = goal_id; id >= 0; id = nodes.parent(id)) result.path.push_back({node_cell(id), node_modality(id)});
+  for (std::int32_t id = goal_id; id >= 0; id = nodes.parent(id))
+    result.path.push_back({node_cell(id), node_modality(id)});
   std::reverse(result.path.begin(), result.path.end());
   result.status = MotionStatus::kOk;
   return result;

@@ -47,11 +47,16 @@ std::int32_t snap(const OccupancyGrid& map, std::int32_t cell, int radius, Ok&& 
 
 const char* to_string(MotionStatus s) {
   switch (s) {
-    case MotionStatus::kOk: return "ok";
-    case MotionStatus::kStartBlocked: return "start_blocked";
-    case MotionStatus::kGoalBlocked: return "goal_blocked";
-    case MotionStatus::kNoPath: return "no_path";
-    case MotionStatus::kBudgetExhausted: return "budget_exhausted";
+    case MotionStatus::kOk:
+      return "ok";
+    case MotionStatus::kStartBlocked:
+      return "start_blocked";
+    case MotionStatus::kGoalBlocked:
+      return "goal_blocked";
+    case MotionStatus::kNoPath:
+      return "no_path";
+    case MotionStatus::kBudgetExhausted:
+      return "budget_exhausted";
   }
   return "unknown";
 }
@@ -59,7 +64,8 @@ const char* to_string(MotionStatus s) {
 void MotionPlannerOptions::validate() const {
   const auto check = [](const char* name, double value, bool ok) {
     if (!std::isfinite(value) || !ok)
-      throw std::invalid_argument(std::string("MotionPlannerOptions.") + name + " = " + std::to_string(value));
+      throw std::invalid_argument(std::string("MotionPlannerOptions.") + name + " = " +
+                                  std::to_string(value));
   };
   check("aerial_penalty", aerial_penalty, aerial_penalty > 0.0);
   check("mode_switch_cost_s", mode_switch_cost_s, mode_switch_cost_s >= 0.0);
@@ -92,7 +98,8 @@ BimodalMotionPlanner::~BimodalMotionPlanner() = default;
 MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal& goal) const {
   MotionPlan plan;
   const BimodalSearch search(map_, ground_, views_, params_, options_, scratch_.get());
-  const int snap_cells = std::max(1, static_cast<int>(std::lround(options_.goal_snap_m / map_.resolution())));
+  const int snap_cells =
+      std::max(1, static_cast<int>(std::lround(options_.goal_snap_m / map_.resolution())));
   auto drivable = [&](std::int32_t c) { return search.drivable(c); };
   auto ground_ok = [&](std::int32_t c) { return ground_.is_ground(c) && views_.traversable(c); };
   auto flyable = [&](std::int32_t c) { return search.flyable(c); };
@@ -111,7 +118,12 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
   PathPoint from{-1, start.modality};
   if (start.modality == Modality::kTerrestrial) {
     const auto g = ground_.ground_cell_below(start.position);
-    from.cell = snap(map_, g ? *g : surface_cell(start.position, params_.rest_height_m()), snap_cells, ground_ok);
+    const std::int32_t under = g ? *g : surface_cell(start.position, params_.rest_height_m());
+    from.cell = snap(map_, under, snap_cells, ground_ok);
+    // Rolling where no ground is near (a tread, a patch too small to be ground, a segment
+    // the map has since shrunk): the plan starts with a take-off from where the vehicle is.
+    if (from.cell < 0 && under >= 0 && ground_.is_surface(under))
+      from = {search.takeoff_cell(under), Modality::kAerial};
   } else {
     from.cell = snap(map_, index_of(start.position), snap_cells, flyable);
   }
@@ -123,11 +135,13 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
   PathPoint to{-1, goal.modality};
   if (goal.modality == Modality::kTerrestrial) {
     const auto g = ground_.ground_cell_below(goal.sensor_position);
-    to.cell = snap(map_, g ? *g : surface_cell(goal.sensor_position, params_.sensor_height_ground_m), snap_cells,
-                   drivable);
+    to.cell =
+        snap(map_, g ? *g : surface_cell(goal.sensor_position, params_.sensor_height_ground_m),
+             snap_cells, drivable);
   } else {
-    to.cell = snap(map_, index_of(goal.sensor_position - Eigen::Vector3d(0, 0, params_.sensor_mount_z_m())),
-                   snap_cells, flyable);
+    to.cell = snap(
+        map_, index_of(goal.sensor_position - Eigen::Vector3d(0, 0, params_.sensor_mount_z_m())),
+        snap_cells, flyable);
   }
   if (to.cell < 0) {
     plan.status = MotionStatus::kGoalBlocked;
@@ -141,14 +155,17 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
 
   const PathShortcut shortcut(map_, ground_, views_, search, params_);
   auto traj = std::make_unique<PiecewiseTrajectory>();
-  const PieceLimits ground_limits{0.95 * params_.max_speed_terrestrial_mps, params_.max_accel_terrestrial_mps2,
-                                  0.95 * params_.max_yaw_rate_terrestrial_radps, params_.max_yaw_accel_radps2};
+  const PieceLimits ground_limits{
+      0.95 * params_.max_speed_terrestrial_mps, params_.max_accel_terrestrial_mps2,
+      0.95 * params_.max_yaw_rate_terrestrial_radps, params_.max_yaw_accel_radps2};
   const PieceLimits air_limits{0.95 * params_.max_speed_aerial_mps, params_.max_accel_aerial_mps2,
-                               0.95 * params_.max_yaw_rate_aerial_radps, params_.max_yaw_accel_radps2};
+                               0.95 * params_.max_yaw_rate_aerial_radps,
+                               params_.max_yaw_accel_radps2};
   Eigen::Vector3d here = start.position;
   double yaw = start.yaw;
   Modality mode = start.modality;
-  auto add = [&](const Eigen::Vector3d& p, double y, Modality m, const PieceLimits& l, double min_s = 0.0) {
+  auto add = [&](const Eigen::Vector3d& p, double y, Modality m, const PieceLimits& l,
+                 double min_s = 0.0) {
     traj->append(here, p, yaw, y, m, l, min_s);
     here = p;
     yaw = traj->end_yaw();
@@ -174,11 +191,14 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
       // A take-off rises to the take-off cell; a landing descends onto the ground cell: the
       // controller's transitions (straight up / straight down), given time to happen.
       const Eigen::Vector3d p = shortcut.position(found.path[i]);
-      if (m == Modality::kAerial) add(p, yaw, Modality::kAerial, air_limits, options_.takeoff_hold_s);
-      else add(p, yaw, Modality::kTerrestrial, ground_limits, options_.landing_hold_s);
+      if (m == Modality::kAerial)
+        add(p, yaw, Modality::kAerial, air_limits, options_.takeoff_hold_s);
+      else
+        add(p, yaw, Modality::kTerrestrial, ground_limits, options_.landing_hold_s);
     }
     std::vector<Eigen::Vector3d> points;
-    for (const std::int32_t v : shortcut.simplify(found.path, i, j)) points.push_back(shortcut.position({v, m}));
+    for (const std::int32_t v : shortcut.simplify(found.path, i, j))
+      points.push_back(shortcut.position({v, m}));
     if (i == 0 && in_start_cell(found.path[0])) points.erase(points.begin());
 
     if (m == Modality::kTerrestrial) {
@@ -216,7 +236,8 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
   }
   // Face the viewpoint (in place; on the wheels a turn in place, in the air a hover turn).
   const PieceLimits& end_limits = mode == Modality::kAerial ? air_limits : ground_limits;
-  if (traj->empty() || std::abs(wrap_pi(goal.yaw - yaw)) > kYawEpsilon) add(here, goal.yaw, mode, end_limits);
+  if (traj->empty() || std::abs(wrap_pi(goal.yaw - yaw)) > kYawEpsilon)
+    add(here, goal.yaw, mode, end_limits);
   plan.trajectory = std::move(traj);
   return plan;
 }

@@ -22,9 +22,9 @@ class SearchScratch;
 
 /// Where the vehicle is when the plan starts.
 struct MotionStart {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< body centre, m
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s
-  double yaw = 0.0;                                    ///< rad
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();            ///< body centre, m
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();            ///< m/s
+  double yaw = 0.0;                                              ///< rad
   vehicle::Modality modality = vehicle::Modality::kTerrestrial;  ///< the real modality now
 };
 
@@ -73,7 +73,8 @@ struct MotionPlannerOptions {
   /// trajectory's next terrestrial piece must not start before the vehicle rolls.
   double takeoff_hold_s = 1.5;
   double landing_hold_s = 2.5;
-  /// Goal tolerance: a goal cell that is blocked is replaced by the nearest free cell within this, m.
+  /// Goal tolerance: a goal cell that is blocked is replaced by the nearest free cell within this,
+  /// m.
   double goal_snap_m = 0.3;
   /// Search budget: at most this many node expansions (determinism: no wall-clock limit).
   int max_expansions = 400000;

@@ -59,8 +59,8 @@ bool PathShortcut::air_line_ok(std::int32_t a, std::int32_t b) const {
   return views_.aerial_line_free(map_.index_to_coord(a), map_.index_to_coord(b));
 }
 
-std::vector<std::int32_t> PathShortcut::simplify(const std::vector<PathPoint>& path, std::size_t first,
-                                                 std::size_t last) const {
+std::vector<std::int32_t> PathShortcut::simplify(const std::vector<PathPoint>& path,
+                                                 std::size_t first, std::size_t last) const {
   std::vector<std::int32_t> out{path[first].cell};
   const bool air = path[first].modality == vehicle::Modality::kAerial;
   std::size_t i = first;

@@ -21,8 +21,8 @@ class PathShortcut {
   [[nodiscard]] Eigen::Vector3d position(const PathPoint& p) const;
 
   /// The vertices of path[first..last] (one modality) after shortcutting, first and last kept.
-  [[nodiscard]] std::vector<std::int32_t> simplify(const std::vector<PathPoint>& path, std::size_t first,
-                                                   std::size_t last) const;
+  [[nodiscard]] std::vector<std::int32_t> simplify(const std::vector<PathPoint>& path,
+                                                   std::size_t first, std::size_t last) const;
 
   /// Whether a straight terrestrial drive between two ground cells stays drivable: every
   /// column the xy segment between their centres passes through holds a drivable cell within

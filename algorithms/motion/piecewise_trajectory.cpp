@@ -21,14 +21,15 @@ double wrap_pi(double a) {
 
 double min_jerk_duration(double length_m, double turn_rad, const PieceLimits& l) {
   const double turn = std::abs(turn_rad);
-  return std::max({kPeakVel * length_m / l.max_speed_mps, std::sqrt(kPeakAcc * length_m / l.max_accel_mps2),
-                   kPeakVel * turn / l.max_yaw_rate_radps, std::sqrt(kPeakAcc * turn / l.max_yaw_accel_radps2),
-                   1e-3});
+  return std::max({kPeakVel * length_m / l.max_speed_mps,
+                   std::sqrt(kPeakAcc * length_m / l.max_accel_mps2),
+                   kPeakVel * turn / l.max_yaw_rate_radps,
+                   std::sqrt(kPeakAcc * turn / l.max_yaw_accel_radps2), 1e-3});
 }
 
-void PiecewiseTrajectory::append(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double yaw0,
-                                 double yaw1, vehicle::Modality modality, const PieceLimits& limits,
-                                 double min_duration_s) {
+void PiecewiseTrajectory::append(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                 double yaw0, double yaw1, vehicle::Modality modality,
+                                 const PieceLimits& limits, double min_duration_s) {
   TrajectoryPiece p;
   p.t0 = duration();
   p.p0 = pieces_.empty() ? from : pieces_.back().p1;
@@ -36,7 +37,8 @@ void PiecewiseTrajectory::append(const Eigen::Vector3d& from, const Eigen::Vecto
   p.yaw0 = pieces_.empty() ? yaw0 : pieces_.back().yaw1;
   p.yaw1 = p.yaw0 + wrap_pi(yaw1 - p.yaw0);
   p.modality = modality;
-  p.duration = std::max(min_duration_s, min_jerk_duration((p.p1 - p.p0).norm(), p.yaw1 - p.yaw0, limits));
+  p.duration =
+      std::max(min_duration_s, min_jerk_duration((p.p1 - p.p0).norm(), p.yaw1 - p.yaw0, limits));
   pieces_.push_back(p);
 }
 

@@ -8,10 +8,14 @@ namespace tabv::algorithms {
 
 const char* to_string(EstimateStage s) {
   switch (s) {
-    case EstimateStage::kStraightLine: return "straight_line";
-    case EstimateStage::kVoxel: return "voxel";
-    case EstimateStage::kTopoGraph: return "topo_graph";
-    case EstimateStage::kInfeasible: return "infeasible";
+    case EstimateStage::kStraightLine:
+      return "straight_line";
+    case EstimateStage::kVoxel:
+      return "voxel";
+    case EstimateStage::kTopoGraph:
+      return "topo_graph";
+    case EstimateStage::kInfeasible:
+      return "infeasible";
   }
   return "?";
 }

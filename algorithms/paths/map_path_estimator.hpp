@@ -51,7 +51,7 @@ struct PathEstimateOptions {
   /// Supp. 3.2 dis_thres: straight lines shorter than this try the voxel map first, m
   /// (not given; 5 m: a few sensor ranges' worth of local detail).
   double dis_thres_m = 5.0;
-  VoxelSearchOptions voxel;  ///< stage i) budget and box
+  VoxelSearchOptions voxel;                        ///< stage i) budget and box
   Eigen::Vector3d home = Eigen::Vector3d::Zero();  ///< the home station p_H, m
 
   /// Throws std::invalid_argument naming the first bad field.
@@ -117,7 +117,8 @@ class MapPathEstimator final : public PathEstimator {
     std::size_t operator()(const CacheKey& k) const {
       const auto a = static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.lo));
       const auto b = static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.hi));
-      return std::hash<std::uint64_t>{}(((a << 32) | b) * 3 + static_cast<std::uint64_t>(k.modality));
+      return std::hash<std::uint64_t>{}(((a << 32) | b) * 3 +
+                                        static_cast<std::uint64_t>(k.modality));
     }
   };
   struct CacheEntry {

@@ -12,22 +12,27 @@ namespace tabv::algorithms {
 
 const char* to_string(SearchStatus s) {
   switch (s) {
-    case SearchStatus::kFound: return "found";
-    case SearchStatus::kNoPath: return "no_path";
-    case SearchStatus::kBudgetExhausted: return "budget_exhausted";
-    case SearchStatus::kBadEndpoint: return "bad_endpoint";
-    case SearchStatus::kDifferentSegments: return "different_segments";
+    case SearchStatus::kFound:
+      return "found";
+    case SearchStatus::kNoPath:
+      return "no_path";
+    case SearchStatus::kBudgetExhausted:
+      return "budget_exhausted";
+    case SearchStatus::kBadEndpoint:
+      return "bad_endpoint";
+    case SearchStatus::kDifferentSegments:
+      return "different_segments";
   }
   return "?";
 }
 
 void VoxelSearchOptions::validate() const {
   if (max_expansions < 1)
-    throw std::invalid_argument("VoxelSearchOptions.max_expansions = " +
-                                std::to_string(max_expansions) + ": must be >= 1");
+    throw std::invalid_argument(
+        "VoxelSearchOptions.max_expansions = " + std::to_string(max_expansions) + ": must be >= 1");
   if (!(box_margin_m >= 0.0))
-    throw std::invalid_argument("VoxelSearchOptions.box_margin_m = " +
-                                std::to_string(box_margin_m) + ": must be >= 0");
+    throw std::invalid_argument(
+        "VoxelSearchOptions.box_margin_m = " + std::to_string(box_margin_m) + ": must be >= 0");
   if (!(terrestrial_max_drop_m >= 0.0))
     throw std::invalid_argument("VoxelSearchOptions.terrestrial_max_drop_m = " +
                                 std::to_string(terrestrial_max_drop_m) + ": must be >= 0");
@@ -43,13 +48,15 @@ VoxelAstar::VoxelAstar(const InflatedViews& views, const VoxelSearchOptions& opt
       for (int dx = -1; dx <= 1; ++dx)
         if (dx != 0 || dy != 0 || dz != 0)
           aerial_steps_.push_back(
-              {{dx, dy, dz}, static_cast<float>(res * std::sqrt(double(dx * dx + dy * dy + dz * dz)))});
+              {{dx, dy, dz},
+               static_cast<float>(res * std::sqrt(double(dx * dx + dy * dy + dz * dz)))});
   for (int dz = -step; dz <= step; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
         if (dx != 0 || dy != 0)
           terrestrial_steps_.push_back(
-              {{dx, dy, dz}, static_cast<float>(res * std::sqrt(double(dx * dx + dy * dy + dz * dz)))});
+              {{dx, dy, dz},
+               static_cast<float>(res * std::sqrt(double(dx * dx + dy * dy + dz * dz)))});
 }
 
 void VoxelAstar::next_generation() {
@@ -66,7 +73,8 @@ void VoxelAstar::next_generation() {
   ++generation_;
 }
 
-VoxelAstar::CellBox VoxelAstar::search_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+VoxelAstar::CellBox VoxelAstar::search_box(const Eigen::Vector3d& a,
+                                           const Eigen::Vector3d& b) const {
   const OccupancyGrid& grid = views_.grid();
   const double res = grid.resolution();
   const Eigen::Vector3d origin = grid.index_to_coord(0);
@@ -75,8 +83,8 @@ VoxelAstar::CellBox VoxelAstar::search_box(const Eigen::Vector3d& a, const Eigen
   CellBox box;
   for (int i = 0; i < 3; ++i) {
     box.lo[i] = std::max(0, static_cast<int>(std::floor((lo[i] - origin[i]) / res + 0.5)));
-    box.hi[i] = std::min(grid.dims()[i] - 1,
-                         static_cast<int>(std::floor((hi[i] - origin[i]) / res + 0.5)));
+    box.hi[i] =
+        std::min(grid.dims()[i] - 1, static_cast<int>(std::floor((hi[i] - origin[i]) / res + 0.5)));
   }
   return box;
 }
@@ -182,11 +190,12 @@ VoxelPath VoxelAstar::aerial(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
     path.cells = {*start};
     return path;
   }
-  path = search(*start, *goal, search_box(a, b), aerial_steps_,
-                [this](std::int32_t i) { return views_.aerial_free(i); }, octile_3d);
+  path = search(
+      *start, *goal, search_box(a, b), aerial_steps_,
+      [this](std::int32_t i) { return views_.aerial_free(i); }, octile_3d);
   if (path.status == SearchStatus::kFound)
-    path.length_m += (a - grid.index_to_coord(*start)).norm() +
-                     (grid.index_to_coord(*goal) - b).norm();
+    path.length_m +=
+        (a - grid.index_to_coord(*start)).norm() + (grid.index_to_coord(*goal) - b).norm();
   return path;
 }
 

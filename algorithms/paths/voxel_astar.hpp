@@ -23,8 +23,8 @@ namespace tabv::algorithms {
 
 struct VoxelSearchOptions {
   /// Node expansions before the search gives up with kBudgetExhausted. Replaces the paper's
-  /// "time threshold" (Supp. 3.2 i; not given). 8000 expansions: about 1-2 ms of one core,
-  /// enough for a detour through a door within dis_thres (tests/bench/bench_paths.cpp).
+  /// "time threshold" (Supp. 3.2 i; not given). 8000 expansions: at most a few ms of one
+  /// core, enough for a detour through a door within dis_thres (tests/bench/bench_paths.cpp).
   int max_expansions = 8000;
   double box_margin_m = 1.5;  ///< search box = bbox(a, b) grown by this, m (not given)
   /// Terrestrial search: how far below a query point its ground cell may be, m. Covers a
@@ -43,10 +43,10 @@ struct VoxelSearchOptions {
 };
 
 enum class SearchStatus : std::uint8_t {
-  kFound,            ///< a path; length_m is its length
-  kNoPath,           ///< the search space (inside the box) holds no path
-  kBudgetExhausted,  ///< max_expansions reached before the goal
-  kBadEndpoint,      ///< an end is outside the grid, not free, or (terrestrial) not on ground
+  kFound,              ///< a path; length_m is its length
+  kNoPath,             ///< the search space (inside the box) holds no path
+  kBudgetExhausted,    ///< max_expansions reached before the goal
+  kBadEndpoint,        ///< an end is outside the grid, not free, or (terrestrial) not on ground
   kDifferentSegments,  ///< terrestrial: the ends stand on different ground segments: no
                        ///< ground path exists anywhere in the current map
 };
@@ -55,9 +55,9 @@ enum class SearchStatus : std::uint8_t {
 
 struct VoxelPath {
   SearchStatus status = SearchStatus::kNoPath;
-  double length_m = 0.0;              ///< valid when status == kFound
+  double length_m = 0.0;  ///< valid when status == kFound
   int expansions = 0;
-  std::vector<std::int32_t> cells;    ///< grid indices start .. goal when found
+  std::vector<std::int32_t> cells;  ///< grid indices start .. goal when found
 };
 
 class VoxelAstar {
@@ -94,7 +94,8 @@ class VoxelAstar {
   /// status, expansions, cells and the cell-to-cell length.
   template <class Passable, class Heuristic>
   VoxelPath search(std::int32_t start, std::int32_t goal, const CellBox& box,
-                   const std::vector<Step>& steps, Passable&& passable, Heuristic&& heuristic_cells);
+                   const std::vector<Step>& steps, Passable&& passable,
+                   Heuristic&& heuristic_cells);
   [[nodiscard]] CellBox search_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   void next_generation();
 

@@ -1,6 +1,8 @@
 #include "algorithms/viewpoint/yaw_optimizer.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <numbers>
 
 namespace tabv::algorithms {
@@ -23,16 +25,38 @@ bool window_contains(const YawWindow& window, double yaw_rad) {
 
 YawChoice best_yaw(std::span<const YawWindow> windows, std::span<const std::int32_t> weights,
                    double reference_yaw_rad, double step_rad) {
-  // Candidates k = 0, +1, -1, +2, -2, ... until the circle is covered once.
+  // Candidates k = 0, +1, -1, +2, -2, ... until the circle is covered once: k in [k_min,
+  // k_max]. Rather than testing every (yaw, window) pair, each window adds its weight to the
+  // k range it spans (for each of its three 2 pi images); only a range's two end candidates
+  // are checked with window_contains, so the scores equal the pairwise test exactly.
   const int count = std::max(1, static_cast<int>(std::ceil(2.0 * kPi / step_rad - 1e-9)));
+  const int k_max = count / 2;           // i = count - 1 (odd) or the last +k
+  const int k_min = -((count - 1) / 2);  // the last -k
+  auto yaw_of = [&](int k) { return wrap_angle(reference_yaw_rad + k * step_rad); };
+  std::vector<std::int32_t> score(static_cast<std::size_t>(k_max - k_min + 1), 0);
+  std::int32_t everywhere = 0;  // windows holding every yaw
+  constexpr double kMargin = 1e-6;
+  for (const YawWindow& w : windows) {
+    const std::int32_t weight = weights[static_cast<std::size_t>(w.target)];
+    if (w.half_width_rad >= kPi) {
+      everywhere += weight;
+      continue;
+    }
+    const double centre = wrap_angle(w.azimuth_rad - reference_yaw_rad);
+    for (const double shift : {-2.0 * kPi, 0.0, 2.0 * kPi}) {
+      const int lo = std::max(k_min, static_cast<int>(std::ceil((centre + shift - w.half_width_rad - kMargin) / step_rad)));
+      const int hi = std::min(k_max, static_cast<int>(std::floor((centre + shift + w.half_width_rad + kMargin) / step_rad)));
+      for (int k = lo; k <= hi; ++k) {
+        if ((k == lo || k == hi) && !window_contains(w, yaw_of(k))) continue;
+        score[static_cast<std::size_t>(k - k_min)] += weight;
+      }
+    }
+  }
   YawChoice best{wrap_angle(reference_yaw_rad), -1};
   for (int i = 0; i < count; ++i) {
     const int k = (i % 2 == 1) ? (i + 1) / 2 : -(i / 2);
-    const double yaw = wrap_angle(reference_yaw_rad + k * step_rad);
-    std::int32_t ig = 0;
-    for (const YawWindow& w : windows)
-      if (window_contains(w, yaw)) ig += weights[static_cast<std::size_t>(w.target)];
-    if (ig > best.ig) best = {yaw, ig};  // strict: earlier (smaller |k|) wins ties
+    const std::int32_t ig = score[static_cast<std::size_t>(k - k_min)] + everywhere;
+    if (ig > best.ig) best = {yaw_of(k), ig};  // strict: earlier (smaller |k|) wins ties
   }
   return best;
 }

@@ -27,8 +27,7 @@ struct TwoLevel {
   void paint_floor(VoxelPainter& p) const { p.occupied({{0, 0, 0}, {39, 29, 0}}); }
   void paint_platform(VoxelPainter& p) const { p.occupied({{24, 0, 10}, {39, 29, 10}}); }
   void paint_stairs(VoxelPainter& p) const {
-    for (int k = 0; k < 4; ++k)
-      p.occupied({{16 + 2 * k, 0, 1}, {17 + 2 * k, 9, kRise * (k + 1)}});
+    for (int k = 0; k < 4; ++k) p.occupied({{16 + 2 * k, 0, 1}, {17 + 2 * k, 9, kRise * (k + 1)}});
   }
   MapUpdate build() {
     VoxelPainter p(grid);
@@ -38,7 +37,9 @@ struct TwoLevel {
     paint_stairs(p);
     return p.apply(grid);
   }
-  [[nodiscard]] std::int32_t index(int x, int y, int z) const { return grid.cell_to_index({x, y, z}); }
+  [[nodiscard]] std::int32_t index(int x, int y, int z) const {
+    return grid.cell_to_index({x, y, z});
+  }
 };
 
 TEST(GroundSegmentsTest, TwoLevelMapHasFloorAndPlatformSegmentsWithTreadsRejected) {
@@ -220,9 +221,9 @@ TEST(GroundSegmentsTest, RandomObstaclesAddedAndClearedMatchAFreshSegmentation) 
       // A thin wall (splits segments) or a block (a small raised segment on top).
       const bool wall = coin(rng) < 2;
       const Eigen::Vector3i lo(x(rng), y(rng), 1);
-      const Eigen::Vector3i size = wall ? (coin(rng) < 2 ? Eigen::Vector3i(0, len(rng), 6)
-                                                          : Eigen::Vector3i(len(rng), 0, 6))
-                                        : Eigen::Vector3i(3 + coin(rng), 3 + coin(rng), h(rng) - 1);
+      const Eigen::Vector3i size =
+          wall ? (coin(rng) < 2 ? Eigen::Vector3i(0, len(rng), 6) : Eigen::Vector3i(len(rng), 0, 6))
+               : Eigen::Vector3i(3 + coin(rng), 3 + coin(rng), h(rng) - 1);
       const CellBox b{lo, (lo + size).cwiseMin(Eigen::Vector3i(35, 27, 7))};
       placed.push_back(b);
       p.occupied(b);
@@ -233,7 +234,8 @@ TEST(GroundSegmentsTest, RandomObstaclesAddedAndClearedMatchAFreshSegmentation) 
     // Reported changes over the step's updates: a superset of the net changes, never a cell
     // whose status did not change in one of them (net-unchanged cells may flip and flip back).
     for (std::int32_t i = 0; i < grid.cell_count(); ++i)
-      if (before[i] != ground.is_ground(i)) ASSERT_TRUE(reported.count(i)) << "step " << step << " cell " << i;
+      if (before[i] != ground.is_ground(i))
+        ASSERT_TRUE(reported.count(i)) << "step " << step << " cell " << i;
     if (HasFatalFailure()) return;
   }
 }

@@ -50,8 +50,8 @@ TEST(InflatedViewsTest, FloorDoesNotBlockTheGroundInTheTerrestrialViewButDoesInT
   const InflatedViews views(grid, ground);  // radii 0.3 m = 3 cells
   const std::int32_t open_floor = grid.cell_to_index({5, 15, 1});
   EXPECT_TRUE(views.traversable(open_floor));
-  EXPECT_FALSE(views.aerial_free(open_floor));                       // 0.1 m above the floor
-  EXPECT_TRUE(views.aerial_free(grid.cell_to_index({5, 15, 4})));   // 0.3 m above the floor
+  EXPECT_FALSE(views.aerial_free(open_floor));                     // 0.1 m above the floor
+  EXPECT_TRUE(views.aerial_free(grid.cell_to_index({5, 15, 4})));  // 0.3 m above the floor
   EXPECT_FALSE(views.aerial_free(grid.cell_to_index({5, 15, 3})));
   // Near the wall: blocked within 3 cells in both views.
   EXPECT_FALSE(views.traversable(grid.cell_to_index({12, 15, 1})));
@@ -71,13 +71,13 @@ TEST(InflatedViewsTest, StepWithinTheStepHeightStaysOpenHigherStepBlocks) {
   OccupancyGrid grid = test::make_grid(40, 20, 10);
   VoxelPainter p(grid);
   p.free({{0, 0, 1}, {39, 19, 9}}).occupied({{0, 0, 0}, {39, 19, 0}});
-  p.occupied({{20, 0, 1}, {39, 9, 1}});  // y < 10: a 1-cell step up at x = 20
+  p.occupied({{20, 0, 1}, {39, 9, 1}});    // y < 10: a 1-cell step up at x = 20
   p.occupied({{20, 10, 1}, {39, 19, 2}});  // y >= 10: a 2-cell step up at x = 20
   p.apply(grid);
   const GroundSegments ground(grid);
   const InflatedViews views(grid, ground);
-  EXPECT_TRUE(views.traversable(grid.cell_to_index({19, 5, 1})));   // at the foot of the low step
-  EXPECT_TRUE(views.traversable(grid.cell_to_index({20, 5, 2})));   // on it
+  EXPECT_TRUE(views.traversable(grid.cell_to_index({19, 5, 1})));    // at the foot of the low step
+  EXPECT_TRUE(views.traversable(grid.cell_to_index({20, 5, 2})));    // on it
   EXPECT_FALSE(views.traversable(grid.cell_to_index({19, 15, 1})));  // at the foot of the high one
   EXPECT_TRUE(views.traversable(grid.cell_to_index({16, 15, 1})));
 }
@@ -95,7 +95,8 @@ TEST(InflatedViewsTest, IncrementalViewsEqualBruteForceAfterEveryUpdate) {
     // Random boxes and blocks: tables (ground on top), posts, and some unknown left alone.
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3i lo(x(rng), y(rng), z(rng));
-      const Eigen::Vector3i hi = (lo + Eigen::Vector3i(3, 3, 1)).cwiseMin(Eigen::Vector3i(15, 13, 9));
+      const Eigen::Vector3i hi =
+          (lo + Eigen::Vector3i(3, 3, 1)).cwiseMin(Eigen::Vector3i(15, 13, 9));
       p.occupied({lo, hi});
     }
     const MapUpdate mu = p.apply(grid);
@@ -120,7 +121,8 @@ TEST(InflatedViewsTest, AerialLineFreeFollowsTheRayCells) {
   const InflatedViews views(grid, ground, {.aerial_radius_m = 0.1});
   EXPECT_TRUE(views.aerial_line_free(test::centre({5, 8, 5}), test::centre({35, 8, 5})));
   EXPECT_FALSE(views.aerial_line_free(test::centre({5, 2, 5}), test::centre({35, 2, 5})));
-  EXPECT_FALSE(views.aerial_line_free(test::centre({5, 5, 5}), test::centre({35, 5, 5})));  // inflated
+  EXPECT_FALSE(
+      views.aerial_line_free(test::centre({5, 5, 5}), test::centre({35, 5, 5})));  // inflated
   EXPECT_TRUE(views.aerial_line_free(test::centre({5, 6, 5}), test::centre({35, 6, 5})));
 }
 

@@ -31,9 +31,11 @@ struct Scene {
     p.occupied({{0, 20, 1}, {99, 20, 11}});
     const MapUpdate mu = p.apply(grid);
     views.update(mu, ground.update(mu));
-    for (int i = 0; i <= 10; ++i) lower.push_back(graph.add_node({0.55 + i, 1.05, 0.35}, Modality::kTerrestrial));
+    for (int i = 0; i <= 10; ++i)
+      lower.push_back(graph.add_node({0.55 + i, 1.05, 0.35}, Modality::kTerrestrial));
     turn = graph.add_node({10.55, 2.05, 0.85}, Modality::kAerial);
-    for (int i = 10; i >= 0; --i) upper.push_back(graph.add_node({0.55 + i, 3.05, 0.35}, Modality::kTerrestrial));
+    for (int i = 10; i >= 0; --i)
+      upper.push_back(graph.add_node({0.55 + i, 3.05, 0.35}, Modality::kTerrestrial));
   }
   MapPathEstimator estimator(PathEstimateOptions o = {}) {
     o.home = graph.node(lower.front()).position;
@@ -92,7 +94,8 @@ TEST(MapPathEstimatorTest, FarPointsAndBudgetHitsFallBackToTheTopoGraph) {
   EXPECT_EQ(e.stage, EstimateStage::kTopoGraph);
   EXPECT_NEAR(e.length_m, r.length_m, 1e-12);
   // With enough budget the voxel map gives a shorter, more accurate path.
-  const MapPathEstimator ample = s.estimator({.voxel = {.max_expansions = 200000, .box_margin_m = 9.0}});
+  const MapPathEstimator ample =
+      s.estimator({.voxel = {.max_expansions = 200000, .box_margin_m = 9.0}});
   e = ample.estimate(a, b, CostModality::kAerial);
   EXPECT_EQ(e.stage, EstimateStage::kVoxel);
   EXPECT_LT(e.length_m, r.length_m);
@@ -102,11 +105,12 @@ TEST(MapPathEstimatorTest, BothStagesFailingIsInfeasible) {
   Scene s;
   const MapPathEstimator est = s.estimator();
   // Outside the map (unknown): no voxel path, no visible node.
-  const PathEstimate e = est.estimate(centre({5, 5, 5}), Eigen::Vector3d(20.0, 1.0, 0.5),
-                                      CostModality::kAerial);
+  const PathEstimate e =
+      est.estimate(centre({5, 5, 5}), Eigen::Vector3d(20.0, 1.0, 0.5), CostModality::kAerial);
   EXPECT_EQ(e.stage, EstimateStage::kInfeasible);
   EXPECT_EQ(e.length_m, kInfeasibleLength);
-  EXPECT_FALSE(is_feasible_length(est.length(centre({5, 5, 5}), {20.0, 1.0, 0.5}, CostModality::kAerial)));
+  EXPECT_FALSE(
+      is_feasible_length(est.length(centre({5, 5, 5}), {20.0, 1.0, 0.5}, CostModality::kAerial)));
 }
 
 TEST(MapPathEstimatorTest, TerrestrialNeedsOneGroundSegment) {
@@ -159,7 +163,8 @@ TEST(MapPathEstimatorTest, GroupLengthsAreCachedUntilTheirClusterIsInvalidated) 
   const double after = est.group_length(3, a, 7, b, CostModality::kAerial);
   EXPECT_NE(after, first);
   // Moved group points are recomputed even without invalidation.
-  const double moved = est.group_length(3, a + Eigen::Vector3d(-0.5, 0, 0), 7, b, CostModality::kAerial);
+  const double moved =
+      est.group_length(3, a + Eigen::Vector3d(-0.5, 0, 0), 7, b, CostModality::kAerial);
   EXPECT_EQ(est.cache_hits(), 2);
   (void)moved;
 }

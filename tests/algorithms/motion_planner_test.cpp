@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "algorithms/motion_worlds.hpp"
+#include "algorithms/motion_checks.hpp"
 
 namespace tabv::test {
 namespace {
@@ -31,9 +31,11 @@ int last_in(const Sampled& x, Modality m) {
 }
 
 /// The trajectory ends at rest at `body` with `yaw`, in modality m.
-void expect_ends_at(const Sampled& x, const Eigen::Vector3d& body, double yaw, Modality m, double tol = 1e-6) {
+void expect_ends_at(const Sampled& x, const Eigen::Vector3d& body, double yaw, Modality m,
+                    double tol = 1e-6) {
   const TrajectorySample& e = x.s.back();
-  EXPECT_LE((e.position - body).norm(), tol) << e.position.transpose() << " vs " << body.transpose();
+  EXPECT_LE((e.position - body).norm(), tol)
+      << e.position.transpose() << " vs " << body.transpose();
   EXPECT_NEAR(angle_diff(e.yaw, yaw), 0.0, 1e-9);
   EXPECT_EQ(e.modality, m);
   EXPECT_EQ(e.velocity.norm(), 0.0);
@@ -70,7 +72,8 @@ TEST(MotionPartitionTest, GoalBehindThePartitionWallFliesOverIt) {
 
 TEST(MotionPartitionTest, GoalOnTheSameSideIsPurelyTerrestrial) {
   const auto w = partition_world();
-  const auto plan = w->planner().plan(w->rolling({10, 15, 1}, 2.0), w->ground_goal({5, 25, 1}, -1.0));
+  const auto plan =
+      w->planner().plan(w->rolling({10, 15, 1}, 2.0), w->ground_goal({5, 25, 1}, -1.0));
   ASSERT_TRUE(plan.ok()) << to_string(plan.status);
   const Sampled x = sample_all(*plan.trajectory, Modality::kTerrestrial);
   EXPECT_FALSE(x.any(Modality::kAerial));
@@ -91,8 +94,8 @@ TEST(MotionPartitionTest, DoorInTheWallIsDrivenThroughInsteadOfFlown) {
   EXPECT_FALSE(x.any(Modality::kAerial)) << "a detour through the door is far cheaper than flying";
   bool through_door = false;
   for (const auto& s : x.s)
-    through_door = through_door || (s.position.x() > 2.0 && s.position.x() < 2.1 && s.position.y() > 1.0 &&
-                                    s.position.y() < 2.0);
+    through_door = through_door || (s.position.x() > 2.0 && s.position.x() < 2.1 &&
+                                    s.position.y() > 1.0 && s.position.y() < 2.0);
   EXPECT_TRUE(through_door);
   EXPECT_TRUE(stays_safe(x, *w, kMargin));
   EXPECT_TRUE(respects_limits(x, w->params()));
@@ -108,7 +111,8 @@ TEST(MotionStairTest, GoingUpTheStairFliesAndNeverRollsOnTheTreads) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (x.s[i].modality != Modality::kTerrestrial) continue;
     const Eigen::Vector3d& p = x.s[i].position;
-    EXPECT_FALSE(p.x() > 2.0 - 0.15 && p.x() < 2.8 + 0.15) << "rolling on the stair at t=" << x.t[i];
+    EXPECT_FALSE(p.x() > 2.0 - 0.15 && p.x() < 2.8 + 0.15)
+        << "rolling on the stair at t=" << x.t[i];
   }
   // Take-off from the lower floor, landing on the platform.
   const int up = first_in(x, Modality::kAerial), down = last_in(x, Modality::kAerial);
@@ -152,7 +156,25 @@ TEST(MotionStairTest, LargerEdgeMarginTakesOffFartherFromTheEdge) {
   EXPECT_TRUE(stays_safe(x, *w, 0.45));
 }
 
-void expect_aerial_only_after_takeoff(const MotionWorld& w, const MotionStart& start, const MotionGoal& goal) {
+TEST(MotionStairTest, RollingOnATreadTakesOffFromWhereItIs) {
+  // The treads are too small to be ground: a vehicle that ended up on one (a landing, a
+  // shrunk segment) cannot roll anywhere, so its plan starts with a take-off on the spot.
+  const auto w = stair_world();
+  const MotionStart start = w->rolling({22, 10, 5}, 0.5);
+  ASSERT_FALSE(w->ground().is_ground(w->index({22, 10, 5})));
+  const auto plan = w->planner().plan(start, w->ground_goal({40, 10, 11}));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kTerrestrial);
+  EXPECT_EQ(x.s.front().modality, Modality::kAerial);  // a take-off first
+  EXPECT_TRUE(x.hold.front());
+  EXPECT_EQ(x.switches(), 1);  // then only the landing on the platform
+  EXPECT_TRUE(stays_safe(x, *w, kMargin));
+  EXPECT_TRUE(respects_limits(x, w->params()));
+  expect_ends_at(x, w->rest_on({40, 10, 11}), 0.0, Modality::kTerrestrial);
+}
+
+void expect_aerial_only_after_takeoff(const MotionWorld& w, const MotionStart& start,
+                                      const MotionGoal& goal) {
   const auto plan = w.planner().plan(start, goal);
   ASSERT_TRUE(plan.ok()) << to_string(plan.status);
   const Sampled x = sample_all(*plan.trajectory, start.modality);
@@ -162,14 +184,18 @@ void expect_aerial_only_after_takeoff(const MotionWorld& w, const MotionStart& s
     EXPECT_EQ((x.s[i].position - start.position).norm(), 0.0) << "t=" << x.t[i];
     EXPECT_NEAR(angle_diff(x.s[i].yaw, start.yaw), 0.0, 1e-12) << "t=" << x.t[i];
   }
-  for (std::size_t i = up; i < x.size(); ++i) EXPECT_EQ(x.s[i].modality, Modality::kAerial) << "t=" << x.t[i];
+  for (std::size_t i = up; i < x.size(); ++i)
+    EXPECT_EQ(x.s[i].modality, Modality::kAerial) << "t=" << x.t[i];
   // One take-off from the ground (the very first sample may already be it), none from the air.
-  EXPECT_EQ(x.switches() + (x.s.front().modality != start.modality), start.modality == Modality::kTerrestrial);
+  EXPECT_EQ(x.switches() + (x.s.front().modality != start.modality),
+            start.modality == Modality::kTerrestrial);
   EXPECT_TRUE(stays_safe(x, w, kMargin));
   EXPECT_TRUE(respects_limits(x, w.params()));
   // Ends at the viewpoint's body cell centre, facing the viewpoint's yaw.
-  const Eigen::Vector3d body = goal.sensor_position - Eigen::Vector3d(0, 0, w.params().sensor_mount_z_m());
-  expect_ends_at(x, w.grid().index_to_coord(*w.grid().coord_to_index(body)), goal.yaw, Modality::kAerial);
+  const Eigen::Vector3d body =
+      goal.sensor_position - Eigen::Vector3d(0, 0, w.params().sensor_mount_z_m());
+  expect_ends_at(x, w.grid().index_to_coord(*w.grid().coord_to_index(body)), goal.yaw,
+                 Modality::kAerial);
 }
 
 TEST(MotionAerialTest, AerialTargetFromTheGroundTakesOffThenOnlyFlies) {

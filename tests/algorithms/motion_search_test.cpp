@@ -12,7 +12,7 @@
 
 #include "algorithms/motion/bimodal_search.hpp"
 #include "algorithms/motion/motion_planner.hpp"
-#include "algorithms/motion_worlds.hpp"
+#include "algorithms/motion_checks.hpp"
 
 namespace tabv::test {
 namespace {
@@ -58,11 +58,13 @@ TEST(MotionStatusTest, BlockedGoals) {
   const auto planner = w->planner();
   const MotionStart start = w->rolling({10, 15, 1});
   // A terrestrial viewpoint on top of the 1-cell wall: a ridge, not ground.
-  expect_status(planner.plan(start, {Eigen::Vector3d(2.05, 1.55, 1.35), 0.0, Modality::kTerrestrial}),
-                MotionStatus::kGoalBlocked);
+  expect_status(
+      planner.plan(start, {Eigen::Vector3d(2.05, 1.55, 1.35), 0.0, Modality::kTerrestrial}),
+      MotionStatus::kGoalBlocked);
   // A terrestrial viewpoint in mid-air.
-  expect_status(planner.plan(start, {Eigen::Vector3d(3.05, 1.55, 1.5), 0.0, Modality::kTerrestrial}),
-                MotionStatus::kGoalBlocked);
+  expect_status(
+      planner.plan(start, {Eigen::Vector3d(3.05, 1.55, 1.5), 0.0, Modality::kTerrestrial}),
+      MotionStatus::kGoalBlocked);
   // An aerial viewpoint inside the wall, and one outside the map.
   expect_status(planner.plan(start, w->air_goal({2.05, 1.55, 0.55})), MotionStatus::kGoalBlocked);
   expect_status(planner.plan(start, w->air_goal({5.5, 1.55, 1.0})), MotionStatus::kGoalBlocked);
@@ -75,7 +77,9 @@ TEST(MotionStatusTest, GoalsWithinTheEdgeMarginSnapToTheNearestDrivableCell) {
   // nearest cell at least 0.15 m from the edge, 0.2 m away: within the default 0.3 m snap.
   const auto plan = w->planner().plan(start, w->ground_goal({0, 10, 1}));
   ASSERT_TRUE(plan.ok()) << to_string(plan.status);
-  EXPECT_LE((plan.trajectory->sample(plan.trajectory->duration()).position - w->rest_on({2, 10, 1})).norm(), 1e-9);
+  EXPECT_LE((plan.trajectory->sample(plan.trajectory->duration()).position - w->rest_on({2, 10, 1}))
+                .norm(),
+            1e-9);
   MotionPlannerOptions o;
   o.goal_snap_m = 0.1;
   expect_status(w->planner(o).plan(start, w->ground_goal({0, 10, 1})), MotionStatus::kGoalBlocked);
@@ -84,8 +88,10 @@ TEST(MotionStatusTest, GoalsWithinTheEdgeMarginSnapToTheNearestDrivableCell) {
 TEST(MotionStatusTest, NoPathWhenTheWallReachesTheTopOfTheMap) {
   const auto w = partition_world(Wall::kToTheTop);
   const auto planner = w->planner();
-  expect_status(planner.plan(w->rolling({10, 15, 1}), w->ground_goal({30, 15, 1})), MotionStatus::kNoPath);
-  expect_status(planner.plan(w->rolling({10, 15, 1}), w->air_goal({3.05, 1.55, 1.05})), MotionStatus::kNoPath);
+  expect_status(planner.plan(w->rolling({10, 15, 1}), w->ground_goal({30, 15, 1})),
+                MotionStatus::kNoPath);
+  expect_status(planner.plan(w->rolling({10, 15, 1}), w->air_goal({3.05, 1.55, 1.05})),
+                MotionStatus::kNoPath);
   expect_status(planner.plan(w->flying({1.05, 1.55, 1.05}), w->air_goal({3.05, 1.55, 1.05})),
                 MotionStatus::kNoPath);
 }
@@ -94,13 +100,15 @@ TEST(MotionStatusTest, UnknownSpaceIsNotFree) {
   // The space above the wall was never observed: no flight over it.
   const auto w = partition_world(Wall::kUnknownAbove);
   const auto planner = w->planner();
-  expect_status(planner.plan(w->rolling({10, 15, 1}), w->ground_goal({30, 15, 1})), MotionStatus::kNoPath);
+  expect_status(planner.plan(w->rolling({10, 15, 1}), w->ground_goal({30, 15, 1})),
+                MotionStatus::kNoPath);
   // A viewpoint in the unobserved space is blocked.
   expect_status(planner.plan(w->rolling({10, 15, 1}), w->air_goal({2.05, 1.55, 1.65})),
                 MotionStatus::kGoalBlocked);
   // Once observed free, the same query plans.
   const auto known = partition_world();
-  EXPECT_TRUE(known->planner().plan(known->rolling({10, 15, 1}), known->ground_goal({30, 15, 1})).ok());
+  EXPECT_TRUE(
+      known->planner().plan(known->rolling({10, 15, 1}), known->ground_goal({30, 15, 1})).ok());
 }
 
 std::vector<TrajectorySample> samples(const BimodalTrajectory& t) {
@@ -169,11 +177,13 @@ TEST(MotionSearchTest, AerialMovesArePenalisedOnlyTowardTerrestrialTargets) {
   EXPECT_FALSE(search.flyable(w->index({10, 15, 3})));   // 0.3 m above the floor: inflated
   EXPECT_TRUE(search.flyable(w->index({10, 15, 4})));
   // Toward a terrestrial goal on the same side the search never leaves the ground.
-  const auto r = search.search({g, Modality::kTerrestrial}, {w->index({5, 25, 1}), Modality::kTerrestrial}, false);
+  const auto r = search.search({g, Modality::kTerrestrial},
+                               {w->index({5, 25, 1}), Modality::kTerrestrial}, false);
   ASSERT_EQ(r.status, MotionStatus::kOk);
   for (const auto& p : r.path) EXPECT_EQ(p.modality, Modality::kTerrestrial);
   // Toward an aerial goal above the same cell, only a take-off and aerial moves.
-  const auto a = search.search({g, Modality::kTerrestrial}, {w->index({5, 25, 8}), Modality::kAerial}, true);
+  const auto a =
+      search.search({g, Modality::kTerrestrial}, {w->index({5, 25, 8}), Modality::kAerial}, true);
   ASSERT_EQ(a.status, MotionStatus::kOk);
   EXPECT_EQ(a.path.front().modality, Modality::kTerrestrial);
   for (std::size_t i = 1; i < a.path.size(); ++i) EXPECT_EQ(a.path[i].modality, Modality::kAerial);
@@ -210,7 +220,8 @@ void random_queries(const MotionWorld& w, std::uint64_t seed, int count, double 
     const Eigen::Vector3i sc = w.grid().index_to_cell(pick(start_air ? pl.air : pl.ground));
     const Eigen::Vector3i gc = w.grid().index_to_cell(pick(goal_air ? pl.air : pl.ground));
     const MotionStart start = start_air ? w.flying(centre(sc), yaw(rng)) : w.rolling(sc, yaw(rng));
-    const MotionGoal goal = goal_air ? w.air_goal(centre(gc), yaw(rng)) : w.ground_goal(gc, yaw(rng));
+    const MotionGoal goal =
+        goal_air ? w.air_goal(centre(gc), yaw(rng)) : w.ground_goal(gc, yaw(rng));
     const MotionPlan plan = planner.plan(start, goal);
     SCOPED_TRACE("query " + std::to_string(q) + ": " + to_string(plan.status));
     if (!plan.ok()) {

@@ -3,12 +3,12 @@
 // 6 tau^5 (peak speed 1.875 L / T at tau = 1/2, peak acceleration 10 / sqrt(3) L / T^2 at
 // tau = 1/2 -+ sqrt(3) / 6).
 
-#include "algorithms/motion/piecewise_trajectory.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "algorithms/motion/piecewise_trajectory.hpp"
 
 namespace tabv::algorithms {
 namespace {
@@ -32,11 +32,14 @@ TEST(WrapPiTest, WrapsIntoTheHalfOpenInterval) {
 }
 
 TEST(MinJerkDurationTest, TheBindingLimitSetsTheDuration) {
-  const PieceLimits l{.max_speed_mps = 0.5, .max_accel_mps2 = 1.0, .max_yaw_rate_radps = 1.0,
+  const PieceLimits l{.max_speed_mps = 0.5,
+                      .max_accel_mps2 = 1.0,
+                      .max_yaw_rate_radps = 1.0,
                       .max_yaw_accel_radps2 = 3.0};
-  EXPECT_NEAR(min_jerk_duration(1.0, 0.0, l), 1.875 * 1.0 / 0.5, 1e-12);              // speed-bound
-  EXPECT_NEAR(min_jerk_duration(0.05, 0.0, l), std::sqrt(10 / std::sqrt(3.0) * 0.05), 1e-12);  // accel
-  EXPECT_NEAR(min_jerk_duration(0.0, kPi / 2, l), 1.875 * kPi / 2, 1e-12);             // yaw rate
+  EXPECT_NEAR(min_jerk_duration(1.0, 0.0, l), 1.875 * 1.0 / 0.5, 1e-12);  // speed-bound
+  EXPECT_NEAR(min_jerk_duration(0.05, 0.0, l), std::sqrt(10 / std::sqrt(3.0) * 0.05),
+              1e-12);                                                       // accel
+  EXPECT_NEAR(min_jerk_duration(0.0, kPi / 2, l), 1.875 * kPi / 2, 1e-12);  // yaw rate
   EXPECT_NEAR(min_jerk_duration(0.0, -0.1, l), std::sqrt(10 / std::sqrt(3.0) * 0.1 / 3.0), 1e-12);
   EXPECT_GT(min_jerk_duration(0.0, 0.0, l), 0.0);  // never a zero-length piece
 }
@@ -57,7 +60,7 @@ TEST(PiecewiseTrajectoryTest, OnePieceFollowsTheClosedFormMinimumJerkProfile) {
     EXPECT_EQ(s.modality, Modality::kTerrestrial);
   }
   EXPECT_NEAR(t.sample(T / 2).velocity.norm(), 0.5, 1e-12);  // peak speed = the limit
-  const double tau_a = 0.5 - std::sqrt(3.0) / 6;               // peak acceleration
+  const double tau_a = 0.5 - std::sqrt(3.0) / 6;             // peak acceleration
   EXPECT_NEAR(t.sample(tau_a * T).acceleration.norm(), 10 / std::sqrt(3.0) * 2.0 / (T * T), 1e-9);
   // Clamped outside [0, T]; at rest at and after the end.
   EXPECT_EQ(t.sample(-1.0).position, a);
@@ -83,7 +86,8 @@ TEST(PiecewiseTrajectoryTest, PiecesChainFromTheLastEndAndTurnTheShortWay) {
   EXPECT_NEAR(std::remainder(t.sample(t.duration()).yaw, 2 * kPi), 0.0, 1e-12);
   EXPECT_EQ(t.end_position(), Eigen::Vector3d(1, 0, 1));
   // Continuous in position across the joint.
-  EXPECT_NEAR((t.sample(p1.t0 - 1e-9).position - t.sample(p1.t0 + 1e-9).position).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((t.sample(p1.t0 - 1e-9).position - t.sample(p1.t0 + 1e-9).position).norm(), 0.0,
+              1e-9);
 }
 
 TEST(PiecewiseTrajectoryTest, HoldsLastAtLeastTheirMinimumDuration) {
@@ -93,7 +97,8 @@ TEST(PiecewiseTrajectoryTest, HoldsLastAtLeastTheirMinimumDuration) {
   EXPECT_DOUBLE_EQ(t.duration(), 1.5);
   EXPECT_EQ(t.sample(0.0).modality, Modality::kAerial);
   EXPECT_NEAR(t.sample(0.75).position.z(), 0.425, 1e-12);  // half-way at half time
-  t.append({}, {0, 0, 0.2}, 0.0, 0.0, Modality::kTerrestrial, l, 0.1);  // limits bind, not the 0.1 s
+  t.append({}, {0, 0, 0.2}, 0.0, 0.0, Modality::kTerrestrial, l,
+           0.1);  // limits bind, not the 0.1 s
   EXPECT_NEAR(t.duration() - 1.5, min_jerk_duration(0.45, 0.0, l), 1e-12);
   EXPECT_TRUE(PiecewiseTrajectory().empty());
   EXPECT_EQ(PiecewiseTrajectory().duration(), 0.0);

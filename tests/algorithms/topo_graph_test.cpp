@@ -29,16 +29,19 @@ struct Room {
 /// Legs rolled, the turn flown (the node at (8.5, 1.5) is aerial).
 std::vector<int> add_u(TopoGraph& g) {
   std::vector<int> ids;
-  for (int i = 0; i <= 8; ++i) ids.push_back(g.add_node({0.5 + i, 0.5, 0.5}, Modality::kTerrestrial));
+  for (int i = 0; i <= 8; ++i)
+    ids.push_back(g.add_node({0.5 + i, 0.5, 0.5}, Modality::kTerrestrial));
   ids.push_back(g.add_node({8.5, 1.5, 0.5}, Modality::kAerial));
-  for (int i = 8; i >= 0; --i) ids.push_back(g.add_node({0.5 + i, 2.5, 0.5}, Modality::kTerrestrial));
+  for (int i = 8; i >= 0; --i)
+    ids.push_back(g.add_node({0.5 + i, 2.5, 0.5}, Modality::kTerrestrial));
   return ids;
 }
 
 /// All-pairs shortest graph distances by Floyd-Warshall: the independent reference for A*.
 std::vector<std::vector<double>> floyd(const TopoGraph& g) {
   const int n = g.size();
-  std::vector<std::vector<double>> d(n, std::vector<double>(n, std::numeric_limits<double>::infinity()));
+  std::vector<std::vector<double>> d(
+      n, std::vector<double>(n, std::numeric_limits<double>::infinity()));
   for (int i = 0; i < n; ++i) {
     d[i][i] = 0.0;
     for (const TopoEdge& e : g.node(i).edges) d[i][e.to] = e.length_m;
@@ -137,7 +140,8 @@ TEST(TopoGraphTest, RouteBetweenPointsJoinsThroughVisibleNodes) {
   double best = std::numeric_limits<double>::infinity();
   for (const int i : g.attach_nodes(a))
     for (const int j : g.attach_nodes(b))
-      best = std::min(best, (g.node(i).position - a).norm() + d[i][j] + (g.node(j).position - b).norm());
+      best = std::min(best,
+                      (g.node(i).position - a).norm() + d[i][j] + (g.node(j).position - b).norm());
   EXPECT_NEAR(r.length_m, best, 1e-9);
   double sum = 0.0;
   for (const TopoStretch& s : r.stretches) sum += s.length_m();

@@ -300,5 +300,39 @@ TEST(YawOptimizerTest, PicksTheCandidateYawInsideTheMostWeight) {
   EXPECT_NEAR(wrap_angle(-std::numbers::pi), std::numbers::pi, 1e-12);
 }
 
+TEST(YawOptimizerTest, EqualsTestingEveryCandidateYawAgainstEveryWindow) {
+  // Independent answer: the pairwise test over the candidate yaws in the same order.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> az(-std::numbers::pi, std::numbers::pi), hw(0.0, 3.3);
+  std::uniform_int_distribution<int> wt(1, 9), n(0, 40);
+  for (const double step_deg : {15.0, 25.0, 7.0, 360.0}) {
+    for (int trial = 0; trial < 300; ++trial) {
+      std::vector<YawWindow> windows;
+      std::vector<std::int32_t> weights;
+      const int m = n(rng);
+      for (int i = 0; i < m; ++i) {
+        // Some windows put an edge exactly on a candidate yaw.
+        const double centre = trial % 3 == 0 ? std::round(az(rng) / (15 * kDeg)) * 15 * kDeg : az(rng);
+        const double half = trial % 3 == 0 ? 15 * kDeg * std::round(hw(rng) / (15 * kDeg)) : hw(rng);
+        windows.push_back({i, centre, std::min(half, std::numbers::pi)});
+        weights.push_back(wt(rng));
+      }
+      const double ref = az(rng), step = step_deg * kDeg;
+      const int count = std::max(1, static_cast<int>(std::ceil(2.0 * std::numbers::pi / step - 1e-9)));
+      YawChoice expected{wrap_angle(ref), -1};
+      for (int i = 0; i < count; ++i) {
+        const int k = (i % 2 == 1) ? (i + 1) / 2 : -(i / 2);
+        const double yaw = wrap_angle(ref + k * step);
+        std::int32_t ig = 0;
+        for (const YawWindow& w : windows) ig += window_contains(w, yaw) ? weights[w.target] : 0;
+        if (ig > expected.ig) expected = {yaw, ig};
+      }
+      const YawChoice got = best_yaw(windows, weights, ref, step);
+      ASSERT_EQ(got.ig, expected.ig) << "step " << step_deg << " trial " << trial;
+      ASSERT_EQ(got.yaw_rad, expected.yaw_rad);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tabv::algorithms

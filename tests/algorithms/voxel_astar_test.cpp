@@ -55,7 +55,10 @@ TEST(VoxelAstarTest, AerialLengthsInFreeSpaceAreThe26ConnectedOptimum) {
 TEST(VoxelAstarTest, AerialPathAroundAWallHasTheHandComputedLength) {
   // One layer (2-D): a wall at x = 10 for y = 0..14; from (5, 5) to (15, 5) around its end.
   World w(test::make_grid(20, 20, 1));
-  VoxelPainter(w.grid).free({{0, 0, 0}, {19, 19, 0}}).occupied({{10, 0, 0}, {10, 14, 0}}).apply(w.grid);
+  VoxelPainter(w.grid)
+      .free({{0, 0, 0}, {19, 19, 0}})
+      .occupied({{10, 0, 0}, {10, 14, 0}})
+      .apply(w.grid);
   VoxelAstar astar = w.finish({0.0, 0.0}, {.box_margin_m = 2.0});
   const VoxelPath p = astar.aerial(centre({5, 5, 0}), centre({15, 5, 0}));
   ASSERT_EQ(p.status, SearchStatus::kFound);
@@ -63,7 +66,10 @@ TEST(VoxelAstarTest, AerialPathAroundAWallHasTheHandComputedLength) {
   EXPECT_NEAR(p.length_m, 0.1 * (10.0 + 10.0 * std::sqrt(2.0)), 1e-5);
   // With inflation 0.1 m the path must pass y >= 16 around the wall's inflated end.
   World wi(test::make_grid(20, 20, 1));
-  VoxelPainter(wi.grid).free({{0, 0, 0}, {19, 19, 0}}).occupied({{10, 0, 0}, {10, 14, 0}}).apply(wi.grid);
+  VoxelPainter(wi.grid)
+      .free({{0, 0, 0}, {19, 19, 0}})
+      .occupied({{10, 0, 0}, {10, 14, 0}})
+      .apply(wi.grid);
   VoxelAstar inflated = wi.finish({0.1, 0.0}, {.box_margin_m = 2.0});
   const VoxelPath q = inflated.aerial(centre({5, 5, 0}), centre({15, 5, 0}));
   ASSERT_EQ(q.status, SearchStatus::kFound);
@@ -73,7 +79,10 @@ TEST(VoxelAstarTest, AerialPathAroundAWallHasTheHandComputedLength) {
 
 TEST(VoxelAstarTest, ReportsBudgetNoPathAndBadEndpoints) {
   World w(test::make_grid(20, 20, 1));
-  VoxelPainter(w.grid).free({{0, 0, 0}, {14, 19, 0}}).occupied({{10, 0, 0}, {10, 19, 0}}).apply(w.grid);
+  VoxelPainter(w.grid)
+      .free({{0, 0, 0}, {14, 19, 0}})
+      .occupied({{10, 0, 0}, {10, 19, 0}})
+      .apply(w.grid);
   VoxelAstar astar = w.finish({0.0, 0.0}, {.max_expansions = 5});
   // Budget: 5 expansions cannot cross 8 cells.
   VoxelPath p = astar.aerial(centre({1, 5, 0}), centre({9, 5, 0}));

@@ -41,7 +41,8 @@ struct House {
   House() {
     tabv::test::VoxelPainter p(grid);
     p.free({{1, 1, 1}, {148, 148, 58}});
-    p.occupied({{0, 0, 0}, {149, 149, 0}}).occupied({{0, 0, 59}, {149, 149, 59}});  // floor, ceiling
+    p.occupied({{0, 0, 0}, {149, 149, 0}})
+        .occupied({{0, 0, 59}, {149, 149, 59}});  // floor, ceiling
     p.occupied({{0, 0, 1}, {0, 149, 58}}).occupied({{149, 0, 1}, {149, 149, 58}});
     p.occupied({{0, 0, 1}, {149, 0, 58}}).occupied({{0, 149, 1}, {149, 149, 58}});
     // Wall x = 7.5 m with the A-C door at y = 3.0 .. 4.2 m; wall y = 7.5 m with the A-B door at
@@ -55,8 +56,8 @@ struct House {
         p.occupied(CellBox{lo, hi});
       }
     };
-    wall_with_doors(0, {30});       // the wall at x = 7.5 m runs along y
-    wall_with_doors(1, {30, 110});  // the wall at y = 7.5 m runs along x
+    wall_with_doors(0, {30});                  // the wall at x = 7.5 m runs along y
+    wall_with_doors(1, {30, 110});             // the wall at y = 7.5 m runs along x
     p.occupied({{55, 76, 1}, {55, 148, 10}});  // the 1 m partition in room B
     p.occupied({{20, 45, 1}, {32, 55, 7}});    // a table-like box in room A
     p.apply(grid);
@@ -64,7 +65,9 @@ struct House {
     views = std::make_unique<alg::InflatedViews>(grid, *ground);
   }
 
-  [[nodiscard]] Eigen::Vector3d rest(double x, double y) const { return {x, y, 0.1 + params.rest_height_m()}; }
+  [[nodiscard]] Eigen::Vector3d rest(double x, double y) const {
+    return {x, y, 0.1 + params.rest_height_m()};
+  }
 };
 
 const House& house() {
@@ -84,16 +87,20 @@ Query query(int which) {
   const Eigen::Vector3d z(0, 0, 1);
   switch (which) {
     case 0:
-      return {"terrestrial_cross_room", {h.rest(2.05, 2.05), {}, 0.0, Modality::kTerrestrial},
+      return {"terrestrial_cross_room",
+              {h.rest(2.05, 2.05), {}, 0.0, Modality::kTerrestrial},
               {h.rest(12.55, 12.55) + sensor * z, 1.0, Modality::kTerrestrial}};
     case 1:
-      return {"terrestrial_over_wall", {h.rest(3.05, 11.05), {}, 0.0, Modality::kTerrestrial},
+      return {"terrestrial_over_wall",
+              {h.rest(3.05, 11.05), {}, 0.0, Modality::kTerrestrial},
               {h.rest(6.55, 11.05) + sensor * z, 0.0, Modality::kTerrestrial}};
     case 2:
-      return {"aerial_cross_room", {{2.05, 2.05, 1.55}, {}, 0.0, Modality::kAerial},
+      return {"aerial_cross_room",
+              {{2.05, 2.05, 1.55}, {}, 0.0, Modality::kAerial},
               {Eigen::Vector3d(12.55, 12.55, 1.55) + sensor * z, 1.0, Modality::kAerial}};
     default:
-      return {"takeoff_cross_room", {h.rest(2.05, 2.05), {}, 0.0, Modality::kTerrestrial},
+      return {"takeoff_cross_room",
+              {h.rest(2.05, 2.05), {}, 0.0, Modality::kTerrestrial},
               {Eigen::Vector3d(12.55, 12.55, 1.55) + sensor * z, 1.0, Modality::kAerial}};
   }
 }
@@ -118,7 +125,8 @@ void BM_Plan(benchmark::State& state) {
   }
   state.counters["duration_s"] = duration;
   state.counters["aerial_s"] = aerial;
-  state.SetLabel(std::string(q.name) + " w=" + std::to_string(options.heuristic_weight).substr(0, 3) + " (" +
+  state.SetLabel(std::string(q.name) +
+                 " w=" + std::to_string(options.heuristic_weight).substr(0, 3) + " (" +
                  alg::to_string(plan.status) + ")");
 }
 BENCHMARK(BM_Plan)

@@ -92,7 +92,8 @@ Recording record() {
     snake(rec, clearance, [&](const Eigen::Isometry3d& pose) { return engine.scan(pose, depth); });
     rec.label = "large_two_story (Bullet)";
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_paths: large_two_story unavailable (%s); analytic stand-in\n", e.what());
+    std::fprintf(stderr, "bench_paths: large_two_story unavailable (%s); analytic stand-in\n",
+                 e.what());
     rec.scans.clear();
     rec.modality.clear();
     tabv::test::BoxWorld w;
@@ -267,7 +268,8 @@ BENCHMARK(BM_TopoRouteFresh)->Unit(benchmark::kMicrosecond);
 
 void BM_EstimateUncached(benchmark::State& state) {
   const Model& m = model();
-  const auto modality = state.range(0) == 0 ? alg::CostModality::kAerial : alg::CostModality::kTerrestrial;
+  const auto modality =
+      state.range(0) == 0 ? alg::CostModality::kAerial : alg::CostModality::kTerrestrial;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pairs;
   if (modality == alg::CostModality::kAerial) {
     const auto points = sample_points(m, 400, 4);

@@ -64,7 +64,9 @@ TEST(CliTest, UnknownSceneIsBadInputAndWritesNothing) {
 TEST(CliTest, MalformedSpecNamesFileAndKeyAndWritesNothing) {
   TempDir dir;
   const auto spec = dir.path() / "bad.toml";
-  std::ofstream(spec) << "name = \"bad\"\nno_such_key = 3\n";
+  // A valid one-room spec but for one unknown key.
+  std::ofstream(spec) << "name = \"bad\"\nhome = [1.0, 1.0, 0.0]\nno_such_key = 3\n"
+                         "[footprint]\nsize = [4.0, 4.0]\n[[floors]]\nheight = 2.0\n";
   const auto out = dir.path() / "out";
   const auto r = run_tabvbench("scene --scene " + spec.string() + " --out " + out.string(), dir.path());
   EXPECT_EQ(r.status, 2);

@@ -66,8 +66,9 @@ TEST(ReportTest, GroupsByCellAndCountsFailuresSeparately) {
                           {params("bm-mcts", 200, 3), "failed", 0.0},
                           {params("bm-mcts", 300, 1), "ok", 0.7},
                           {params("bm-mcts", 300, 2), "missing", 0.0}});
-  const auto expected = expected_runs({dir.path()});
-  const auto cells = build_cells(expected, read_rows(expected));
+  auto expected = expected_runs({dir.path()});
+  const auto rows = read_rows(expected);
+  const auto cells = build_cells(expected, rows);
   ASSERT_EQ(cells.size(), 2u);
   EXPECT_EQ(cells[0].expected, 3);
   EXPECT_EQ(cells[0].ok_rows.size(), 2u);
@@ -83,8 +84,9 @@ TEST(ReportTest, MergesShardFolders) {
   test::TempDir a, b;
   make_sweep(a.path(), {{params("nbv", 200, 1)}, {params("nbv", 200, 2), "missing"}});
   make_sweep(b.path(), {{params("nbv", 200, 2)}});
-  const auto expected = expected_runs({a.path(), b.path()});
-  const auto cells = build_cells(expected, read_rows(expected));
+  auto expected = expected_runs({a.path(), b.path()});
+  const auto rows = read_rows(expected);
+  const auto cells = build_cells(expected, rows);
   ASSERT_EQ(cells.size(), 1u);
   EXPECT_EQ(cells[0].ok_rows.size(), 2u);
   EXPECT_EQ(cells[0].missing, 0);
