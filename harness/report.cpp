@@ -47,7 +47,7 @@ std::string fmt(double v) {
 
 std::vector<ExpectedRun> expected_runs(const std::vector<fs::path>& folders) {
   std::vector<ExpectedRun> runs;
-  std::set<std::string> seen;
+  std::map<std::string, std::size_t> seen;  // run_id -> index in runs
   std::string experiment;
   for (const auto& folder : folders) {
     const auto manifests = read_manifests(folder);
@@ -62,7 +62,11 @@ std::vector<ExpectedRun> expected_runs(const std::vector<fs::path>& folders) {
       for (const auto& r : m["runs"]) {
         ExpectedRun e;
         e.run_id = r["run_id"].get<std::string>();
-        if (!seen.insert(e.run_id).second) continue;  // the same run listed by two shards
+        if (const auto it = seen.find(e.run_id); it != seen.end()) {  // listed by two shards
+          if (runs[it->second].folder != folder) runs[it->second].also_in.push_back(folder);
+          continue;
+        }
+        seen[e.run_id] = runs.size();
         e.params = parse_canonical(r["params"].get<std::string>());
         e.folder = folder;
         runs.push_back(std::move(e));
@@ -105,14 +109,10 @@ std::string cell_key(const std::map<std::string, std::string>& params) {
 }
 
 std::map<std::string, SummaryRow> read_rows(std::vector<ExpectedRun>& expected) {
-  std::vector<fs::path> folders;
-  for (const auto& e : expected)
-    if (std::find(folders.begin(), folders.end(), e.folder) == folders.end()) folders.push_back(e.folder);
   std::map<std::string, SummaryRow> rows;
   for (auto& e : expected) {
     std::vector<fs::path> order{e.folder};
-    for (const auto& f : folders)
-      if (f != e.folder) order.push_back(f);
+    order.insert(order.end(), e.also_in.begin(), e.also_in.end());
     for (const auto& folder : order) {
       const auto dir = folder / "runs" / e.run_id;
       if (!fs::exists(dir / "complete") || !fs::exists(dir / "summary.csv")) continue;

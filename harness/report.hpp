@@ -20,6 +20,7 @@ struct ExpectedRun {
   std::string run_id;
   std::map<std::string, std::string> params;
   std::filesystem::path folder;   ///< the sweep folder it belongs to
+  std::vector<std::filesystem::path> also_in;  ///< other folders whose manifests list it
 };
 
 /// The expected runs of one sweep, from every manifest in `folders` (all shards). Throws
@@ -47,8 +48,8 @@ struct Cell {
                                             const std::map<std::string, SummaryRow>& rows);
 
 /// Reads every expected run's summary row that exists (key: run_id), looking for each run in
-/// every folder of `expected` (a shard re-run elsewhere still counts), and points each run's
-/// `folder` at the one its finished row came from.
+/// every folder whose manifest lists it (a run re-run in another shard folder still counts), and
+/// points each run's `folder` at the one its finished row came from.
 [[nodiscard]] std::map<std::string, SummaryRow> read_rows(std::vector<ExpectedRun>& expected);
 
 struct ReportOptions {

@@ -12,7 +12,8 @@
 namespace tabv::algorithms {
 
 /// Centroid of the cells' centres, metres. Precondition: cells not empty.
-[[nodiscard]] Eigen::Vector3d cells_mean(const OccupancyGrid& grid, std::span<const std::int32_t> cells);
+[[nodiscard]] Eigen::Vector3d cells_mean(const OccupancyGrid& grid,
+                                         std::span<const std::int32_t> cells);
 
 /// One representative per block of `factor`^3 cells (blocks aligned to the world origin in
 /// key space: floor((key - 32768) / factor) per axis): the block's cell nearest the centroid

@@ -43,7 +43,8 @@ struct FrontierCluster {
   [[nodiscard]] std::int32_t size() const { return static_cast<std::int32_t>(cells.size()); }
   /// covered_cells / size, in [0, 1].
   [[nodiscard]] double covered_fraction() const {
-    return cells.empty() ? 0.0 : static_cast<double>(covered_cells) / static_cast<double>(cells.size());
+    return cells.empty() ? 0.0
+                         : static_cast<double>(covered_cells) / static_cast<double>(cells.size());
   }
 };
 

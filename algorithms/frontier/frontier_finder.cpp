@@ -60,7 +60,8 @@ bool FrontierFinder::compute_frontier(std::int32_t index, const Eigen::Vector3i&
   for (int axis = 0; axis < 3; ++axis) {
     const std::int32_t stride = grid_.stride(axis);
     if (cell[axis] > 0 && grid_.state(index - stride) == CellState::kUnknown) return true;
-    if (cell[axis] + 1 < dims[axis] && grid_.state(index + stride) == CellState::kUnknown) return true;
+    if (cell[axis] + 1 < dims[axis] && grid_.state(index + stride) == CellState::kUnknown)
+      return true;
   }
   return false;
 }
@@ -123,8 +124,9 @@ FrontierUpdate FrontierFinder::update(const MapUpdate& map_update) {
   std::sort(result.removed.begin(), result.removed.end(),
             [](const FrontierCluster& a, const FrontierCluster& b) { return a.id < b.id; });
   std::erase_if(clusters_, [&](const FrontierCluster& c) {
-    return std::binary_search(result.removed.begin(), result.removed.end(), c,
-                              [](const FrontierCluster& a, const FrontierCluster& b) { return a.id < b.id; });
+    return std::binary_search(
+        result.removed.begin(), result.removed.end(), c,
+        [](const FrontierCluster& a, const FrontierCluster& b) { return a.id < b.id; });
   });
 
   // 3. Regrow over the remaining cells of dissolved regions and the new frontier cells.
@@ -153,13 +155,13 @@ void FrontierFinder::dissolve(int slot, std::vector<std::int32_t>* seeds, Fronti
     }
   };
   if (region.cluster_id >= 0) {
-    const auto it = std::lower_bound(
-        clusters_.begin(), clusters_.end(), region.cluster_id,
-        [](const FrontierCluster& c, int id) { return c.id < id; });
+    const auto it = std::lower_bound(clusters_.begin(), clusters_.end(), region.cluster_id,
+                                     [](const FrontierCluster& c, int id) { return c.id < id; });
     if (it == clusters_.end() || it->id != region.cluster_id)
       throw std::logic_error("FrontierFinder: region without its cluster " +
                              std::to_string(region.cluster_id));
-    if (result == nullptr) throw std::logic_error("FrontierFinder: dissolving a cluster without a result");
+    if (result == nullptr)
+      throw std::logic_error("FrontierFinder: dissolving a cluster without a result");
     release(it->cells);
     FrontierCluster removed = std::move(*it);  // *it keeps its id: clusters_ stays sorted
     refresh_coverage(removed);
@@ -215,7 +217,8 @@ void FrontierFinder::grow(std::int32_t seed, FrontierUpdate& result) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           const Eigen::Vector3i n = cell + Eigen::Vector3i(dx, dy, dz);
-          if ((dx != 0 || dy != 0 || dz != 0) && grid_.contains_cell(n)) visit(grid_.cell_to_index(n));
+          if ((dx != 0 || dy != 0 || dz != 0) && grid_.contains_cell(n))
+            visit(grid_.cell_to_index(n));
         }
       }
     }

@@ -26,7 +26,7 @@ struct FrontierUpdate {
   /// Clusters dropped by this update (ascending id), covered_cells refreshed against the map
   /// after the update.
   std::vector<FrontierCluster> removed;
-  std::vector<int> added_ids;  ///< ids of the clusters this update formed, ascending
+  std::vector<int> added_ids;    ///< ids of the clusters this update formed, ascending
   std::int32_t grown_cells = 0;  ///< cells region growing visited (the update's main cost)
 };
 
@@ -58,7 +58,9 @@ class FrontierFinder {
   [[nodiscard]] std::int32_t covered_count(const FrontierCluster& cluster) const;
   /// Sets cluster.covered_cells = covered_count(cluster): works for a copy the planner keeps
   /// of its goal's cluster after the finder has dropped it (Supp. 4's > 50% trigger).
-  void refresh_coverage(FrontierCluster& cluster) const { cluster.covered_cells = covered_count(cluster); }
+  void refresh_coverage(FrontierCluster& cluster) const {
+    cluster.covered_cells = covered_count(cluster);
+  }
 
   [[nodiscard]] const FrontierOptions& options() const { return options_; }
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
@@ -97,8 +99,8 @@ class FrontierFinder {
   std::int32_t frontier_count_ = 0;
   int next_id_ = 0;
   std::int32_t neighbour_offsets_[26];  ///< index offsets of the 26 neighbours
-  std::vector<std::int32_t> queue_;    ///< scratch for grow()
-  std::vector<std::int32_t> visited_;  ///< scratch for update(): cells with visited_mark_ set
+  std::vector<std::int32_t> queue_;     ///< scratch for grow()
+  std::vector<std::int32_t> visited_;   ///< scratch for update(): cells with visited_mark_ set
 };
 
 }  // namespace tabv::algorithms

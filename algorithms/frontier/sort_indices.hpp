@@ -24,7 +24,8 @@ inline void sort_indices(std::vector<std::int32_t>& v) {
     for (const std::int32_t x : v) ++count[((static_cast<std::uint32_t>(x) >> shift) & kMask) + 1];
     if (count[1] == v.size()) continue;  // every digit zero: already in order for this pass
     for (std::size_t i = 1; i < count.size(); ++i) count[i] += count[i - 1];
-    for (const std::int32_t x : v) tmp[count[(static_cast<std::uint32_t>(x) >> shift) & kMask]++] = x;
+    for (const std::int32_t x : v)
+      tmp[count[(static_cast<std::uint32_t>(x) >> shift) & kMask]++] = x;
     v.swap(tmp);
   }
 }

@@ -34,10 +34,9 @@ void validate(const OccupancyGridOptions& o) {
     throw std::invalid_argument("OccupancyGridOptions.prob_miss = " + std::to_string(o.prob_miss) +
                                 " must be <= 0.5 (a miss lowers the log-odds)");
   if (!(o.clamping_thres_min < o.clamping_thres_max))
-    throw std::invalid_argument("OccupancyGridOptions.clamping_thres_min = " +
-                                std::to_string(o.clamping_thres_min) +
-                                " must be below clamping_thres_max = " +
-                                std::to_string(o.clamping_thres_max));
+    throw std::invalid_argument(
+        "OccupancyGridOptions.clamping_thres_min = " + std::to_string(o.clamping_thres_min) +
+        " must be below clamping_thres_max = " + std::to_string(o.clamping_thres_max));
 }
 
 std::string describe(const Eigen::AlignedBox3d& box) {

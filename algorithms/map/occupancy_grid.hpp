@@ -24,12 +24,12 @@ namespace tabv::algorithms {
 /// OctoMap's sensor model; the defaults are OctoMap's own (AbstractOccupancyOcTree's
 /// constructor: prob_hit 0.7, prob_miss 0.4, clamping 0.1192 / 0.971, occupancy 0.5).
 struct OccupancyGridOptions {
-  double resolution_m = 0.1;         ///< voxel edge; FUEL's and the paper's 0.1 m
-  double prob_hit = 0.7;             ///< P(occupied | endpoint)
-  double prob_miss = 0.4;            ///< P(occupied | ray passed through)
+  double resolution_m = 0.1;           ///< voxel edge; FUEL's and the paper's 0.1 m
+  double prob_hit = 0.7;               ///< P(occupied | endpoint)
+  double prob_miss = 0.4;              ///< P(occupied | ray passed through)
   double clamping_thres_min = 0.1192;  ///< lower clamp of a cell's probability
   double clamping_thres_max = 0.971;   ///< upper clamp of a cell's probability
-  double occupancy_thres = 0.5;      ///< probability >= this counts as occupied
+  double occupancy_thres = 0.5;        ///< probability >= this counts as occupied
 };
 
 /// A cell's state as the planner sees it.
@@ -74,12 +74,14 @@ class OccupancyGrid {
   [[nodiscard]] const OccupancyGridOptions& options() const { return options_; }
   [[nodiscard]] const Eigen::AlignedBox3d& box() const { return box_; }  ///< as given, metres
   [[nodiscard]] const KeyBox& key_box() const { return key_box_; }       ///< keys of all cells
-  [[nodiscard]] const Eigen::Vector3i& dims() const { return dims_; }     ///< cells per axis
+  [[nodiscard]] const Eigen::Vector3i& dims() const { return dims_; }    ///< cells per axis
   [[nodiscard]] std::int32_t cell_count() const { return cell_count_; }
   [[nodiscard]] std::int32_t stride(int axis) const { return strides_[axis]; }  ///< index step
   [[nodiscard]] const RayKeyTracer& tracer() const { return tracer_; }
 
-  [[nodiscard]] bool contains(const octomap::OcTreeKey& key) const { return key_box_.contains(key); }
+  [[nodiscard]] bool contains(const octomap::OcTreeKey& key) const {
+    return key_box_.contains(key);
+  }
   [[nodiscard]] bool contains(const Eigen::Vector3d& p) const {
     const auto k = coord_to_key(p);
     return k && contains(*k);
@@ -136,7 +138,9 @@ class OccupancyGrid {
   // ---- Occupancy (hot: inline array reads) -------------------------------------------------
   /// Log-odds of a known cell; kUnknownLogOdds for a cell never updated.
   [[nodiscard]] float log_odds(std::int32_t index) const { return log_odds_[index]; }
-  [[nodiscard]] bool is_known(std::int32_t index) const { return log_odds_[index] >= clamp_min_log_; }
+  [[nodiscard]] bool is_known(std::int32_t index) const {
+    return log_odds_[index] >= clamp_min_log_;
+  }
   /// Precondition 0 <= index < cell_count().
   [[nodiscard]] CellState state(std::int32_t index) const {
     const float v = log_odds_[index];

@@ -172,10 +172,13 @@ bool RayKeyTracer::trace_indices(const Eigen::Vector3f& origin, const Eigen::Vec
   const auto key_origin = coord_to_key(origin);
   if (!key_origin) return false;
   if (!box.contains(*key_origin)) {  // rare: the slow, general walk
-    return trace(origin, end, [&](const octomap::OcTreeKey& k) {
-      visit(index_of(k));
-      return true;
-    }, &box);
+    return trace(
+        origin, end,
+        [&](const octomap::OcTreeKey& k) {
+          visit(index_of(k));
+          return true;
+        },
+        &box);
   }
   const auto key_end = coord_to_key(end);
   if (!key_end) return false;

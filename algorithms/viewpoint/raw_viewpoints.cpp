@@ -114,14 +114,22 @@ std::vector<Eigen::Vector3d> sample_aerial_positions(const OccupancyGrid& grid,
 std::vector<Eigen::Vector3d> sample_terrestrial_positions(const OccupancyGrid& grid,
                                                           const ViewpointWorld& world,
                                                           const FrontierCluster& cluster,
-                                                          const ViewpointOptions& options) {
+                                                          const ViewpointOptions& options,
+                                                          double max_view_dz_m) {
   const double radius = options.terrestrial_radius_m;
   const double height = options.terrestrial_sensor_height_m;
-  // Ground cells whose viewpoint can lie within the radius: the sphere's box, lowered by the
-  // sensor height and padded by a voxel.
-  const Eigen::Vector3d pad = Eigen::Vector3d::Constant(radius + grid.resolution());
-  const Eigen::Vector3d lo = cluster.mean - pad - Eigen::Vector3d(0, 0, height);
-  const Eigen::Vector3d hi = cluster.mean + pad;
+  // Sensor heights that can see the cluster: its box widened by the view band, within the
+  // sphere around the mean.
+  const double z_lo = std::max(cluster.mean.z() - radius, cluster.bbox.min().z() - max_view_dz_m);
+  const double z_hi = std::min(cluster.mean.z() + radius, cluster.bbox.max().z() + max_view_dz_m);
+  if (z_lo > z_hi) return {};
+  // Ground cells whose viewpoint can lie in that band: lowered by the sensor height, padded
+  // by a voxel.
+  const double pad = grid.resolution();
+  const Eigen::Vector3d lo(cluster.mean.x() - radius - pad, cluster.mean.y() - radius - pad,
+                           z_lo - height - pad);
+  const Eigen::Vector3d hi(cluster.mean.x() + radius + pad, cluster.mean.y() + radius + pad,
+                           z_hi - height + pad);
   std::vector<std::int32_t> ground;
   world.ground_cells_in(Eigen::AlignedBox3d(lo, hi), ground);
 
@@ -131,7 +139,8 @@ std::vector<Eigen::Vector3d> sample_terrestrial_positions(const OccupancyGrid& g
     const Eigen::Vector3d c = grid.index_to_coord(cell);
     const Eigen::Vector3d p(c.x(), c.y(), world.ground_surface_z(cell) + height);
     const double d_sq = (p - cluster.mean).squaredNorm();
-    if (d_sq > radius_sq || !terrestrial_position_valid(grid, world, p)) continue;
+    if (d_sq > radius_sq || p.z() < z_lo || p.z() > z_hi) continue;
+    if (!terrestrial_position_valid(grid, world, p)) continue;
     near.emplace_back(d_sq, cell, p);
   }
   std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) {

@@ -6,6 +6,7 @@
 // in inflated obstacles (the modality's inflation view) or in unknown space.
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "algorithms/frontier/frontier_cluster.hpp"
@@ -40,11 +41,15 @@ namespace tabv::algorithms {
 
 /// Raw terrestrial viewpoint positions (sensor positions, m): for each ground cell, its centre
 /// in xy at ground_surface_z + terrestrial_sensor_height_m, kept if within
-/// terrestrial_radius_m of cluster.mean and terrestrial_position_valid; then thinned, nearest
-/// to the mean first (ties by cell index), so that no two are closer than
-/// terrestrial_min_spacing_m. Order: distance to the mean, ascending.
+/// terrestrial_radius_m of cluster.mean, at most `max_view_dz_m` above or below the cluster's
+/// box (a rolling sensor cannot see farther up or down: range x tan(vertical FoV / 2), so
+/// positions outside the band would see nothing and must not crowd out useful ones in the
+/// thinning) and terrestrial_position_valid; then thinned, nearest to the mean first (ties by
+/// cell index), so that no two are closer than terrestrial_min_spacing_m. Order: distance to
+/// the mean, ascending.
 [[nodiscard]] std::vector<Eigen::Vector3d> sample_terrestrial_positions(
     const OccupancyGrid& grid, const ViewpointWorld& world, const FrontierCluster& cluster,
-    const ViewpointOptions& options);
+    const ViewpointOptions& options,
+    double max_view_dz_m = std::numeric_limits<double>::infinity());
 
 }  // namespace tabv::algorithms

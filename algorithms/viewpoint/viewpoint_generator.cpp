@@ -1,6 +1,7 @@
 #include "algorithms/viewpoint/viewpoint_generator.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "algorithms/viewpoint/coverage_greedy.hpp"
@@ -64,10 +65,15 @@ ViewpointGenerator::ViewpointGenerator(const OccupancyGrid& grid, const Viewpoin
                                        const ViewpointOptions& options)
     : grid_(grid), world_(world), options_(options), visibility_(grid, sensor, options) {}
 
+double ViewpointGenerator::terrestrial_view_dz_m() const {
+  const vehicle::SensorModel& s = visibility_.sensor(vehicle::Modality::kTerrestrial);
+  return s.max_range_m * std::tan(0.5 * s.v_fov_deg * std::numbers::pi / 180.0);
+}
+
 RawViewpoints ViewpointGenerator::raw_viewpoints(const FrontierCluster& cluster) const {
   RawViewpoints raw;
   raw.targets = make_targets(grid_, cluster, options_);
-  score(visibility_, sample_terrestrial_positions(grid_, world_, cluster, options_),
+  score(visibility_, sample_terrestrial_positions(grid_, world_, cluster, options_, terrestrial_view_dz_m()),
         vehicle::Modality::kTerrestrial, cluster, raw.targets, options_.min_visible_cells,
         raw.ground);
   score(visibility_, sample_aerial_positions(grid_, world_, cluster, options_),
@@ -101,7 +107,7 @@ ViewpointGroup ViewpointGenerator::generate(const FrontierCluster& cluster) cons
   // greedy needs them (lazy_greedy.hpp): the same group, tested against the eager path.
   const CoverageTargets targets = make_targets(grid_, cluster, options_);
   LazyPool ground = lazy_pool(visibility_, targets, vehicle::Modality::kTerrestrial,
-                              sample_terrestrial_positions(grid_, world_, cluster, options_),
+                              sample_terrestrial_positions(grid_, world_, cluster, options_, terrestrial_view_dz_m()),
                               cluster, options_.min_visible_cells);
   LazyPool air = lazy_pool(visibility_, targets, vehicle::Modality::kAerial,
                            sample_aerial_positions(grid_, world_, cluster, options_), cluster,

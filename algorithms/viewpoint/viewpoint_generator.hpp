@@ -50,6 +50,9 @@ class ViewpointGenerator {
   [[nodiscard]] const VisibilityEvaluator& visibility() const { return visibility_; }
 
  private:
+  /// How far above or below a rolling sensor can see within range: range x tan(v/2), m.
+  [[nodiscard]] double terrestrial_view_dz_m() const;
+
   const OccupancyGrid& grid_;
   const ViewpointWorld& world_;
   ViewpointOptions options_;

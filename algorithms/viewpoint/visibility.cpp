@@ -134,24 +134,19 @@ VisibilityEvaluator::VisibilityEvaluator(const OccupancyGrid& grid,
 
 bool VisibilityEvaluator::line_of_sight(const Eigen::Vector3f& from,
                                         const Eigen::Vector3f& to) const {
-  // Both ends inside the grid: the segment stays inside (the box is convex), so the walk
-  // clipped to the grid's box visits every cell computeRayKeys returns, and each visited key
-  // maps straight to its index.
+  // Both ends inside the grid: the segment stays inside (the box is convex), so the map's
+  // index walk (RayKeyTracer::trace_indices, computeRayKeys' cells as grid indices) visits
+  // every cell. It has no early exit; after the first blocking cell the visits only count
+  // steps, which is still cheaper than the key walk with its per-step key checks.
   const KeyBox& box = grid_.key_box();
   const auto k_from = grid_.coord_to_key(from.cast<double>());
   const auto k_to = grid_.coord_to_key(to.cast<double>());
   if (!k_from || !k_to || !box.contains(*k_from) || !box.contains(*k_to)) return false;
   bool clear = true;
-  grid_.tracer().trace(
-      from, to,
-      [&](const octomap::OcTreeKey& key) {
-        const std::int32_t index = (key[0] - box.min[0]) + grid_.stride(1) * (key[1] - box.min[1]) +
-                                   grid_.stride(2) * (key[2] - box.min[2]);
-        if (grid_.state(index) == CellState::kFree) return true;
-        clear = false;  // occupied or unknown blocks the ray
-        return false;
-      },
-      &box);
+  const std::int32_t strides[3] = {grid_.stride(0), grid_.stride(1), grid_.stride(2)};
+  grid_.tracer().trace_indices(from, to, box, strides, [&](std::int32_t index) {
+    clear = clear && grid_.state(index) == CellState::kFree;
+  });
   return clear;
 }
 

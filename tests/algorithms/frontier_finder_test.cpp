@@ -38,7 +38,8 @@ std::vector<std::uint8_t> brute_force_frontier(const OccupancyGrid& grid) {
 }
 
 /// 26-connected components of the cells with mask == 1, each sorted, sorted by first cell.
-std::vector<std::vector<std::int32_t>> components(const OccupancyGrid& grid, std::vector<std::uint8_t> mask) {
+std::vector<std::vector<std::int32_t>> components(const OccupancyGrid& grid,
+                                                  std::vector<std::uint8_t> mask) {
   std::vector<std::vector<std::int32_t>> result;
   for (std::int32_t s = 0; s < grid.cell_count(); ++s) {
     if (!mask[s]) continue;
@@ -66,7 +67,8 @@ std::vector<std::vector<std::int32_t>> components(const OccupancyGrid& grid, std
 }
 
 /// Every invariant the finder promises, checked against brute force.
-void expect_consistent(const FrontierFinder& finder, const OccupancyGrid& grid, const std::string& when) {
+void expect_consistent(const FrontierFinder& finder, const OccupancyGrid& grid,
+                       const std::string& when) {
   SCOPED_TRACE(when);
   const std::vector<std::uint8_t> truth = brute_force_frontier(grid);
   std::int32_t count = 0;
@@ -87,7 +89,8 @@ void expect_consistent(const FrontierFinder& finder, const OccupancyGrid& grid, 
     ASSERT_TRUE(std::is_sorted(c.cells.begin(), c.cells.end()));
     Vector3d sum = Vector3d::Zero();
     for (const std::int32_t cell : c.cells) {
-      ASSERT_TRUE(rest[cell]) << "cell " << cell << " in cluster " << c.id << " not frontier or shared";
+      ASSERT_TRUE(rest[cell]) << "cell " << cell << " in cluster " << c.id
+                              << " not frontier or shared";
       ASSERT_EQ(finder.cluster_id_of(cell), c.id);
       rest[cell] = 0;
       sum += grid.index_to_coord(cell);
@@ -154,7 +157,8 @@ TEST_P(FrontierFinderTest, IncrementalEqualsBruteForceAfterEveryScan) {
   EXPECT_GT(finder.frontier_count(), 1000);
   // A finder built from scratch on the final map sees the same frontier.
   const FrontierFinder fresh(grid, options);
-  for (std::int32_t i = 0; i < grid.cell_count(); ++i) ASSERT_EQ(fresh.is_frontier(i), finder.is_frontier(i));
+  for (std::int32_t i = 0; i < grid.cell_count(); ++i)
+    ASSERT_EQ(fresh.is_frontier(i), finder.is_frontier(i));
 }
 
 INSTANTIATE_TEST_SUITE_P(MinClusterCells, FrontierFinderTest, ::testing::Values(100, 15));
@@ -210,7 +214,8 @@ TEST(FrontierClusterTest, LongThinFrontierSplitsIntoPiecesWithinTheSizeLimit) {
   // Built from scratch on the same map: the same pieces.
   const FrontierFinder fresh(grid2);
   ASSERT_EQ(fresh.clusters().size(), clusters.size());
-  for (std::size_t i = 0; i < clusters.size(); ++i) EXPECT_EQ(fresh.clusters()[i].cells, clusters[i].cells);
+  for (std::size_t i = 0; i < clusters.size(); ++i)
+    EXPECT_EQ(fresh.clusters()[i].cells, clusters[i].cells);
 }
 
 TEST(FrontierClusterTest, NormalPointsTowardKnownSpace) {
@@ -221,14 +226,14 @@ TEST(FrontierClusterTest, NormalPointsTowardKnownSpace) {
   for (const Case c : {Case{0, true}, Case{0, false}, Case{1, true}, Case{2, false}}) {
     OccupancyGrid grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(3, 3, 3)));
     FrontierFinder finder(grid);
-    finder.update(set_free(grid, [&](const Vector3d& p) {
-      return c.free_below ? p[c.axis] < 1.5 : p[c.axis] > 1.5;
-    }));
+    finder.update(set_free(
+        grid, [&](const Vector3d& p) { return c.free_below ? p[c.axis] < 1.5 : p[c.axis] > 1.5; }));
     ASSERT_FALSE(finder.clusters().empty());
     const Vector3d expected = Vector3d::Unit(c.axis) * (c.free_below ? -1.0 : 1.0);
     std::int32_t cells = 0;
     for (const FrontierCluster& cl : finder.clusters()) {
-      EXPECT_GT(cl.normal.dot(expected), 0.999) << "axis " << c.axis << " normal " << cl.normal.transpose();
+      EXPECT_GT(cl.normal.dot(expected), 0.999)
+          << "axis " << c.axis << " normal " << cl.normal.transpose();
       cells += cl.size();
     }
     EXPECT_EQ(cells, 900);  // one 30 x 30 sheet
@@ -245,9 +250,8 @@ TEST(FrontierClusterTest, CoveredFractionRisesAsCellsAreObserved) {
   EXPECT_DOUBLE_EQ(goal.covered_fraction(), 0.0);
 
   // Observe the unknown layer behind a third of the sheet (y < 1.0).
-  FrontierUpdate fu = finder.update(set_free(grid, [](const Vector3d& p) {
-    return p.x() > 1.5 && p.x() < 1.6 && p.y() < 1.0;
-  }));
+  FrontierUpdate fu = finder.update(
+      set_free(grid, [](const Vector3d& p) { return p.x() > 1.5 && p.x() < 1.6 && p.y() < 1.0; }));
   ASSERT_EQ(fu.removed.size(), 1u);
   EXPECT_EQ(fu.removed[0].id, goal.id);
   EXPECT_NEAR(fu.removed[0].covered_fraction(), 1.0 / 3.0, 1e-12);
@@ -257,7 +261,8 @@ TEST(FrontierClusterTest, CoveredFractionRisesAsCellsAreObserved) {
   expect_consistent(finder, grid, "after a third");
 
   // Then two thirds: past Supp. 4's 50 % trigger.
-  finder.update(set_free(grid, [](const Vector3d& p) { return p.x() > 1.5 && p.x() < 1.6 && p.y() < 2.0; }));
+  finder.update(
+      set_free(grid, [](const Vector3d& p) { return p.x() > 1.5 && p.x() < 1.6 && p.y() < 2.0; }));
   finder.refresh_coverage(goal);
   EXPECT_NEAR(goal.covered_fraction(), 2.0 / 3.0, 1e-12);
   EXPECT_GT(goal.covered_fraction(), 0.5);
@@ -267,13 +272,15 @@ TEST(FrontierClusterTest, SmallGroupsAreDroppedUntilTheyGrow) {
   OccupancyGrid grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(4, 4, 2)));
   FrontierFinder finder(grid);  // default: clusters need 100 cells
   // A 4 x 4 x 1 free patch: 16 frontier cells, a small region, no cluster.
-  finder.update(set_free(grid, [](const Vector3d& p) { return p.x() < 0.4 && p.y() < 0.4 && p.z() < 0.1; }));
+  finder.update(
+      set_free(grid, [](const Vector3d& p) { return p.x() < 0.4 && p.y() < 0.4 && p.z() < 0.1; }));
   EXPECT_TRUE(finder.clusters().empty());
   EXPECT_EQ(finder.frontier_count(), 16);
   ASSERT_EQ(finder.small_regions().size(), 1u);
   // Extend it to 12 x 12 x 1 cells touching the patch: the patch joins one 144-cell cluster.
-  const FrontierUpdate fu =
-      finder.update(set_free(grid, [](const Vector3d& p) { return p.x() < 1.2 && p.y() < 1.2 && p.z() < 0.1 && (p.x() > 0.4 || p.y() > 0.4); }));
+  const FrontierUpdate fu = finder.update(set_free(grid, [](const Vector3d& p) {
+    return p.x() < 1.2 && p.y() < 1.2 && p.z() < 0.1 && (p.x() > 0.4 || p.y() > 0.4);
+  }));
   ASSERT_EQ(finder.clusters().size(), 1u);
   EXPECT_EQ(finder.clusters()[0].size(), 144);
   EXPECT_EQ(fu.added_ids.size(), 1u);

@@ -19,7 +19,8 @@ OccupancyGrid explored_office() {
   OccupancyGrid grid(Eigen::AlignedBox3d(Vector3d(-0.2, -0.2, -0.2), Vector3d(6.2, 5.2, 2.7)));
   const vehicle::SensorModel depth = vehicle::sensor_by_name("depth");
   for (int k = 0; k < 10; ++k)
-    grid.update(world.scan(test::sensor_pose(Vector3d(1.0 + 0.4 * k, 1.5, 1.2), 0.7 * k, 0.1), depth));
+    grid.update(
+        world.scan(test::sensor_pose(Vector3d(1.0 + 0.4 * k, 1.5, 1.2), 0.7 * k, 0.1), depth));
   return grid;
 }
 

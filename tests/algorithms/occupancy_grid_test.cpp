@@ -39,7 +39,8 @@ TEST(OccupancyGridTest, CoversTheBoxWithOcTreeKeys) {
   EXPECT_EQ(grid.key_box().min, tree.coordToKey(0.05, 0.05, 0.05));
   EXPECT_EQ(grid.key_box().max, tree.coordToKey(17.95, 23.95, 3.95));
 
-  const OccupancyGrid odd(Eigen::AlignedBox3d(Vector3d(-1.23, -0.5, 0.01), Vector3d(2.04, 0.5, 1.0)));
+  const OccupancyGrid odd(
+      Eigen::AlignedBox3d(Vector3d(-1.23, -0.5, 0.01), Vector3d(2.04, 0.5, 1.0)));
   EXPECT_EQ(odd.key_box().min, tree.coordToKey(-1.23, -0.5, 0.01));
   EXPECT_EQ(odd.key_box().max, tree.coordToKey(2.04, 0.49, 0.99));
   std::mt19937_64 rng(1);
@@ -84,7 +85,8 @@ TEST(OccupancyGridTest, RejectsBadInputNamingTheValue) {
 
 TEST(OccupancyGridTest, HitMarksFreeRayAndOccupiedEndpointWithOctoMapLogOdds) {
   OccupancyGrid grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(2, 1, 1)));
-  const MapUpdate u = grid.update(one_ray(Vector3d(0.05, 0.55, 0.55), Vector3f(1.04f, 0.55f, 0.55f), true));
+  const MapUpdate u =
+      grid.update(one_ray(Vector3d(0.05, 0.55, 0.55), Vector3f(1.04f, 0.55f, 0.55f), true));
   // Cells x = 0.05 .. 0.95 free (10 cells), x = 1.05 occupied.
   for (int i = 0; i < 10; ++i) {
     const auto idx = *grid.coord_to_index(Vector3d(0.05 + 0.1 * i, 0.55, 0.55));
@@ -164,7 +166,8 @@ TEST(OccupancyGridTest, ChangedListEqualsBruteForceStateDiff) {
     const Vector3d p(1.0 + 0.35 * k, 1.2 + 0.2 * (k % 5), 1.0 + 0.1 * (k % 3));
     const MapUpdate u = grid.update(world.scan(test::sensor_pose(p, yaw, 0.2), depth));
     ASSERT_EQ(u.previous.size(), u.changed.size());
-    for (std::size_t j = 0; j < u.changed.size(); ++j) ASSERT_EQ(u.previous[j], before[u.changed[j]]);
+    for (std::size_t j = 0; j < u.changed.size(); ++j)
+      ASSERT_EQ(u.previous[j], before[u.changed[j]]);
     std::set<std::int32_t> expected;
     KeyBox box;
     for (std::int32_t i = 0; i < grid.cell_count(); ++i) {
@@ -186,7 +189,9 @@ TEST(OccupancyGridTest, ChangedListEqualsBruteForceStateDiff) {
 struct Agreement {
   std::int64_t both_known = 0;
   std::int64_t same = 0;
-  [[nodiscard]] double fraction() const { return both_known ? double(same) / double(both_known) : 0.0; }
+  [[nodiscard]] double fraction() const {
+    return both_known ? double(same) / double(both_known) : 0.0;
+  }
 };
 
 Agreement compare(const OccupancyGrid& grid, const octomap::OcTree& tree) {
@@ -224,8 +229,8 @@ TEST(OccupancyGridTest, AgreesWithOcTreeInsertPointCloudOnTheCellsBothKnow) {
       bool inside_solid = false;
       for (const auto& s : world.solids) inside_solid |= s.contains(p);
       if (inside_solid) continue;
-      const vehicle::Scan scan =
-          world.scan(test::sensor_pose(p, 2.0 * std::numbers::pi * u01(rng), 0.6 * u01(rng) - 0.3), model);
+      const vehicle::Scan scan = world.scan(
+          test::sensor_pose(p, 2.0 * std::numbers::pi * u01(rng), 0.6 * u01(rng) - 0.3), model);
       grid.update(scan);
       octomap::Pointcloud cloud;
       const Eigen::Vector3f o = p.cast<float>();

@@ -36,11 +36,12 @@ std::vector<std::pair<Eigen::Vector3f, Eigen::Vector3f>> random_rays(double res,
     Eigen::Vector3f d(unit(rng), unit(rng), unit(rng));
     const int k = kind(rng);
     if (k == 0) a = Eigen::Vector3f(grid(rng), grid(rng), grid(rng)) * static_cast<float>(res);
-    if (k == 1) d[i % 3] = 0.0f;                       // in a plane
+    if (k == 1) d[i % 3] = 0.0f;                                            // in a plane
     if (k == 2) d = Eigen::Vector3f::Unit(i % 3) * (i % 2 ? 1.0f : -1.0f);  // along an axis
     if (d.norm() < 1e-3f) d = Eigen::Vector3f::UnitX();
     Eigen::Vector3f b = a + d.normalized() * len(rng);
-    if (k == 3) b = Eigen::Vector3f(grid(rng), grid(rng), grid(rng)) * static_cast<float>(res) * 0.05f + a;
+    if (k == 3)
+      b = Eigen::Vector3f(grid(rng), grid(rng), grid(rng)) * static_cast<float>(res) * 0.05f + a;
     rays.emplace_back(a, b);
   }
   return rays;
@@ -100,7 +101,8 @@ TEST(RayKeysClipTest, ClippedWalkIsThePrefixInsideTheBox) {
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   for (int i = 0; i < 5000; ++i) {
     const Eigen::Vector3f a(inside(rng), inside(rng), inside(rng) * 0.5f);
-    const Eigen::Vector3f b = a + Eigen::Vector3f(unit(rng), unit(rng), unit(rng)).normalized() * 4.5f;
+    const Eigen::Vector3f b =
+        a + Eigen::Vector3f(unit(rng), unit(rng), unit(rng)).normalized() * 4.5f;
     bool ok = false;
     const auto full = octree_keys(tree, a, b, &ok);
     ASSERT_TRUE(ok);
@@ -110,10 +112,13 @@ TEST(RayKeysClipTest, ClippedWalkIsThePrefixInsideTheBox) {
       expected.push_back(k);
     }
     std::vector<octomap::OcTreeKey> clipped;
-    tracer.trace(a, b, [&](const octomap::OcTreeKey& k) {
-      clipped.push_back(k);
-      return true;
-    }, &box);
+    tracer.trace(
+        a, b,
+        [&](const octomap::OcTreeKey& k) {
+          clipped.push_back(k);
+          return true;
+        },
+        &box);
     ASSERT_EQ(clipped, expected);
 
     // The grid's index walk: the same cells as linear indices.
@@ -146,7 +151,8 @@ TEST(RayKeysClipTest, IndexWalkFromOutsideTheBoxVisitsTheCellsInside) {
     std::vector<std::int32_t> expected, indices;
     for (const auto& k : octree_keys(tree, a, b, &ok))
       if (box.contains(k))
-        expected.push_back((k[0] - box.min[0]) + 10 * (k[1] - box.min[1]) + 100 * (k[2] - box.min[2]));
+        expected.push_back((k[0] - box.min[0]) + 10 * (k[1] - box.min[1]) +
+                           100 * (k[2] - box.min[2]));
     tracer.trace_indices(a, b, box, strides, [&](std::int32_t index) { indices.push_back(index); });
     ASSERT_EQ(indices, expected) << a.transpose() << " -> " << b.transpose();
     inside_total += static_cast<int>(indices.size());
@@ -157,7 +163,8 @@ TEST(RayKeysClipTest, IndexWalkFromOutsideTheBoxVisitsTheCellsInside) {
 TEST(RayKeysClipTest, OutOfTreeRangeVisitsNothing) {
   const RayKeyTracer tracer(0.1);
   std::vector<octomap::OcTreeKey> keys{octomap::OcTreeKey(1, 2, 3)};
-  EXPECT_FALSE(tracer.compute_ray_keys(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(4000.0f, 0, 0), keys));
+  EXPECT_FALSE(
+      tracer.compute_ray_keys(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(4000.0f, 0, 0), keys));
   EXPECT_TRUE(keys.empty());
 }
 

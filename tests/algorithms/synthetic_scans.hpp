@@ -15,8 +15,8 @@
 namespace tabv::test {
 
 struct BoxWorld {
-  Eigen::AlignedBox3d room;                  ///< rays start inside and hit its inner faces
-  std::vector<Eigen::AlignedBox3d> solids;   ///< opaque boxes inside the room
+  Eigen::AlignedBox3d room;                 ///< rays start inside and hit its inner faces
+  std::vector<Eigen::AlignedBox3d> solids;  ///< opaque boxes inside the room
 
   /// Distance along unit `dir` from `origin` to the first surface; +inf if none.
   [[nodiscard]] double cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const {

@@ -14,22 +14,26 @@
 //   BM_RayKeys/0|1|2        one frame's rays: the grid's index walk (0), OcTree::computeRayKeys
 //                           (1), the key-vector RayKeyTracer::compute_ray_keys (2)
 //   BM_StateQuery           OccupancyGrid::state(index) on the explored map
+//   BM_WriteOctomapBt       write_octomap_bt of the explored map (end of a run)
 // Run: build/bench_map --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "algorithms/frontier/frontier_finder.hpp"
+#include "algorithms/map/map_export.hpp"
 #include "algorithms/map/occupancy_grid.hpp"
 #include "algorithms/synthetic_scans.hpp"
 #include "scenarios/scene_loader.hpp"
@@ -50,8 +54,8 @@ tabv::test::BoxWorld stand_in_house() {
   auto add = [&](double x0, double y0, double z0, double x1, double y1, double z1) {
     w.solids.emplace_back(Eigen::Vector3d(x0, y0, z0), Eigen::Vector3d(x1, y1, z1));
   };
-  add(0, 0, 1.9, 6, 24, 2.1);   // upper floor west
-  add(12, 0, 1.9, 18, 24, 2.1); // upper floor east; the hall between is two storeys high
+  add(0, 0, 1.9, 6, 24, 2.1);    // upper floor west
+  add(12, 0, 1.9, 18, 24, 2.1);  // upper floor east; the hall between is two storeys high
   for (const double x : {6.0, 12.0})
     for (const double z : {0.0, 2.1}) {
       add(x - 0.1, 0, z, x + 0.1, 3.0, z + 1.9);  // walls with door gaps at y 3-4, 11-13, 19-20
@@ -59,7 +63,8 @@ tabv::test::BoxWorld stand_in_house() {
       add(x - 0.1, 13.0, z, x + 0.1, 19.0, z + 1.9);
       add(x - 0.1, 20.0, z, x + 0.1, 24.0, z + 1.9);
     }
-  for (int i = 0; i < 5; ++i) add(1.0 + 3.5 * i, 5.0 + 3.0 * i, 0.0, 1.8 + 3.5 * i, 5.8 + 3.0 * i, 0.8);
+  for (int i = 0; i < 5; ++i)
+    add(1.0 + 3.5 * i, 5.0 + 3.0 * i, 0.0, 1.8 + 3.5 * i, 5.8 + 3.0 * i, 0.8);
   return w;
 }
 
@@ -80,7 +85,8 @@ std::vector<Eigen::Isometry3d> snake_path(const Eigen::AlignedBox3d& box, Cleara
     for (double y = box.min().y() + 1.0; y < box.max().y() - 0.5; y += 1.5, ++row) {
       for (int i = 0; i <= 10; ++i) {
         const double t = (row % 2 == 0) ? i / 10.0 : 1.0 - i / 10.0;
-        const Eigen::Vector3d p(box.min().x() + 1.0 + t * (box.sizes().x() - 2.0), y, box.min().z() + z);
+        const Eigen::Vector3d p(box.min().x() + 1.0 + t * (box.sizes().x() - 2.0), y,
+                                box.min().z() + z);
         if (!clearance(p)) continue;
         poses.push_back(tabv::test::sensor_pose(p, 0.6 * k, 0.15 * std::sin(0.5 * k)));
         ++k;
@@ -107,10 +113,12 @@ Sequence record() {
       }
       return true;
     };
-    for (const auto& pose : snake_path(seq.box, clearance)) seq.scans.push_back(engine.scan(pose, depth));
+    for (const auto& pose : snake_path(seq.box, clearance))
+      seq.scans.push_back(engine.scan(pose, depth));
     seq.label = "large_two_story (Bullet)";
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_map: large_two_story unavailable (%s); analytic stand-in\n", e.what());
+    std::fprintf(stderr, "bench_map: large_two_story unavailable (%s); analytic stand-in\n",
+                 e.what());
     seq.scans.clear();
     const tabv::test::BoxWorld w = stand_in_house();
     seq.box = w.room;
@@ -119,7 +127,8 @@ Sequence record() {
         if (s.exteriorDistance(p) < 0.3) return false;
       return true;
     };
-    for (const auto& pose : snake_path(seq.box, clearance)) seq.scans.push_back(w.scan(pose, depth));
+    for (const auto& pose : snake_path(seq.box, clearance))
+      seq.scans.push_back(w.scan(pose, depth));
     seq.label = "analytic stand-in house";
   }
   std::size_t hits = 0, rays = 0;
@@ -190,8 +199,7 @@ BENCHMARK(BM_MapUpdate)->Unit(benchmark::kMillisecond)->Iterations(3);
 void BM_MapAndFrontierUpdate(benchmark::State& state) {
   const Sequence& seq = sequence();
   std::vector<double> total_us, frontier_us;
-  std::size_t clusters = 0, changed = 0, touched = 0, removed_cells = 0, added_cells = 0,
-              grown = 0;
+  std::size_t clusters = 0, changed = 0, touched = 0, removed_cells = 0, added_cells = 0, grown = 0;
   for (auto _ : state) {
     state.PauseTiming();
     auto grid = std::make_unique<OccupancyGrid>(seq.box);
@@ -273,7 +281,8 @@ void BM_RayKeys(benchmark::State& state) {
           tracer.trace_indices(o, e, grid.key_box(), strides, [&n](std::int32_t i) { n += i; });
           break;
         case 1:
-          tree.computeRayKeys(octomap::point3d(o.x(), o.y(), o.z()), octomap::point3d(e.x(), e.y(), e.z()), ray);
+          tree.computeRayKeys(octomap::point3d(o.x(), o.y(), o.z()),
+                              octomap::point3d(e.x(), e.y(), e.z()), ray);
           n += static_cast<std::int64_t>(ray.size());
           break;
         default:
@@ -284,7 +293,7 @@ void BM_RayKeys(benchmark::State& state) {
   }
   benchmark::DoNotOptimize(n);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * seq.scans[0].size()));
-  state.SetLabel(state.range(0) == 0 ? "grid index walk (trace_indices)"
+  state.SetLabel(state.range(0) == 0   ? "grid index walk (trace_indices)"
                  : state.range(0) == 1 ? "OcTree::computeRayKeys"
                                        : "RayKeyTracer::compute_ray_keys");
 }
@@ -302,7 +311,8 @@ void BM_StateQuery(benchmark::State& state) {
   for (auto& i : indices) i = pick(rng);
   int known = 0;
   for (auto _ : state) {
-    for (const std::int32_t i : indices) known += grid->state(i) != tabv::algorithms::CellState::kUnknown;
+    for (const std::int32_t i : indices)
+      known += grid->state(i) != tabv::algorithms::CellState::kUnknown;
   }
   benchmark::DoNotOptimize(known);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * indices.size()));
@@ -310,6 +320,18 @@ void BM_StateQuery(benchmark::State& state) {
       static_cast<double>(grid->known_count()) / static_cast<double>(grid->cell_count());
 }
 BENCHMARK(BM_StateQuery)->Unit(benchmark::kMicrosecond);
+
+void BM_WriteOctomapBt(benchmark::State& state) {
+  auto grid = std::make_unique<OccupancyGrid>(sequence().box);
+  for (const Scan& s : sequence().scans) grid->update(s);
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("bench_map_" + std::to_string(::getpid()) + ".bt");
+  for (auto _ : state) tabv::algorithms::write_octomap_bt(*grid, path);
+  state.counters["file_kb"] = static_cast<double>(std::filesystem::file_size(path)) / 1024.0;
+  state.counters["known_cells"] = grid->known_count();
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_WriteOctomapBt)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 
