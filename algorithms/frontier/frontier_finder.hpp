@@ -5,8 +5,9 @@
 // ground vehicle's frontiers near the floor are kept.
 //
 // Per map update only the changed cells and their 6-neighbours can change frontier status
-// (a cell's status depends on itself and its 6-neighbours alone), so only they are
-// re-evaluated: a subset of FUEL's "changed box inflated by 1". Every frontier cell belongs to
+// (a cell's status depends on itself and its 6-neighbours alone), and the neighbours only
+// where the changed cell stopped being unknown, so only they are re-evaluated: a subset of
+// FUEL's "changed box inflated by 1" with the same result. Every frontier cell belongs to
 // exactly one region: a cluster (>= min_cluster_cells when grown, then split by
 // split_cluster_xy) or a small region (dropped as noise, kept internally so that it can merge
 // when new frontier cells join it). A region any of whose cells changed or stopped being

@@ -25,12 +25,18 @@ LazyPool::LazyPool(const VisibilityEvaluator& visibility, const CoverageTargets&
     visibility_.fov_windows(positions_[i], modality_, targets_, fov_windows_[i]);
   scored_.resize(positions_.size());
   done_.assign(positions_.size(), 0);
+  // The bound with nothing covered, asked by every strategy's first round.
+  const CoverageState none = CoverageState::empty_for(targets_);
+  std::vector<std::int32_t> bounds(positions_.size());
+  for (std::size_t i = 0; i < positions_.size(); ++i) bounds[i] = gain_bound(i, none);
+  empty_bound_ = std::move(bounds);  // from here on gain_bound answers empty states from it
 }
 
 std::int32_t LazyPool::gain_bound(std::size_t i, const CoverageState& state) {
   if (done_[i] != 0) {
     return scored_[i] ? marginal_gain(*scored_[i], targets_.weights, state) : 0;
   }
+  if (state.covered_weight == 0 && !empty_bound_.empty()) return empty_bound_[i];
   scratch_.clear();
   for (const YawWindow& w : fov_windows_[i])
     if (state.covered[static_cast<std::size_t>(w.target)] == 0) scratch_.push_back(w);

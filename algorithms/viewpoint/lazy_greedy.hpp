@@ -53,6 +53,7 @@ class LazyPool {
   std::vector<std::vector<YawWindow>> fov_windows_;        ///< per candidate, no rays
   std::vector<std::optional<ViewpointCoverage>> scored_;  ///< per candidate, once evaluated
   std::vector<std::uint8_t> done_;                         ///< per candidate: evaluated
+  std::vector<std::int32_t> empty_bound_;                  ///< gain_bound with nothing covered
   std::vector<YawWindow> scratch_;
   std::size_t evaluations_ = 0;
 };

@@ -12,6 +12,7 @@ constexpr double kSlackRad = 1e-9;
 }  // namespace
 
 double wrap_angle(double rad) {
+  if (rad > -kPi && rad <= kPi) return rad;  // the common case, exact
   double a = std::fmod(rad + kPi, 2.0 * kPi);
   if (a < 0.0) a += 2.0 * kPi;
   a -= kPi;  // [-pi, pi)
@@ -43,9 +44,12 @@ YawChoice best_yaw(std::span<const YawWindow> windows, std::span<const std::int3
       continue;
     }
     const double centre = wrap_angle(w.azimuth_rad - reference_yaw_rad);
+    const double reach = w.half_width_rad + kMargin;
     for (const double shift : {-2.0 * kPi, 0.0, 2.0 * kPi}) {
-      const int lo = std::max(k_min, static_cast<int>(std::ceil((centre + shift - w.half_width_rad - kMargin) / step_rad)));
-      const int hi = std::min(k_max, static_cast<int>(std::floor((centre + shift + w.half_width_rad + kMargin) / step_rad)));
+      // The candidates' offsets k * step lie in [-pi, pi]: an image beyond it holds none.
+      if ((shift < 0.0 && centre + reach < kPi) || (shift > 0.0 && centre - reach > -kPi)) continue;
+      const int lo = std::max(k_min, static_cast<int>(std::ceil((centre + shift - reach) / step_rad)));
+      const int hi = std::min(k_max, static_cast<int>(std::floor((centre + shift + reach) / step_rad)));
       for (int k = lo; k <= hi; ++k) {
         if ((k == lo || k == hi) && !window_contains(w, yaw_of(k))) continue;
         score[static_cast<std::size_t>(k - k_min)] += weight;

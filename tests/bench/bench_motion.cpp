@@ -9,8 +9,8 @@
 //   BM_Plan/terrestrial_over_wall   rolling B1 -> B2: flies over the 1 m partition
 //   BM_Plan/aerial_cross_room       flying A -> an aerial viewpoint in D through the doors
 //   BM_Plan/takeoff_cross_room      rolling A -> an aerial viewpoint in D (take-off, then air)
-// The second argument is MotionPlannerOptions::heuristic_weight x 10 (10: the default, optimal
-// A*; 15, 20: weighted A*). Counters: expansions, trajectory duration (s) and its aerial part (s).
+// The second argument is MotionPlannerOptions::heuristic_weight x 10 (10: optimal A*; 15: the
+// default; 20). Counters: expansions, trajectory duration (s) and its aerial part (s).
 // Run: build/bench_motion --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
@@ -131,7 +131,7 @@ void BM_Plan(benchmark::State& state) {
 }
 BENCHMARK(BM_Plan)
     ->ArgsProduct({{0, 1, 2, 3}, {10}})
-    ->ArgsProduct({{1, 2, 3}, {15, 20}})
+    ->ArgsProduct({{0, 1, 2, 3}, {15, 20}})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
