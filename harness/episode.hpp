@@ -38,7 +38,7 @@ struct EpisodeOptions {
   double home_tolerance_m = 0.35;
   /// The home station is a known pad of this radius (ExplorationStack::assume_known_pad), m.
   double home_pad_radius_m = 1.0;
-  double home_pad_clearance_m = 0.5;         ///< "home" = within this of p_H, rolling and still
+  double home_pad_clearance_m = 1.0;  // above the 0.5 m take-off height, so a take-off cell is known         ///< "home" = within this of p_H, rolling and still
   double sim_time_limit_s = 0;            ///< 0: 2 x time budget + 300 s
   int max_motion_failures_per_decision = 4;  ///< goals blacklisted before waiting for the map
   algorithms::ExplorationStackOptions stack;

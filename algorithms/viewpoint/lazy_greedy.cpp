@@ -75,9 +75,19 @@ std::vector<GreedyPick> lazy_greedy_cover(LazyPool& pool, const GreedyStop& stop
     return a.bound != b.bound ? a.bound < b.bound : a.index > b.index;
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(lower)> queue(lower);
-  for (std::size_t i = 0; i < pool.size(); ++i)
-    if (excluded == nullptr || (*excluded)[i] == 0)
-      queue.push({pool.gain_bound(i, state), i, 0, false});
+  // Start from the bounds with nothing covered (or a scored candidate's IG): valid for any
+  // coverage, as gains only shrink; current only if nothing is covered yet (version 0),
+  // else refreshed when they reach the top (version -1).
+  const int start_version = state.covered_weight == 0 ? 0 : -1;
+  for (std::size_t i = 0; i < pool.size(); ++i) {
+    if (excluded != nullptr && (*excluded)[i] != 0) continue;
+    if (pool.is_evaluated(i)) {
+      const ViewpointCoverage* c = pool.evaluated(i);
+      if (c != nullptr) queue.push({c->viewpoint.ig, i, start_version, true});
+    } else {
+      queue.push({pool.empty_bound(i), i, start_version, false});
+    }
+  }
 
   std::vector<GreedyPick> picks;
   const double min_gain = stop.min_gain_fraction * state.total_weight;

@@ -36,6 +36,12 @@ class LazyPool {
   /// yaw's weight over its in-range, in-FoV targets not yet covered.
   [[nodiscard]] std::int32_t gain_bound(std::size_t i, const CoverageState& state);
 
+  /// gain_bound(i, nothing covered), computed once at construction: a bound for any coverage.
+  [[nodiscard]] std::int32_t empty_bound(std::size_t i) const { return empty_bound_[i]; }
+
+  /// Whether candidate i's rays have been cast.
+  [[nodiscard]] bool is_evaluated(std::size_t i) const { return done_[i] != 0; }
+
   /// Candidate i scored exactly (its rays cast on the first call); nullptr if it sees fewer
   /// than min_visible cells.
   [[nodiscard]] const ViewpointCoverage* evaluated(std::size_t i);

@@ -123,15 +123,22 @@ std::vector<Eigen::Vector3d> sample_terrestrial_positions(const OccupancyGrid& g
   const double z_lo = std::max(cluster.mean.z() - radius, cluster.bbox.min().z() - max_view_dz_m);
   const double z_hi = std::min(cluster.mean.z() + radius, cluster.bbox.max().z() + max_view_dz_m);
   if (z_lo > z_hi) return {};
-  // Ground cells whose viewpoint can lie in that band: lowered by the sensor height, padded
-  // by a voxel.
-  const double pad = grid.resolution();
-  const Eigen::Vector3d lo(cluster.mean.x() - radius - pad, cluster.mean.y() - radius - pad,
-                           z_lo - height - pad);
-  const Eigen::Vector3d hi(cluster.mean.x() + radius + pad, cluster.mean.y() + radius + pad,
-                           z_hi - height + pad);
+  // Ground cells whose viewpoint can lie in that band (lowered by the sensor height, padded
+  // by a voxel), asked row by row over the disc of the radius rather than its square box.
+  const double res = grid.resolution();
   std::vector<std::int32_t> ground;
-  world.ground_cells_in(Eigen::AlignedBox3d(lo, hi), ground);
+  const double row0 = grid.index_to_coord(0).y();  // centre of the grid's first row
+  const int first = static_cast<int>(std::floor((cluster.mean.y() - radius - res - row0) / res));
+  const int last = static_cast<int>(std::ceil((cluster.mean.y() + radius + res - row0) / res));
+  for (int row = first; row <= last; ++row) {
+    const double y = row0 + row * res;
+    const double dy = std::max(0.0, std::abs(y - cluster.mean.y()) - 0.5 * res);
+    if (dy > radius) continue;
+    const double half = std::sqrt(radius * radius - dy * dy) + res;
+    world.ground_cells_in(Eigen::AlignedBox3d(Eigen::Vector3d(cluster.mean.x() - half, y - 0.25 * res, z_lo - height - res),
+                                              Eigen::Vector3d(cluster.mean.x() + half, y + 0.25 * res, z_hi - height + res)),
+                          ground);
+  }
 
   std::vector<std::tuple<double, std::int32_t, Eigen::Vector3d>> near;  // (dist^2, cell, p)
   const double radius_sq = radius * radius;

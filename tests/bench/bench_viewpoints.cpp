@@ -130,9 +130,12 @@ void BM_GenerateOneCluster(benchmark::State& state) {
     viewpoints += g.as.size() + g.hs.size();
     cells += c.cells.size();
   }
-  for (const auto& c : clusters)  // raw candidates per cluster (sampled positions)
+  // Raw candidates per cluster (sampled positions), with the generator's terrestrial band.
+  const vehicle::SensorModel rolling = gen.visibility().sensor(vehicle::Modality::kTerrestrial);
+  const double band = rolling.max_range_m * std::tan(0.5 * rolling.v_fov_deg * std::numbers::pi / 180.0);
+  for (const auto& c : clusters)
     candidates += algorithms::sample_aerial_positions(*r.grid, *r.vp_world, c, gen.options()).size() +
-                  algorithms::sample_terrestrial_positions(*r.grid, *r.vp_world, c, gen.options()).size();
+                  algorithms::sample_terrestrial_positions(*r.grid, *r.vp_world, c, gen.options(), band).size();
   std::sort(ms.begin(), ms.end());
   std::sort(cpu_ms.begin(), cpu_ms.end());
   const auto at = [&](double q) { return ms[std::min(ms.size() - 1, static_cast<std::size_t>(q * ms.size()))]; };
