@@ -23,9 +23,8 @@ std::int32_t marginal_gain(const ViewpointCoverage& candidate,
 }
 
 std::vector<GreedyPick> greedy_cover(std::span<const ViewpointCoverage> candidates,
-                                     std::span<const std::int32_t> weights,
-                                     const GreedyStop& stop, CoverageState& state,
-                                     std::vector<std::uint8_t>* excluded) {
+                                     std::span<const std::int32_t> weights, const GreedyStop& stop,
+                                     CoverageState& state, std::vector<std::uint8_t>* excluded) {
   if (weights.size() != state.covered.size())
     throw std::invalid_argument("greedy_cover: " + std::to_string(weights.size()) +
                                 " weights for " + std::to_string(state.covered.size()) +
@@ -49,8 +48,8 @@ std::vector<GreedyPick> greedy_cover(std::span<const ViewpointCoverage> candidat
       }
     }
     if (best == candidates.size() || best_gain < min_gain) break;  // line 8
-    picks.push_back({best, best_gain});                             // line 10
-    for (const std::int32_t t : candidates[best].visible) {         // line 11
+    picks.push_back({best, best_gain});                            // line 10
+    for (const std::int32_t t : candidates[best].visible) {        // line 11
       const auto i = static_cast<std::size_t>(t);
       if (state.covered[i] == 0) {
         state.covered[i] = 1;

@@ -51,8 +51,8 @@ struct GreedyPick {
 /// there, as Alg. 1 removes them from their pool. Ties go to the lower index. A best gain of 0
 /// also stops (a guard for min_gain_fraction = 0). Returns the picks in selection order.
 std::vector<GreedyPick> greedy_cover(std::span<const ViewpointCoverage> candidates,
-                                     std::span<const std::int32_t> weights,
-                                     const GreedyStop& stop, CoverageState& state,
+                                     std::span<const std::int32_t> weights, const GreedyStop& stop,
+                                     CoverageState& state,
                                      std::vector<std::uint8_t>* excluded = nullptr);
 
 }  // namespace tabv::algorithms

@@ -9,6 +9,9 @@
 
 namespace tabv::algorithms {
 
+/// Keep ViewpointOptions::terrestrial_sensor_height_m equal to GroundOptions::sensor_height_m
+/// (both 0.25 m by default): terrestrial_blocked() finds the standing cell within the ground
+/// segments' sensor height (plus a cell) below the sensor.
 class GroundViewpointWorld final : public ViewpointWorld {
  public:
   /// Both must outlive this object (and be kept up to date by their owner).

@@ -25,18 +25,16 @@ LazyPool::LazyPool(const VisibilityEvaluator& visibility, const CoverageTargets&
     visibility_.fov_windows(positions_[i], modality_, targets_, fov_windows_[i]);
   scored_.resize(positions_.size());
   done_.assign(positions_.size(), 0);
-  // The bound with nothing covered, asked by every strategy's first round.
-  const CoverageState none = CoverageState::empty_for(targets_);
-  std::vector<std::int32_t> bounds(positions_.size());
-  for (std::size_t i = 0; i < positions_.size(); ++i) bounds[i] = gain_bound(i, none);
-  empty_bound_ = std::move(bounds);  // from here on gain_bound answers empty states from it
+  coarse_bound_.assign(positions_.size(), 0);
+  for (std::size_t i = 0; i < positions_.size(); ++i)
+    for (const YawWindow& w : fov_windows_[i])
+      coarse_bound_[i] += targets_.weights[static_cast<std::size_t>(w.target)];
 }
 
 std::int32_t LazyPool::gain_bound(std::size_t i, const CoverageState& state) {
   if (done_[i] != 0) {
     return scored_[i] ? marginal_gain(*scored_[i], targets_.weights, state) : 0;
   }
-  if (state.covered_weight == 0 && !empty_bound_.empty()) return empty_bound_[i];
   scratch_.clear();
   for (const YawWindow& w : fov_windows_[i])
     if (state.covered[static_cast<std::size_t>(w.target)] == 0) scratch_.push_back(w);
@@ -63,29 +61,29 @@ std::vector<GreedyPick> lazy_greedy_cover(LazyPool& pool, const GreedyStop& stop
     throw std::invalid_argument("lazy_greedy_cover: " + std::to_string(excluded->size()) +
                                 " exclusion flags for " + std::to_string(pool.size()) +
                                 " candidates");
-  // Entry: a bound on a candidate's gain, valid since pick `version`; `exact` once it is the
-  // candidate's exact gain at that version. Max-queue by bound, then lower index.
+  // Entry: a bound on a candidate's gain, valid since pick `version`, of a tier: 0 the coarse
+  // bound (no yaw, nothing covered), 1 gain_bound (best yaw over the uncovered targets, no
+  // rays), 2 the exact gain. Max-queue by bound, then lower index.
   struct Entry {
     std::int32_t bound;
     std::size_t index;
     int version;
-    bool exact;
+    int tier;
   };
   auto lower = [](const Entry& a, const Entry& b) {
     return a.bound != b.bound ? a.bound < b.bound : a.index > b.index;
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(lower)> queue(lower);
-  // Start from the bounds with nothing covered (or a scored candidate's IG): valid for any
-  // coverage, as gains only shrink; current only if nothing is covered yet (version 0),
-  // else refreshed when they reach the top (version -1).
+  // Start from bounds valid for any coverage (gains only shrink as coverage grows): current
+  // only if nothing is covered yet (version 0), else refreshed on reaching the top (-1).
   const int start_version = state.covered_weight == 0 ? 0 : -1;
   for (std::size_t i = 0; i < pool.size(); ++i) {
     if (excluded != nullptr && (*excluded)[i] != 0) continue;
     if (pool.is_evaluated(i)) {
       const ViewpointCoverage* c = pool.evaluated(i);
-      if (c != nullptr) queue.push({c->viewpoint.ig, i, start_version, true});
+      if (c != nullptr) queue.push({c->viewpoint.ig, i, start_version, 2});
     } else {
-      queue.push({pool.empty_bound(i), i, start_version, false});
+      queue.push({pool.coarse_bound(i), i, start_version, 0});
     }
   }
 
@@ -97,14 +95,14 @@ std::vector<GreedyPick> lazy_greedy_cover(LazyPool& pool, const GreedyStop& stop
     // Every other gain is at most its bound <= top.bound: nothing can pass the threshold.
     if (top.bound <= 0 || top.bound < min_gain) break;  // line 8
     queue.pop();
-    if (top.version != version || !top.exact) {
-      if (!top.exact && top.version != version) {
-        queue.push({pool.gain_bound(top.index, state), top.index, version, false});
-      } else {
-        const ViewpointCoverage* c = pool.evaluated(top.index);  // rays cast here, once
-        if (c == nullptr) continue;                              // sees too little: dropped
-        queue.push({marginal_gain(*c, pool.targets().weights, state), top.index, version, true});
-      }
+    if (top.tier < 2 && (top.version != version || top.tier == 0)) {  // tighten, no rays
+      queue.push({pool.gain_bound(top.index, state), top.index, version, 1});
+      continue;
+    }
+    if (top.tier == 1 || top.version != version) {  // exact gain: rays cast here, once
+      const ViewpointCoverage* c = pool.evaluated(top.index);
+      if (c == nullptr) continue;  // sees too little: dropped
+      queue.push({marginal_gain(*c, pool.targets().weights, state), top.index, version, 2});
       continue;
     }
     // An exact, current gain on top: the largest, lowest index among equals (line 7).

@@ -1,12 +1,12 @@
 #pragma once
 // The greedy of Alg. 1 with lazy evaluation: the same selections as evaluating every raw
 // viewpoint first and running greedy_cover (coverage_greedy.hpp), at a fraction of the ray
-// casts. Each candidate carries an upper bound on its marginal gain, from the cheap tests
-// alone (range and vertical FoV, best yaw over the uncovered targets, no rays); its rays are
-// cast only when that bound reaches the top of a max-queue, and its exact gain is refreshed
-// only when it reaches the top again after the coverage grew (gains only shrink as coverage
-// grows: the classic lazy greedy for submodular functions, Minoux 1978). Ties resolve to the
-// lower candidate index, as in greedy_cover, so the picks are identical.
+// casts. Each candidate carries an upper bound on its marginal gain, tightened only when it
+// reaches the top of a max-queue: first the weight of its in-range, in-FoV targets; then the
+// best yaw's weight over those not yet covered (still no rays); then its exact gain, its rays
+// cast once; an exact gain is refreshed when it reaches the top again after the coverage grew
+// (gains only shrink as coverage grows: the lazy greedy for submodular functions, Minoux 1978).
+// Ties resolve to the lower candidate index, as in greedy_cover, so the picks are identical.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -36,8 +36,9 @@ class LazyPool {
   /// yaw's weight over its in-range, in-FoV targets not yet covered.
   [[nodiscard]] std::int32_t gain_bound(std::size_t i, const CoverageState& state);
 
-  /// gain_bound(i, nothing covered), computed once at construction: a bound for any coverage.
-  [[nodiscard]] std::int32_t empty_bound(std::size_t i) const { return empty_bound_[i]; }
+  /// The coarsest bound, for any coverage: the weight of all in-range, in-FoV targets, yaw
+  /// ignored (computed at construction).
+  [[nodiscard]] std::int32_t coarse_bound(std::size_t i) const { return coarse_bound_[i]; }
 
   /// Whether candidate i's rays have been cast.
   [[nodiscard]] bool is_evaluated(std::size_t i) const { return done_[i] != 0; }
@@ -56,10 +57,10 @@ class LazyPool {
   std::vector<Eigen::Vector3d> positions_;
   std::vector<double> reference_yaws_;
   int min_visible_;
-  std::vector<std::vector<YawWindow>> fov_windows_;        ///< per candidate, no rays
+  std::vector<std::vector<YawWindow>> fov_windows_;       ///< per candidate, no rays
   std::vector<std::optional<ViewpointCoverage>> scored_;  ///< per candidate, once evaluated
-  std::vector<std::uint8_t> done_;                         ///< per candidate: evaluated
-  std::vector<std::int32_t> empty_bound_;                  ///< gain_bound with nothing covered
+  std::vector<std::uint8_t> done_;                        ///< per candidate: evaluated
+  std::vector<std::int32_t> coarse_bound_;                ///< per candidate, see coarse_bound
   std::vector<YawWindow> scratch_;
   std::size_t evaluations_ = 0;
 };

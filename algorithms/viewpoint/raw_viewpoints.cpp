@@ -64,12 +64,14 @@ std::vector<double> aerial_azimuths(const Eigen::Vector3d& normal,
   const double step = options.aerial_azimuth_step_deg * kDegToRad;
   const Eigen::Vector2d n_xy = normal.head<2>();
   if (n_xy.norm() < options.min_normal_xy) {
-    const int count = std::max(1, static_cast<int>(std::ceil(2.0 * std::numbers::pi / step - 1e-9)));
+    const int count =
+        std::max(1, static_cast<int>(std::ceil(2.0 * std::numbers::pi / step - 1e-9)));
     for (int k = 0; k < count; ++k) azimuths.push_back(k * step);
     return azimuths;
   }
   const double centre = std::atan2(n_xy.y(), n_xy.x());
-  const int half = static_cast<int>(std::floor(options.aerial_azimuth_half_range_deg / options.aerial_azimuth_step_deg + 1e-9));
+  const int half = static_cast<int>(
+      std::floor(options.aerial_azimuth_half_range_deg / options.aerial_azimuth_step_deg + 1e-9));
   for (int k = -half; k <= half; ++k) {
     // phi = 180 deg: -180 and +180 are the same azimuth; keep one.
     if (k == half && k > 0 && 2.0 * half * step >= 2.0 * std::numbers::pi - 1e-9) break;
@@ -88,9 +90,11 @@ std::vector<Eigen::Vector3d> sample_aerial_positions(const OccupancyGrid& grid,
   const double z_hi = grid.box().max().z() - 0.5 * res;
   std::vector<double> heights;
   for (int j = 0; j < options.aerial_height_layers; ++j) {
-    const double offset = (j - 0.5 * (options.aerial_height_layers - 1)) * options.aerial_height_step_m;
+    const double offset =
+        (j - 0.5 * (options.aerial_height_layers - 1)) * options.aerial_height_step_m;
     const double z = std::clamp(cluster.mean.z() + offset, z_lo, std::max(z_lo, z_hi));
-    if (std::none_of(heights.begin(), heights.end(), [&](double h) { return std::abs(h - z) < 1e-9; }))
+    if (std::none_of(heights.begin(), heights.end(),
+                     [&](double h) { return std::abs(h - z) < 1e-9; }))
       heights.push_back(z);
   }
   const std::vector<double> azimuths = aerial_azimuths(cluster.normal, options);
@@ -98,12 +102,15 @@ std::vector<Eigen::Vector3d> sample_aerial_positions(const OccupancyGrid& grid,
   std::vector<Eigen::Vector3d> positions;
   const int rings = options.aerial_rings;
   for (int i = 0; i < rings; ++i) {
-    const double r = rings == 1 ? 0.5 * (options.aerial_radius_min_m + options.aerial_radius_max_m)
-                                : options.aerial_radius_min_m +
-                                      i * (options.aerial_radius_max_m - options.aerial_radius_min_m) / (rings - 1);
+    const double r =
+        rings == 1
+            ? 0.5 * (options.aerial_radius_min_m + options.aerial_radius_max_m)
+            : options.aerial_radius_min_m +
+                  i * (options.aerial_radius_max_m - options.aerial_radius_min_m) / (rings - 1);
     for (const double az : azimuths) {
       for (const double z : heights) {
-        const Eigen::Vector3d p(cluster.mean.x() + r * std::cos(az), cluster.mean.y() + r * std::sin(az), z);
+        const Eigen::Vector3d p(cluster.mean.x() + r * std::cos(az),
+                                cluster.mean.y() + r * std::sin(az), z);
         if (aerial_position_valid(grid, world, p)) positions.push_back(p);
       }
     }
@@ -135,9 +142,11 @@ std::vector<Eigen::Vector3d> sample_terrestrial_positions(const OccupancyGrid& g
     const double dy = std::max(0.0, std::abs(y - cluster.mean.y()) - 0.5 * res);
     if (dy > radius) continue;
     const double half = std::sqrt(radius * radius - dy * dy) + res;
-    world.ground_cells_in(Eigen::AlignedBox3d(Eigen::Vector3d(cluster.mean.x() - half, y - 0.25 * res, z_lo - height - res),
-                                              Eigen::Vector3d(cluster.mean.x() + half, y + 0.25 * res, z_hi - height + res)),
-                          ground);
+    world.ground_cells_in(
+        Eigen::AlignedBox3d(
+            Eigen::Vector3d(cluster.mean.x() - half, y - 0.25 * res, z_lo - height - res),
+            Eigen::Vector3d(cluster.mean.x() + half, y + 0.25 * res, z_hi - height + res)),
+        ground);
   }
 
   std::vector<std::tuple<double, std::int32_t, Eigen::Vector3d>> near;  // (dist^2, cell, p)

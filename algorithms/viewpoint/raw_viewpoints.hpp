@@ -35,9 +35,10 @@ namespace tabv::algorithms {
 /// Raw aerial viewpoint positions (sensor positions, m): rings x azimuths x heights around
 /// cluster.mean, heights clamped into the grid's box (duplicates after clamping dropped),
 /// invalid positions (aerial_position_valid) rejected. Order: ring, azimuth, height.
-[[nodiscard]] std::vector<Eigen::Vector3d> sample_aerial_positions(
-    const OccupancyGrid& grid, const ViewpointWorld& world, const FrontierCluster& cluster,
-    const ViewpointOptions& options);
+[[nodiscard]] std::vector<Eigen::Vector3d> sample_aerial_positions(const OccupancyGrid& grid,
+                                                                   const ViewpointWorld& world,
+                                                                   const FrontierCluster& cluster,
+                                                                   const ViewpointOptions& options);
 
 /// Raw terrestrial viewpoint positions (sensor positions, m): for each ground cell, its centre
 /// in xy at ground_surface_z + terrestrial_sensor_height_m, kept if within

@@ -20,8 +20,7 @@ double reference_yaw(const FrontierCluster& cluster, const Eigen::Vector3d& p) {
 /// Scores positions and keeps those that see enough of the cluster.
 void score(const VisibilityEvaluator& visibility, const std::vector<Eigen::Vector3d>& positions,
            vehicle::Modality modality, const FrontierCluster& cluster,
-           const CoverageTargets& targets, int min_visible,
-           std::vector<ViewpointCoverage>& out) {
+           const CoverageTargets& targets, int min_visible, std::vector<ViewpointCoverage>& out) {
   for (const Eigen::Vector3d& p : positions) {
     ViewpointCoverage c = visibility.evaluate(p, modality, targets, reference_yaw(cluster, p));
     if (c.viewpoint.ig >= min_visible && c.viewpoint.ig > 0) out.push_back(std::move(c));
@@ -73,7 +72,8 @@ double ViewpointGenerator::terrestrial_view_dz_m() const {
 RawViewpoints ViewpointGenerator::raw_viewpoints(const FrontierCluster& cluster) const {
   RawViewpoints raw;
   raw.targets = make_targets(grid_, cluster, options_);
-  score(visibility_, sample_terrestrial_positions(grid_, world_, cluster, options_, terrestrial_view_dz_m()),
+  score(visibility_,
+        sample_terrestrial_positions(grid_, world_, cluster, options_, terrestrial_view_dz_m()),
         vehicle::Modality::kTerrestrial, cluster, raw.targets, options_.min_visible_cells,
         raw.ground);
   score(visibility_, sample_aerial_positions(grid_, world_, cluster, options_),
@@ -102,13 +102,15 @@ ViewpointGroup ViewpointGenerator::select(int cluster_id, const RawViewpoints& r
   return group;
 }
 
-ViewpointGroup ViewpointGenerator::generate(const FrontierCluster& cluster) const {
+ViewpointGroup ViewpointGenerator::generate(const FrontierCluster& cluster,
+                                            GenerationStats* stats) const {
   // select(raw_viewpoints(cluster)) with the rays of each candidate cast only when the lazy
   // greedy needs them (lazy_greedy.hpp): the same group, tested against the eager path.
   const CoverageTargets targets = make_targets(grid_, cluster, options_);
-  LazyPool ground = lazy_pool(visibility_, targets, vehicle::Modality::kTerrestrial,
-                              sample_terrestrial_positions(grid_, world_, cluster, options_, terrestrial_view_dz_m()),
-                              cluster, options_.min_visible_cells);
+  LazyPool ground = lazy_pool(
+      visibility_, targets, vehicle::Modality::kTerrestrial,
+      sample_terrestrial_positions(grid_, world_, cluster, options_, terrestrial_view_dz_m()),
+      cluster, options_.min_visible_cells);
   LazyPool air = lazy_pool(visibility_, targets, vehicle::Modality::kAerial,
                            sample_aerial_positions(grid_, world_, cluster, options_), cluster,
                            options_.min_visible_cells);
@@ -126,6 +128,10 @@ ViewpointGroup ViewpointGenerator::generate(const FrontierCluster& cluster) cons
   append(air, lazy_greedy_cover(air, stop, hs_state, &air_taken), group.hs);
 
   update_means(group);
+  if (stats != nullptr) {
+    stats->candidates = ground.size() + air.size();
+    stats->evaluated = ground.evaluations() + air.evaluations();
+  }
   return group;
 }
 

@@ -7,6 +7,9 @@
 //   lines 13-28 HS: the greedy over terrestrial viewpoints, then aerial ones continuing from
 //               the terrestrial coverage
 // The result is the cluster's ViewpointGroup G = {P_AS, P_HS} with its mean poses.
+// generate() runs the greedy lazily (lazy_greedy.hpp): identical picks, but only the rays of
+// the candidates that could still win are cast. raw_viewpoints() + select() score every
+// candidate first (the reference the tests compare generate() with, and for inspection).
 
 #include <vector>
 
@@ -22,9 +25,15 @@ namespace tabv::algorithms {
 
 /// Lines 1-2 of Alg. 1 for one cluster: the candidates that see at least min_visible_cells.
 struct RawViewpoints {
-  CoverageTargets targets;                 ///< the cells IG counts, with weights
-  std::vector<ViewpointCoverage> ground;   ///< P_ground, in sampling order
-  std::vector<ViewpointCoverage> air;      ///< P_air, in sampling order
+  CoverageTargets targets;                ///< the cells IG counts, with weights
+  std::vector<ViewpointCoverage> ground;  ///< P_ground, in sampling order
+  std::vector<ViewpointCoverage> air;     ///< P_air, in sampling order
+};
+
+/// What one generate() call cost (statistics for benchmarks and logs).
+struct GenerationStats {
+  std::size_t candidates = 0;  ///< raw viewpoints sampled (both modalities, after rejection)
+  std::size_t evaluated = 0;   ///< of them, those whose rays the lazy greedy cast
 };
 
 class ViewpointGenerator {
@@ -44,7 +53,9 @@ class ViewpointGenerator {
 
   /// Alg. 1: the same group as select(cluster.id, raw_viewpoints(cluster)), computed with the
   /// lazy greedy (lazy_greedy.hpp), which casts the rays of far fewer candidates.
-  [[nodiscard]] ViewpointGroup generate(const FrontierCluster& cluster) const;
+  /// `stats`, if given, receives the call's counts.
+  [[nodiscard]] ViewpointGroup generate(const FrontierCluster& cluster,
+                                        GenerationStats* stats = nullptr) const;
 
   [[nodiscard]] const ViewpointOptions& options() const { return options_; }
   [[nodiscard]] const VisibilityEvaluator& visibility() const { return visibility_; }

@@ -1,7 +1,5 @@
 #include "algorithms/viewpoint/visibility.hpp"
 
-#include "algorithms/viewpoint/yaw_optimizer.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "algorithms/viewpoint/yaw_optimizer.hpp"
 
 namespace tabv::algorithms {
 namespace {
@@ -54,7 +53,8 @@ std::optional<double> FovGeometry::yaw_half_width(const Eigen::Vector3d& offset)
   if (d_xy <= 0.0) return std::nullopt;
   const double ratio = dz / (d_xy * tan_half_v);
   if (ratio > 1.0) return std::nullopt;
-  return ratio <= cos_half_h ? half_h_rad : std::acos(ratio);  // acos(ratio) >= h/2 iff ratio <= cos
+  return ratio <= cos_half_h ? half_h_rad
+                             : std::acos(ratio);  // acos(ratio) >= h/2 iff ratio <= cos
 }
 
 CoverageTargets make_targets(const OccupancyGrid& grid, const FrontierCluster& cluster,
@@ -121,7 +121,8 @@ VisibilityEvaluator::VisibilityEvaluator(const OccupancyGrid& grid,
       options_(options) {
   options_.validate();
   if (!(aerial_sensor.max_range_m > 0.0))
-    throw std::invalid_argument("sensor '" + aerial_sensor.name + "' max_range_m must be > 0, got " +
+    throw std::invalid_argument("sensor '" + aerial_sensor.name +
+                                "' max_range_m must be > 0, got " +
                                 std::to_string(aerial_sensor.max_range_m));
   if (!(aerial_sensor.h_fov_deg > 0.0) || !(aerial_sensor.v_fov_deg > 0.0) ||
       aerial_sensor.v_fov_deg >= 180.0 ||
@@ -162,7 +163,9 @@ void VisibilityEvaluator::fov_windows(const Eigen::Vector3d& position, vehicle::
     if (offset.squaredNorm() > range_sq) continue;
     const auto half_width = fov.yaw_half_width(offset);
     if (!half_width) continue;
-    out.push_back({static_cast<std::int32_t>(i), std::atan2(offset.y(), offset.x()), *half_width});
+    // A 360 deg sensor's window holds every yaw: its azimuth is never read.
+    const double azimuth = fov.all_yaws ? 0.0 : std::atan2(offset.y(), offset.x());
+    out.push_back({static_cast<std::int32_t>(i), azimuth, *half_width});
   }
 }
 
@@ -192,7 +195,8 @@ YawChoice VisibilityEvaluator::choose_yaw(std::span<const YawWindow> windows,
     for (const YawWindow& w : windows) choice.ig += weights[static_cast<std::size_t>(w.target)];
     return choice;
   }
-  YawChoice choice = best_yaw(windows, weights, reference_yaw_rad, options_.yaw_step_deg * kDegToRad);
+  YawChoice choice =
+      best_yaw(windows, weights, reference_yaw_rad, options_.yaw_step_deg * kDegToRad);
   choice.ig = std::max(0, choice.ig);
   return choice;
 }
@@ -202,7 +206,8 @@ ViewpointCoverage VisibilityEvaluator::coverage_from(const Eigen::Vector3d& posi
                                                      std::span<const YawWindow> visible_windows,
                                                      const CoverageTargets& targets,
                                                      double reference_yaw_rad) const {
-  const YawChoice choice = choose_yaw(visible_windows, modality, targets.weights, reference_yaw_rad);
+  const YawChoice choice =
+      choose_yaw(visible_windows, modality, targets.weights, reference_yaw_rad);
   ViewpointCoverage result;
   result.viewpoint.position = position;
   result.viewpoint.yaw_rad = choice.yaw_rad;

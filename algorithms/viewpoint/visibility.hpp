@@ -46,6 +46,7 @@ struct CoverageTargets {
 struct YawWindow {
   std::int32_t target = 0;    ///< index into CoverageTargets
   double azimuth_rad = 0.0;   ///< direction from the sensor to the target, in (-pi, pi]
+                              ///< (0 for a full-circle window, which holds every yaw)
   double half_width_rad = 0;  ///< in [0, pi]
 };
 
@@ -56,8 +57,8 @@ struct FovGeometry {
   [[nodiscard]] std::optional<double> yaw_half_width(const Eigen::Vector3d& offset) const;
 
   bool pinhole;
-  bool all_yaws;       ///< spherical with h >= 360 deg: every yaw
-  double half_h_rad;   ///< h/2, at most pi
+  bool all_yaws;      ///< spherical with h >= 360 deg: every yaw
+  double half_h_rad;  ///< h/2, at most pi
   double cos_half_h;
   double tan_half_v;
 };

@@ -1,9 +1,10 @@
 #include "algorithms/viewpoint/yaw_optimizer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <vector>
 #include <numbers>
+#include <vector>
 
 namespace tabv::algorithms {
 namespace {
@@ -33,8 +34,24 @@ YawChoice best_yaw(std::span<const YawWindow> windows, std::span<const std::int3
   const int count = std::max(1, static_cast<int>(std::ceil(2.0 * kPi / step_rad - 1e-9)));
   const int k_max = count / 2;           // i = count - 1 (odd) or the last +k
   const int k_min = -((count - 1) / 2);  // the last -k
-  auto yaw_of = [&](int k) { return wrap_angle(reference_yaw_rad + k * step_rad); };
-  std::vector<std::int32_t> score(static_cast<std::size_t>(k_max - k_min + 1), 0);
+  const auto slots = static_cast<std::size_t>(k_max - k_min + 1);
+  // Scores and candidate yaws per k (slot k - k_min); on the stack for the usual steps.
+  constexpr std::size_t kStackSlots = 72;  // steps down to 5 deg
+  std::array<std::int32_t, kStackSlots> score_stack{};
+  std::array<double, kStackSlots> yaw_stack{};
+  std::vector<std::int32_t> score_heap;
+  std::vector<double> yaw_heap;
+  std::int32_t* score = score_stack.data();
+  double* yaw = yaw_stack.data();
+  if (slots > kStackSlots) {
+    score_heap.assign(slots, 0);
+    yaw_heap.assign(slots, 0.0);
+    score = score_heap.data();
+    yaw = yaw_heap.data();
+  }
+  for (int k = k_min; k <= k_max; ++k)
+    yaw[k - k_min] = wrap_angle(reference_yaw_rad + k * step_rad);
+  const double inv_step = 1.0 / step_rad;
   std::int32_t everywhere = 0;  // windows holding every yaw
   constexpr double kMargin = 1e-6;
   for (const YawWindow& w : windows) {
@@ -48,19 +65,21 @@ YawChoice best_yaw(std::span<const YawWindow> windows, std::span<const std::int3
     for (const double shift : {-2.0 * kPi, 0.0, 2.0 * kPi}) {
       // The candidates' offsets k * step lie in [-pi, pi]: an image beyond it holds none.
       if ((shift < 0.0 && centre + reach < kPi) || (shift > 0.0 && centre - reach > -kPi)) continue;
-      const int lo = std::max(k_min, static_cast<int>(std::ceil((centre + shift - reach) / step_rad)));
-      const int hi = std::min(k_max, static_cast<int>(std::floor((centre + shift + reach) / step_rad)));
+      const int lo =
+          std::max(k_min, static_cast<int>(std::ceil((centre + shift - reach) * inv_step)));
+      const int hi =
+          std::min(k_max, static_cast<int>(std::floor((centre + shift + reach) * inv_step)));
       for (int k = lo; k <= hi; ++k) {
-        if ((k == lo || k == hi) && !window_contains(w, yaw_of(k))) continue;
-        score[static_cast<std::size_t>(k - k_min)] += weight;
+        if ((k == lo || k == hi) && !window_contains(w, yaw[k - k_min])) continue;
+        score[k - k_min] += weight;
       }
     }
   }
   YawChoice best{wrap_angle(reference_yaw_rad), -1};
   for (int i = 0; i < count; ++i) {
     const int k = (i % 2 == 1) ? (i + 1) / 2 : -(i / 2);
-    const std::int32_t ig = score[static_cast<std::size_t>(k - k_min)] + everywhere;
-    if (ig > best.ig) best = {yaw_of(k), ig};  // strict: earlier (smaller |k|) wins ties
+    const std::int32_t ig = score[k - k_min] + everywhere;
+    if (ig > best.ig) best = {yaw[k - k_min], ig};  // strict: earlier (smaller |k|) wins ties
   }
   return best;
 }

@@ -21,14 +21,16 @@ using Eigen::Vector3d;
 using vehicle::Modality;
 
 TEST(ViewpointCacheTest, GeneratesNewIdsOnlyAndDropsVanishedOnes) {
-  const OccupancyGrid grid = test::make_grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(8, 8, 3)), 0.1,
-                                             [](const Vector3d&) { return test::Fill::kFree; });
+  const OccupancyGrid grid =
+      test::make_grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(8, 8, 3)), 0.1,
+                      [](const Vector3d&) { return test::Fill::kFree; });
   const test::FakeWorld world(grid);
   const ViewpointGenerator gen(grid, world, vehicle::sensor_by_name("depth"));
   auto plane = [&](double x, int id) {
     std::vector<std::int32_t> cells;
     for (int y = 0; y < 10; ++y)
-      for (int z = 0; z < 10; ++z) cells.push_back(*grid.coord_to_index({x, 3.55 + 0.1 * y, 1.05 + 0.1 * z}));
+      for (int z = 0; z < 10; ++z)
+        cells.push_back(*grid.coord_to_index({x, 3.55 + 0.1 * y, 1.05 + 0.1 * z}));
     FrontierCluster c = test::make_cluster(grid, cells, id);
     c.normal = Vector3d::UnitX();
     return c;
@@ -49,7 +51,8 @@ TEST(ViewpointCacheTest, GeneratesNewIdsOnlyAndDropsVanishedOnes) {
   EXPECT_EQ(cache.groups()[0].cluster_id, 2);
   EXPECT_EQ(cache.groups()[1].cluster_id, 5);
   ASSERT_EQ(cache.find(2)->as.size(), as2.size());
-  for (std::size_t i = 0; i < as2.size(); ++i) EXPECT_EQ(cache.find(2)->as[i].position, as2[i].position);
+  for (std::size_t i = 0; i < as2.size(); ++i)
+    EXPECT_EQ(cache.find(2)->as[i].position, as2[i].position);
 
   // Nothing changed: nothing generated.
   EXPECT_TRUE(cache.update(std::vector<FrontierCluster>{c2, c3}, gen).empty());
@@ -70,8 +73,10 @@ TEST(ViewpointCacheTest, FollowsTheFrontierFinderThroughAScanSequence) {
   const ViewpointGenerator gen(grid, world, depth);
   ViewpointCache cache;
 
-  const std::vector<std::pair<Vector3d, double>> poses = {
-      {{1.0, 1.0, 1.0}, 0.4}, {{1.5, 2.5, 0.35}, 1.2}, {{2.0, 4.0, 1.2}, -0.5}, {{4.5, 1.0, 1.0}, 2.0}};
+  const std::vector<std::pair<Vector3d, double>> poses = {{{1.0, 1.0, 1.0}, 0.4},
+                                                          {{1.5, 2.5, 0.35}, 1.2},
+                                                          {{2.0, 4.0, 1.2}, -0.5},
+                                                          {{4.5, 1.0, 1.0}, 2.0}};
   std::set<int> seen_ids;
   std::size_t checked = 0;
   for (const auto& [position, yaw] : poses) {

@@ -43,7 +43,8 @@ struct OpenScene {
                              classify)) {
     std::vector<std::int32_t> cells;
     for (int y = 0; y < 10; ++y)
-      for (int z = 0; z < 10; ++z) cells.push_back(*grid.coord_to_index({5.05, 4.55 + 0.1 * y, 1.55 + 0.1 * z}));
+      for (int z = 0; z < 10; ++z)
+        cells.push_back(*grid.coord_to_index({5.05, 4.55 + 0.1 * y, 1.55 + 0.1 * z}));
     cluster = test::make_cluster(grid, cells, 7);
     cluster.normal = Vector3d::UnitX();
   }
@@ -92,7 +93,8 @@ TEST(RawViewpointsTest, AerialSamplesInObstaclesOrUnknownSpaceAreRejected) {
   const OpenScene s(classify);
   const test::FakeWorld all_free(open.grid);
   const test::FakeWorld world(s.grid, 0.3);
-  const std::vector<Vector3d> every = sample_aerial_positions(open.grid, all_free, open.cluster, {});
+  const std::vector<Vector3d> every =
+      sample_aerial_positions(open.grid, all_free, open.cluster, {});
   const std::vector<Vector3d> kept = sample_aerial_positions(s.grid, world, s.cluster, {});
   // Independent answer: the full set filtered by the scene's geometry, written out here: a
   // position is bad if its cell lies in the unknown block or the nearest pillar cell centre
@@ -103,7 +105,8 @@ TEST(RawViewpointsTest, AerialSamplesInObstaclesOrUnknownSpaceAreRejected) {
   std::vector<Vector3d> expected;
   for (const Vector3d& p : every) {
     const Vector3d cell = s.grid.index_to_coord(*s.grid.coord_to_index(p));
-    const Vector3d nearest(lattice(p.x(), 6.55, 6.85), lattice(p.y(), 4.05, 5.95), lattice(p.z(), 0.05, 3.95));
+    const Vector3d nearest(lattice(p.x(), 6.55, 6.85), lattice(p.y(), 4.05, 5.95),
+                           lattice(p.z(), 0.05, 3.95));
     if (in_box(cell, {5.5, 6.5, 0.0}, {8.5, 8.5, 4.0}) || (nearest - p).norm() <= 0.3) continue;
     expected.push_back(p);
   }
@@ -136,7 +139,8 @@ TEST(RawViewpointsTest, TerrestrialSamplesSitOnGroundWithinRadiusAndSpacing) {
     EXPECT_LE((ps[i] - s.cluster.mean).norm(), 3.0 + 1e-9);
     EXPECT_FALSE(world.terrestrial_blocked(ps[i]));
     for (std::size_t j = 0; j < i; ++j) EXPECT_GE((ps[i] - ps[j]).norm(), 0.5 - 1e-9);
-    if (i > 0) EXPECT_GE((ps[i] - s.cluster.mean).norm(), (ps[i - 1] - s.cluster.mean).norm() - 1e-12);
+    if (i > 0)
+      EXPECT_GE((ps[i] - s.cluster.mean).norm(), (ps[i - 1] - s.cluster.mean).norm() - 1e-12);
   }
   // Maximal: every valid ground viewpoint within the radius has a sample within the spacing.
   for (const auto& [cell, z] : world.ground) {
@@ -159,7 +163,8 @@ struct ExploredScene {
   InflatedViews views;
   GroundViewpointWorld world;
 
-  ExploredScene(const Eigen::AlignedBox3d& box, const std::function<Fill(const Vector3d&)>& classify)
+  ExploredScene(const Eigen::AlignedBox3d& box,
+                const std::function<Fill(const Vector3d&)>& classify)
       : grid(test::make_grid(box, 0.1, classify)),
         finder(grid),
         ground(grid),
@@ -194,12 +199,13 @@ double coverage_of(const std::vector<Viewpoint>& vps, const RawViewpoints& raw) 
 /// around the pillar's top.
 ExploredScene pillar_scene(double top_m) {
   const double lo = 3.0 - 0.5 * top_m, hi = 3.0 + 0.5 * top_m;
-  return ExploredScene(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(6, 6, 2.5)), [=](const Vector3d& c) {
-    if (c.z() < 0.1) return Fill::kOccupied;
-    if (in_box(c, {lo, lo, 0.0}, {hi, hi, 1.5})) return Fill::kOccupied;
-    if (in_box(c, {2.7, 2.7, 1.6}, {3.3, 3.3, 1.9})) return Fill::kUnknown;
-    return Fill::kFree;
-  });
+  return ExploredScene(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(6, 6, 2.5)),
+                       [=](const Vector3d& c) {
+                         if (c.z() < 0.1) return Fill::kOccupied;
+                         if (in_box(c, {lo, lo, 0.0}, {hi, hi, 1.5})) return Fill::kOccupied;
+                         if (in_box(c, {2.7, 2.7, 1.6}, {3.3, 3.3, 1.9})) return Fill::kUnknown;
+                         return Fill::kFree;
+                       });
 }
 
 TEST(ViewpointGeneratorTest, ClusterOnAnUnreachablePlatformGetsNoTerrestrialViewpoint) {
@@ -209,8 +215,9 @@ TEST(ViewpointGeneratorTest, ClusterOnAnUnreachablePlatformGetsNoTerrestrialView
   const ExploredScene s = pillar_scene(0.6);
   const FrontierCluster& cluster = s.cluster_at({3.05, 3.05, 1.55});
   const ViewpointGenerator gen(s.grid, s.world, vehicle::sensor_by_name("depth"));
-  const std::vector<Vector3d> ground_ps = sample_terrestrial_positions(s.grid, s.world, cluster, gen.options());
-  ASSERT_FALSE(ground_ps.empty());  // the floor around is ground
+  const std::vector<Vector3d> ground_ps =
+      sample_terrestrial_positions(s.grid, s.world, cluster, gen.options());
+  ASSERT_FALSE(ground_ps.empty());                                     // the floor around is ground
   for (const Vector3d& p : ground_ps) EXPECT_NEAR(p.z(), 0.35, 1e-9);  // none on the pillar
   const RawViewpoints raw = gen.raw_viewpoints(cluster);
   EXPECT_TRUE(raw.ground.empty());
@@ -237,11 +244,12 @@ TEST(ViewpointGeneratorTest, ClusterVisibleOnlyFromAboveGetsHsCompletedByAerialV
   // An 8 x 8 x 2.5 m room, floor; the part x > 5 unknown over the full height. Its
   // x = 5 face is a frontier from 0.1 to 2.5 m; the rolling sensor (0.35 m, +-15 deg) sees
   // only its lower part, so HS takes terrestrial viewpoints first and aerial ones after.
-  const ExploredScene s(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(8, 8, 2.5)), [](const Vector3d& c) {
-    if (c.z() < 0.1) return Fill::kOccupied;
-    if (in_box(c, {5.0, 0.0, 0.1}, {8.0, 8.0, 2.5})) return Fill::kUnknown;
-    return Fill::kFree;
-  });
+  const ExploredScene s(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(8, 8, 2.5)),
+                        [](const Vector3d& c) {
+                          if (c.z() < 0.1) return Fill::kOccupied;
+                          if (in_box(c, {5.0, 0.0, 0.1}, {8.0, 8.0, 2.5})) return Fill::kUnknown;
+                          return Fill::kFree;
+                        });
   const FrontierCluster& cluster = s.cluster_at({4.95, 4.05, 1.25});
   EXPECT_GT(std::abs(cluster.normal.x()), 0.9);
   const ViewpointGenerator gen(s.grid, s.world, vehicle::sensor_by_name("depth"));
@@ -259,7 +267,8 @@ TEST(ViewpointGeneratorTest, ClusterVisibleOnlyFromAboveGetsHsCompletedByAerialV
   EXPECT_EQ(g.hs.front().modality, Modality::kTerrestrial);
   EXPECT_EQ(g.hs.back().modality, Modality::kAerial);
   for (std::size_t i = 1; i < g.hs.size(); ++i)  // terrestrial first, then aerial only
-    EXPECT_FALSE(g.hs[i - 1].modality == Modality::kAerial && g.hs[i].modality == Modality::kTerrestrial);
+    EXPECT_FALSE(g.hs[i - 1].modality == Modality::kAerial &&
+                 g.hs[i].modality == Modality::kTerrestrial);
   for (const Viewpoint& v : g.as) EXPECT_EQ(v.modality, Modality::kAerial);
   // Each pick's gain meets the 15 % rule; gains add up to the recounted coverage.
   for (const auto* set : {&g.as, &g.hs}) {
@@ -283,11 +292,12 @@ TEST(ViewpointGeneratorTest, ClusterVisibleOnlyFromAboveGetsHsCompletedByAerialV
 TEST(ViewpointGeneratorTest, GreedyOnRealCandidatesReachesOneMinusInvEOfBruteForce) {
   // The tall-face scene with a coarse cylinder (2 rings x 7 azimuths x 3 heights) so that
   // every subset of the greedy's size can be enumerated.
-  const ExploredScene s(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(8, 8, 2.5)), [](const Vector3d& c) {
-    if (c.z() < 0.1) return Fill::kOccupied;
-    if (in_box(c, {5.0, 0.0, 0.1}, {8.0, 8.0, 2.5})) return Fill::kUnknown;
-    return Fill::kFree;
-  });
+  const ExploredScene s(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(8, 8, 2.5)),
+                        [](const Vector3d& c) {
+                          if (c.z() < 0.1) return Fill::kOccupied;
+                          if (in_box(c, {5.0, 0.0, 0.1}, {8.0, 8.0, 2.5})) return Fill::kUnknown;
+                          return Fill::kFree;
+                        });
   ViewpointOptions options;
   options.aerial_rings = 2;
   options.aerial_azimuth_step_deg = 30.0;
@@ -347,12 +357,14 @@ void expect_same_group(const ViewpointGroup& lazy, const ViewpointGroup& eager) 
 
 TEST(ViewpointGeneratorTest, LazyGenerationEqualsEvaluatingEveryCandidate) {
   const ExploredScene pillar = pillar_scene(1.6);
-  const ExploredScene face(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(8, 8, 2.5)), [](const Vector3d& c) {
-    if (c.z() < 0.1) return Fill::kOccupied;
-    if (in_box(c, {4.0, 2.0, 1.0}, {4.3, 5.0, 2.5})) return Fill::kOccupied;  // an occluder
-    if (in_box(c, {5.0, 0.0, 0.1}, {8.0, 8.0, 2.5})) return Fill::kUnknown;
-    return Fill::kFree;
-  });
+  const ExploredScene face(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(8, 8, 2.5)),
+                           [](const Vector3d& c) {
+                             if (c.z() < 0.1) return Fill::kOccupied;
+                             if (in_box(c, {4.0, 2.0, 1.0}, {4.3, 5.0, 2.5}))
+                               return Fill::kOccupied;  // an occluder
+                             if (in_box(c, {5.0, 0.0, 0.1}, {8.0, 8.0, 2.5})) return Fill::kUnknown;
+                             return Fill::kFree;
+                           });
   int groups = 0;
   for (const ExploredScene* s : {&pillar, &face}) {
     for (const char* sensor : {"depth", "lidar", "livox"}) {
@@ -388,10 +400,12 @@ TEST(ViewpointGeneratorTest, RejectsBadOptions) {
   const test::FakeWorld world(s.grid);
   ViewpointOptions bad;
   bad.aerial_radius_max_m = 0.5;  // below d_min
-  EXPECT_THROW(ViewpointGenerator(s.grid, world, vehicle::sensor_by_name("depth"), bad), std::invalid_argument);
+  EXPECT_THROW(ViewpointGenerator(s.grid, world, vehicle::sensor_by_name("depth"), bad),
+               std::invalid_argument);
   bad = {};
   bad.coverage_target = 1.5;
-  EXPECT_THROW(ViewpointGenerator(s.grid, world, vehicle::sensor_by_name("depth"), bad), std::invalid_argument);
+  EXPECT_THROW(ViewpointGenerator(s.grid, world, vehicle::sensor_by_name("depth"), bad),
+               std::invalid_argument);
 }
 
 }  // namespace

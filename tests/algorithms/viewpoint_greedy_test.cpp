@@ -1,13 +1,13 @@
 // The greedy of Alg. 1 against brute-force optimal coverage, and its stop rules
 // (algorithms/viewpoint/coverage_greedy.hpp).
 
-#include "algorithms/viewpoint/coverage_greedy.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <random>
+
+#include "algorithms/viewpoint/coverage_greedy.hpp"
 
 namespace tabv::algorithms {
 namespace {
@@ -28,8 +28,10 @@ CoverageState empty_state(const std::vector<std::int32_t>& weights) {
 }
 
 /// Weight covered by the union of `chosen` candidates on top of `initial`.
-std::int32_t union_weight(const std::vector<ViewpointCoverage>& cands, const std::vector<std::size_t>& chosen,
-                          const std::vector<std::int32_t>& weights, std::vector<std::uint8_t> covered) {
+std::int32_t union_weight(const std::vector<ViewpointCoverage>& cands,
+                          const std::vector<std::size_t>& chosen,
+                          const std::vector<std::int32_t>& weights,
+                          std::vector<std::uint8_t> covered) {
   std::int32_t total = 0;
   for (const std::size_t c : chosen)
     for (const std::int32_t t : cands[c].visible) covered[static_cast<std::size_t>(t)] = 1;
@@ -58,7 +60,8 @@ std::int32_t best_k_subset(const std::vector<ViewpointCoverage>& cands, std::siz
   return best;
 }
 
-std::int32_t initial_weight(const std::vector<std::uint8_t>& covered, const std::vector<std::int32_t>& weights) {
+std::int32_t initial_weight(const std::vector<std::uint8_t>& covered,
+                            const std::vector<std::int32_t>& weights) {
   std::int32_t w = 0;
   for (std::size_t i = 0; i < covered.size(); ++i) w += covered[i] ? weights[i] : 0;
   return w;
@@ -93,8 +96,7 @@ TEST(CoverageGreedyTest, EveryPrefixReachesOneMinusInvEOfTheBestSubsetOfItsSize)
     CoverageState state = empty_state(inst.weights);
     const std::vector<std::uint8_t> initial = state.covered;
     // No early stop: the whole greedy sequence, every prefix compared.
-    const std::vector<GreedyPick> picks =
-        greedy_cover(inst.cands, inst.weights, {1.0, 0.0}, state);
+    const std::vector<GreedyPick> picks = greedy_cover(inst.cands, inst.weights, {1.0, 0.0}, state);
     std::vector<std::size_t> prefix;
     for (const GreedyPick& p : picks) {
       prefix.push_back(p.candidate);
@@ -128,7 +130,8 @@ TEST(CoverageGreedyTest, WithThePaperStopRulesTheSelectionIsStillNearOptimal) {
     for (const GreedyPick& p : picks) chosen.push_back(p.candidate);
     const std::int32_t base = initial_weight(initial, inst.weights);
     const std::int32_t greedy = union_weight(inst.cands, chosen, inst.weights, initial) - base;
-    const std::int32_t optimal = best_k_subset(inst.cands, chosen.size(), inst.weights, initial) - base;
+    const std::int32_t optimal =
+        best_k_subset(inst.cands, chosen.size(), inst.weights, initial) - base;
     EXPECT_GE(greedy, kOneMinusInvE * optimal) << "trial " << trial;
     EXPECT_EQ(state.covered_weight, greedy + base);
   }
@@ -166,15 +169,16 @@ TEST(CoverageGreedyTest, StopsWhenTheBestGainFallsBelowTheFractionOfTheClusterSi
   EXPECT_EQ(picks[1].gain, 20);
   EXPECT_EQ(state.covered_weight, 70);
   // Exactly 15 % is not below the threshold: taken.
-  const std::vector<ViewpointCoverage> cands15 = {candidate(range(0, 50)), candidate(range(50, 65))};
+  const std::vector<ViewpointCoverage> cands15 = {candidate(range(0, 50)),
+                                                  candidate(range(50, 65))};
   CoverageState s15 = empty_state(weights);
   EXPECT_EQ(greedy_cover(cands15, weights, {}, s15).size(), 2u);
 }
 
 TEST(CoverageGreedyTest, ExcludedCandidatesAreSkippedAndTakenOnesFlagged) {
   std::vector<std::int32_t> weights(10, 1);
-  const std::vector<ViewpointCoverage> cands = {candidate({0, 1, 2, 3, 4, 5}), candidate({0, 1, 2, 3}),
-                                                candidate({6, 7, 8, 9})};
+  const std::vector<ViewpointCoverage> cands = {candidate({0, 1, 2, 3, 4, 5}),
+                                                candidate({0, 1, 2, 3}), candidate({6, 7, 8, 9})};
   std::vector<std::uint8_t> excluded = {1, 0, 0};
   CoverageState state = empty_state(weights);
   const auto picks = greedy_cover(cands, weights, {1.0, 0.0}, state, &excluded);

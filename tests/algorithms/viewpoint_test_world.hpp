@@ -21,8 +21,9 @@ namespace tabv::test {
 enum class Fill { kUnknown, kFree, kOccupied };
 
 /// A grid over `box` whose cells are set (one update each) to classify(cell centre).
-inline algorithms::OccupancyGrid make_grid(const Eigen::AlignedBox3d& box, double resolution_m,
-                                           const std::function<Fill(const Eigen::Vector3d&)>& classify) {
+inline algorithms::OccupancyGrid make_grid(
+    const Eigen::AlignedBox3d& box, double resolution_m,
+    const std::function<Fill(const Eigen::Vector3d&)>& classify) {
   algorithms::OccupancyGridOptions options;
   options.resolution_m = resolution_m;
   algorithms::OccupancyGrid grid(box, options);
@@ -73,7 +74,9 @@ class FakeWorld final : public algorithms::ViewpointWorld {
   [[nodiscard]] double ground_surface_z(std::int32_t index) const override {
     return ground.at(index);
   }
-  [[nodiscard]] bool aerial_blocked(const Eigen::Vector3d& p) const override { return near_occupied(p); }
+  [[nodiscard]] bool aerial_blocked(const Eigen::Vector3d& p) const override {
+    return near_occupied(p);
+  }
   [[nodiscard]] bool terrestrial_blocked(const Eigen::Vector3d& p) const override {
     return near_occupied(p);
   }

@@ -1,8 +1,6 @@
 // IG of a viewpoint against hand-counted visibility, FoV edges, and the yaw optimiser
 // (algorithms/viewpoint/visibility.hpp, yaw_optimizer.hpp).
 
-#include "algorithms/viewpoint/visibility.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "algorithms/viewpoint/visibility.hpp"
 #include "algorithms/viewpoint/yaw_optimizer.hpp"
 #include "algorithms/viewpoint_test_world.hpp"
 
@@ -100,16 +99,19 @@ TEST(FovTest, YawWindowAgreesWithTheCameraFrameTestOnRandomOffsets) {
         double margin;
         if (s.projection == vehicle::Projection::kPinhole) {
           expected = fwd > 0 && std::abs(lat) <= fwd * th && std::abs(o.z()) <= fwd * tv;
-          margin = std::min(std::abs(std::abs(lat) - fwd * th), std::abs(std::abs(o.z()) - fwd * tv));
+          margin =
+              std::min(std::abs(std::abs(lat) - fwd * th), std::abs(std::abs(o.z()) - fwd * tv));
         } else {
           const double az = std::atan2(lat, fwd), el = std::atan2(o.z(), std::hypot(fwd, lat));
-          expected = std::abs(az) <= 0.5 * s.h_fov_deg * kDeg && std::abs(el) <= 0.5 * s.v_fov_deg * kDeg;
+          expected =
+              std::abs(az) <= 0.5 * s.h_fov_deg * kDeg && std::abs(el) <= 0.5 * s.v_fov_deg * kDeg;
           margin = std::min(std::abs(std::abs(az) - 0.5 * s.h_fov_deg * kDeg),
                             std::abs(std::abs(el) - 0.5 * s.v_fov_deg * kDeg));
         }
         if (margin < 1e-6) continue;  // on an edge: either answer is right
         ++checked;
-        ASSERT_EQ(in_field_of_view(s, o, yaw), expected) << name << " offset " << o.transpose() << " yaw " << yaw;
+        ASSERT_EQ(in_field_of_view(s, o, yaw), expected)
+            << name << " offset " << o.transpose() << " yaw " << yaw;
       }
       EXPECT_GT(checked, 19000);
     }
@@ -128,9 +130,12 @@ struct HandScene {
   HandScene()
       : grid(test::make_grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(5, 4, 2.2)), kRes,
                              [](const Vector3d& c) {
-                               // An occupied wall and an unknown block, both 0.1 m thick at x = 2.5.
-                               if (in_box(c, {2.5, 2.5, 0.5}, {2.6, 3.5, 1.6})) return Fill::kOccupied;
-                               if (in_box(c, {2.5, 0.9, 0.5}, {2.6, 1.6, 1.6})) return Fill::kUnknown;
+                               // An occupied wall and an unknown block, both 0.1 m thick at x
+                               // = 2.5.
+                               if (in_box(c, {2.5, 2.5, 0.5}, {2.6, 3.5, 1.6}))
+                                 return Fill::kOccupied;
+                               if (in_box(c, {2.5, 0.9, 0.5}, {2.6, 1.6, 1.6}))
+                                 return Fill::kUnknown;
                                return Fill::kFree;
                              })) {
     auto add = [&](std::vector<std::int32_t>& group, double x, double y, double z) {
@@ -147,7 +152,8 @@ struct HandScene {
 
   [[nodiscard]] std::vector<std::int32_t> all() const {
     std::vector<std::int32_t> cells;
-    for (const auto* g : {&visible, &blocked_by_wall, &blocked_by_unknown, &out_of_range, &behind, &above, &steep})
+    for (const auto* g :
+         {&visible, &blocked_by_wall, &blocked_by_unknown, &out_of_range, &behind, &above, &steep})
       cells.insert(cells.end(), g->begin(), g->end());
     return cells;
   }
@@ -269,12 +275,13 @@ TEST(VisibilityTest, LineOfSightAgreesWithAFineRayMarch) {
 
 TEST(VisibilityTest, DownsampledTargetsWeighTheirBlocks) {
   // A 9 x 9 frontier plane of cells: 3 x 3 blocks of 9 cells each at down_sample 3.
-  const OccupancyGrid grid = test::make_grid(
-      Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(3, 3, 3)), 0.1,
-      [](const Vector3d&) { return Fill::kFree; });
+  const OccupancyGrid grid =
+      test::make_grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(3, 3, 3)), 0.1,
+                      [](const Vector3d&) { return Fill::kFree; });
   std::vector<std::int32_t> cells;
   for (int y = 0; y < 9; ++y)
-    for (int z = 0; z < 9; ++z) cells.push_back(*grid.coord_to_index({2.05, 0.05 + 0.1 * (y + 6), 0.05 + 0.1 * (z + 6)}));
+    for (int z = 0; z < 9; ++z)
+      cells.push_back(*grid.coord_to_index({2.05, 0.05 + 0.1 * (y + 6), 0.05 + 0.1 * (z + 6)}));
   const FrontierCluster cluster = test::make_cluster(grid, cells, 3);
   const CoverageTargets t = make_targets(grid, cluster, {});
   EXPECT_EQ(t.size(), 9u);
@@ -312,13 +319,16 @@ TEST(YawOptimizerTest, EqualsTestingEveryCandidateYawAgainstEveryWindow) {
       const int m = n(rng);
       for (int i = 0; i < m; ++i) {
         // Some windows put an edge exactly on a candidate yaw.
-        const double centre = trial % 3 == 0 ? std::round(az(rng) / (15 * kDeg)) * 15 * kDeg : az(rng);
-        const double half = trial % 3 == 0 ? 15 * kDeg * std::round(hw(rng) / (15 * kDeg)) : hw(rng);
+        const double centre =
+            trial % 3 == 0 ? std::round(az(rng) / (15 * kDeg)) * 15 * kDeg : az(rng);
+        const double half =
+            trial % 3 == 0 ? 15 * kDeg * std::round(hw(rng) / (15 * kDeg)) : hw(rng);
         windows.push_back({i, centre, std::min(half, std::numbers::pi)});
         weights.push_back(wt(rng));
       }
       const double ref = az(rng), step = step_deg * kDeg;
-      const int count = std::max(1, static_cast<int>(std::ceil(2.0 * std::numbers::pi / step - 1e-9)));
+      const int count =
+          std::max(1, static_cast<int>(std::ceil(2.0 * std::numbers::pi / step - 1e-9)));
       YawChoice expected{wrap_angle(ref), -1};
       for (int i = 0; i < count; ++i) {
         const int k = (i % 2 == 1) ? (i + 1) / 2 : -(i / 2);

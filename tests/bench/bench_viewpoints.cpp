@@ -9,7 +9,8 @@
 // Counters: median_ms / p90_ms / max_ms over the per-cluster wall times of the run, cpu_median_ms
 // the same for the thread's CPU time (what a call costs on an idle core; the wall time also
 // holds the waits of a shared, loaded machine), clusters,
-// cells (mean cluster size), candidates (mean raw viewpoints scored per cluster).
+// cells (mean cluster size), candidates (raw viewpoints sampled per cluster), evaluated (of
+// them, those whose rays the lazy greedy cast), viewpoints (|AS| + |HS|).
 // Run: build/bench_viewpoints --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
@@ -97,8 +98,8 @@ struct Replay {
     std::size_t cells = 0;
     for (const auto& c : finder->clusters()) cells += c.cells.size();
     label = "large_two_story, " + std::to_string(scans) + " LiDAR scans, " +
-            std::to_string(finder->clusters().size()) + " clusters, " +
-            std::to_string(cells) + " frontier cells";
+            std::to_string(finder->clusters().size()) + " clusters, " + std::to_string(cells) +
+            " frontier cells";
   }
 };
 
@@ -109,7 +110,8 @@ Replay& replay() {
 
 void BM_GenerateOneCluster(benchmark::State& state) {
   Replay& r = replay();
-  const vehicle::SensorModel sensor = vehicle::sensor_by_name(state.range(0) == 0 ? "lidar" : "depth");
+  const vehicle::SensorModel sensor =
+      vehicle::sensor_by_name(state.range(0) == 0 ? "lidar" : "depth");
   const algorithms::ViewpointGenerator gen(*r.grid, *r.vp_world, sensor);
   const auto& clusters = r.finder->clusters();
   if (clusters.empty()) {
@@ -117,28 +119,27 @@ void BM_GenerateOneCluster(benchmark::State& state) {
     return;
   }
   std::vector<double> ms, cpu_ms;
-  std::size_t next = 0, viewpoints = 0, candidates = 0, cells = 0;
+  std::size_t next = 0, viewpoints = 0, candidates = 0, evaluated = 0, cells = 0;
   for (auto _ : state) {
     const algorithms::FrontierCluster& c = clusters[next++ % clusters.size()];
     const double c0 = thread_cpu_ms();
     const auto t0 = std::chrono::steady_clock::now();
-    const algorithms::ViewpointGroup g = gen.generate(c);
+    algorithms::GenerationStats stats;
+    const algorithms::ViewpointGroup g = gen.generate(c, &stats);
     const auto t1 = std::chrono::steady_clock::now();
     cpu_ms.push_back(thread_cpu_ms() - c0);
     benchmark::DoNotOptimize(g);
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     viewpoints += g.as.size() + g.hs.size();
+    candidates += stats.candidates;
+    evaluated += stats.evaluated;
     cells += c.cells.size();
   }
-  // Raw candidates per cluster (sampled positions), with the generator's terrestrial band.
-  const vehicle::SensorModel rolling = gen.visibility().sensor(vehicle::Modality::kTerrestrial);
-  const double band = rolling.max_range_m * std::tan(0.5 * rolling.v_fov_deg * std::numbers::pi / 180.0);
-  for (const auto& c : clusters)
-    candidates += algorithms::sample_aerial_positions(*r.grid, *r.vp_world, c, gen.options()).size() +
-                  algorithms::sample_terrestrial_positions(*r.grid, *r.vp_world, c, gen.options(), band).size();
   std::sort(ms.begin(), ms.end());
   std::sort(cpu_ms.begin(), cpu_ms.end());
-  const auto at = [&](double q) { return ms[std::min(ms.size() - 1, static_cast<std::size_t>(q * ms.size()))]; };
+  const auto at = [&](double q) {
+    return ms[std::min(ms.size() - 1, static_cast<std::size_t>(q * ms.size()))];
+  };
   state.counters["median_ms"] = at(0.5);
   state.counters["p90_ms"] = at(0.9);
   state.counters["max_ms"] = ms.back();
@@ -146,7 +147,8 @@ void BM_GenerateOneCluster(benchmark::State& state) {
   state.counters["clusters"] = static_cast<double>(clusters.size());
   state.counters["cells"] = static_cast<double>(cells) / static_cast<double>(ms.size());
   state.counters["viewpoints"] = static_cast<double>(viewpoints) / static_cast<double>(ms.size());
-  state.counters["candidates"] = static_cast<double>(candidates) / static_cast<double>(clusters.size());
+  state.counters["candidates"] = static_cast<double>(candidates) / static_cast<double>(ms.size());
+  state.counters["evaluated"] = static_cast<double>(evaluated) / static_cast<double>(ms.size());
   state.SetLabel(r.label + (state.range(0) == 0 ? ", lidar" : ", depth"));
 }
 BENCHMARK(BM_GenerateOneCluster)
