@@ -68,7 +68,8 @@ class ExplorationStack {
   [[nodiscard]] const InflatedViews& views() const { return views_; }
   [[nodiscard]] const TopoGraph& topo() const { return topo_; }
   [[nodiscard]] const MapPathEstimator& paths() const { return paths_; }
-  /// One group per live frontier cluster that has viewpoints.
+  /// One group per live frontier cluster, ascending id; a group may be empty (no viewpoint
+  /// sees the cluster: kept so it is not regenerated). Callers skip ViewpointGroup::empty().
   [[nodiscard]] const std::vector<ViewpointGroup>& groups() const { return cache_.groups(); }
   [[nodiscard]] std::int64_t viewpoint_generations() const { return cache_.generated_count(); }
 
