@@ -118,6 +118,7 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
 
   algorithms::PlannerOptions planner_options;
   planner_options.seed = o.seed;
+  planner_options.common.return_safety = o.return_safety;
   if (o.iterations > 0) planner_options.bm_mcts.iterations = o.iterations;
   std::unique_ptr<algorithms::Planner> planner;
   try {
@@ -211,6 +212,10 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
     if (plan.ok()) {
       trajectory = std::move(plan.trajectory);
       trajectory_t0 = tabv.time_s();
+    } else {
+      // No way home from here yet: stop (not carry on towards the last goal) and retry soon.
+      trajectory.reset();
+      hold = vehicle::Command::hold(tabv.modality(), tabv.state().body.position, yaw_of(tabv.state().body.pose()));
     }
     ++home_attempts;
   };
@@ -299,16 +304,24 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
           returned_home = true;
           break;
         }
-        if (finished && t - last_decision_t >= o.replan_interval_s && home_attempts < 20) {
+        if (finished && t - last_decision_t >= (trajectory ? o.replan_interval_s : o.retry_interval_s) &&
+            home_attempts < 20) {
           last_decision_t = t;
           DecisionRow row{.t = t, .kind = "return_home", .reason = exit_reason};
           plan_home(row);
           result.decisions.push_back(row);
         }
-      } else if ((finished && (trajectory || t - last_decision_t >= o.retry_interval_s)) ||
-                 goal_covered_fraction() > 0.5 || t - last_decision_t >= o.replan_interval_s) {
-        // Supp. 4: trajectory finished, goal cluster > 50% covered, or the interval elapsed.
-        decide();
+      } else {
+        // A take-off or landing under way (the vehicle is not yet in the modality the
+        // trajectory commands) is not interrupted by triggers i) and iii): a new plan from
+        // mid-landing would climb back to the take-off height and land again, forever.
+        const bool switching = trajectory && !finished &&
+                               trajectory->sample(t - trajectory_t0).modality != tabv.modality();
+        if ((finished && (trajectory || t - last_decision_t >= o.retry_interval_s)) ||
+            (!switching && (goal_covered_fraction() > 0.5 || t - last_decision_t >= o.replan_interval_s))) {
+          // Supp. 4: trajectory finished, goal cluster > 50% covered, or the interval elapsed.
+          decide();
+        }
       }
     }
 

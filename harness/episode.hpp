@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "algorithms/exploration/exploration_stack.hpp"
+#include "algorithms/planner/planner_options.hpp"
 #include "harness/summary_row.hpp"
 #include "scenarios/scene.hpp"
 #include "vehicle/tabv.hpp"
@@ -35,12 +36,18 @@ struct EpisodeOptions {
   double replan_interval_s = 3.0;
   /// After a decision that produced no trajectory, wait this long before deciding again, sim s.
   double retry_interval_s = 1.0;
-  double home_tolerance_m = 0.35;
+  double home_tolerance_m = 0.35;         ///< "home" = within this of p_H, rolling and still
   /// The home station is a known pad of this radius (ExplorationStack::assume_known_pad), m.
   double home_pad_radius_m = 1.0;
-  double home_pad_clearance_m = 1.0;  // above the 0.5 m take-off height, so a take-off cell is known         ///< "home" = within this of p_H, rolling and still
+  /// Free space assumed above the pad, m: above the 0.5 m take-off height, so a take-off cell
+  /// is known at home.
+  double home_pad_clearance_m = 1.0;
   double sim_time_limit_s = 0;            ///< 0: 2 x time budget + 300 s
   int max_motion_failures_per_decision = 4;  ///< goals blacklisted before waiting for the map
+  /// Supp. 4 ii's "conservative" cost home in the closed loop (the paper gives no numbers):
+  /// x1.25 and one take-off plus one landing of 2 s each at P_A when the route flies (chosen:
+  /// without it large_two_story at E = 900 ran dry 5.6 m short of home, 2026-12-12).
+  algorithms::ReturnSafety return_safety{.factor = 1.25, .switch_time_s = 2.0};
   algorithms::ExplorationStackOptions stack;
   vehicle::TabvOptions vehicle;
 };

@@ -30,6 +30,10 @@ struct ExplorationStackOptions {
   ViewpointOptions viewpoints;
   TopoGraphOptions topo;
   PathEstimateOptions paths;
+  /// Hits are moved this far beyond the surface along their ray before they enter the map, m
+  /// (0: the scan as sensed). 0.1 mm: far above float rounding of the endpoints (~2 um at
+  /// 20 m), far below a voxel; see integrate().
+  double hit_push_m = 1e-4;
 };
 
 /// What one scan changed, for the episode's bookkeeping and logs.
@@ -77,6 +81,7 @@ class ExplorationStack {
   /// Propagates a map update to frontiers, ground, inflation and viewpoints.
   void propagate(ScanIntegration& out);
 
+  ExplorationStackOptions options_;
   OccupancyGrid map_;
   FrontierFinder frontiers_;
   GroundSegments ground_;
@@ -86,6 +91,7 @@ class ExplorationStack {
   ViewpointCache cache_;
   TopoGraph topo_;
   MapPathEstimator paths_;
+  vehicle::Scan pushed_;  ///< integrate()'s copy of the scan, reused
 };
 
 }  // namespace tabv::algorithms

@@ -58,11 +58,30 @@ bool GroundSegments::is_surface(std::int32_t index) const {
   const Eigen::Vector3i c = grid_.index_to_cell(index);
   if (c.z() == 0) return false;
   const std::int32_t sz = grid_.stride(2);
-  if (grid_.state(index - sz) != CellState::kOccupied) return false;
+  if (grid_.state(index - sz) != CellState::kOccupied && !bridged(c)) return false;
   const int top = std::min(grid_.dims().z() - 1, c.z() + headroom_cells_ - 1);
   for (int z = c.z() + 1; z <= top; ++z)
     if (grid_.state(index + (z - c.z()) * sz) == CellState::kOccupied) return false;
   return true;
+}
+
+// A one-cell hole in a floor: rays that graze a floor clear some of its cells (OctoMap's
+// free-space carving up to the cell before each hit), most where the floor lies on a voxel
+// boundary. The wheels (0.1 m radius, 0.3 m apart) roll over a gap of one voxel, so a free cell
+// whose own floor cell is known free but with at least kBridgeNeighbours of its 8 xy neighbours
+// standing on occupied cells at the same height counts as standing too. A straight edge of a
+// real drop gives its outside cells 3 such neighbours, a corner 1: edges stay edges.
+bool GroundSegments::bridged(const Eigen::Vector3i& c) const {
+  constexpr int kBridgeNeighbours = 7;
+  if (grid_.state(grid_.cell_to_index(c - Eigen::Vector3i(0, 0, 1))) != CellState::kFree) return false;
+  int standing = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const Eigen::Vector3i n(c.x() + dx, c.y() + dy, c.z() - 1);
+      if (grid_.contains_cell(n) && grid_.state(grid_.cell_to_index(n)) == CellState::kOccupied) ++standing;
+    }
+  return standing >= kBridgeNeighbours;
 }
 
 bool GroundSegments::compute_consistent(std::int32_t index) const {
@@ -110,6 +129,10 @@ GroundUpdate GroundSegments::update(const MapUpdate& map_update) {
     const Eigen::Vector3i c = grid_.index_to_cell(changed);
     for (int dz = -(headroom_cells_ - 1); dz <= 1; ++dz)
       queue(c + Eigen::Vector3i(0, 0, dz), candidates);
+    // bridged() reads the floor cells of the xy neighbours.
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dx != 0 || dy != 0) queue(c + Eigen::Vector3i(dx, dy, 1), candidates);
   }
   unqueue(candidates);
   std::vector<std::int32_t> surface_changed;

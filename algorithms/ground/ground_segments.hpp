@@ -4,8 +4,10 @@
 // map instead of assuming a floor at z = 0.
 //
 // Definitions (one grid cell = one voxel of OccupancyGrid):
-// - A *surface cell* is a known-free cell whose cell directly below is occupied, with no
-//   occupied cell in the `headroom_m` above it (the vehicle's body fits). The vehicle sits on
+// - A *surface cell* is a known-free cell whose cell directly below is occupied (or is a
+//   known-free one-voxel hole in a floor: at least 7 of the 8 xy neighbours of that cell
+//   occupied; grazing rays carve such holes), with no occupied cell in the `headroom_m` above
+//   it (the vehicle's body fits). The vehicle sits on
 //   the bottom face of a surface cell ("the robot sits on the ground cell"); while rolling its
 //   sensor is `sensor_height_m` above that face (../shared/notes/paper-gaps.md).
 // - Two surface cells are *ground-connected* when they are xy 8-neighbours and their heights
@@ -179,6 +181,8 @@ class GroundSegments {
   };
 
   [[nodiscard]] bool compute_consistent(std::int32_t index) const;  ///< from the kSurface bits
+  /// A one-voxel hole in a floor the wheels roll over (see ground_segments.cpp).
+  [[nodiscard]] bool bridged(const Eigen::Vector3i& cell) const;
   /// Calls f(neighbour) for the geometric ground neighbours (xy 8-neighbours, |dz| <= step).
   template <class F>
   void for_each_neighbour(std::int32_t index, F&& f) const;

@@ -105,18 +105,43 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
   robot_return_ = return_from(state.robot.position);
 }
 
+void ReturnSafety::validate() const {
+  if (!(factor >= 1.0) || !std::isfinite(factor))
+    throw std::invalid_argument("return_safety.factor must be >= 1, got " + std::to_string(factor));
+  if (!(switch_time_s >= 0.0) || !std::isfinite(switch_time_s))
+    throw std::invalid_argument("return_safety.switch_time_s must be >= 0, got " +
+                                std::to_string(switch_time_s));
+}
+
 Cost DecisionContext::return_from(const Eigen::Vector3d& p) const {
+  Cost c;
+  bool flies = false;
   switch (return_model_) {
-    case ReturnModel::kRecorded:
-      return return_cost(state_.paths->return_home(p), model_);
+    case ReturnModel::kRecorded: {
+      const ReturnLegs legs = state_.paths->return_home(p);
+      c = return_cost(legs, model_);
+      flies = !legs.feasible || legs.aerial_m > 0.0;
+      break;
+    }
     case ReturnModel::kAerial:
-      return model_.move(state_.paths->length(p, state_.home, CostModality::kAerial), 0.0,
-                         CostModality::kAerial);
+      c = model_.move(state_.paths->length(p, state_.home, CostModality::kAerial), 0.0,
+                      CostModality::kAerial);
+      flies = true;
+      break;
     case ReturnModel::kTerrestrial:
-      return model_.move(state_.paths->length(p, state_.home, CostModality::kTerrestrial), 0.0,
-                         CostModality::kTerrestrial);
+      c = model_.move(state_.paths->length(p, state_.home, CostModality::kTerrestrial), 0.0,
+                      CostModality::kTerrestrial);
+      break;
   }
-  return {};
+  // Supp. 4 ii: a conservative estimate (ReturnSafety).
+  const ReturnSafety& safety = options_.return_safety;
+  c.time_s *= safety.factor;
+  c.energy *= safety.factor;
+  if (flies) {
+    c.time_s += 2.0 * safety.switch_time_s;
+    c.energy += model_.energy_for(2.0 * safety.switch_time_s, CostModality::kAerial);
+  }
+  return c;
 }
 
 Cost DecisionContext::move(const ViewPose& from, const CandidateViewpoint& to) const {

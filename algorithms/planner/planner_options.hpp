@@ -16,15 +16,32 @@ enum class IgSource : std::uint8_t {
   kMarginalGain,      ///< the greedy's marginal gain (Alg. 1): an experiment worth reporting
 };
 
+/// How conservative the cost home is (Supp. 4 ii asks for "conservative estimates" and gives no
+/// numbers). The estimate is a path length at full speed; a real vehicle accelerates, tracks
+/// with a lag, detours around what the topo-graph route cuts, and takes off and lands. The
+/// defaults are the paper's bare formula (eq. 3-4 over the route); the closed-loop episode uses
+/// harness::EpisodeOptions::return_safety (1.25 and 2 s, chosen and measured there).
+struct ReturnSafety {
+  /// Factor on the estimated time and energy of the route home.
+  double factor = 1.0;
+  /// A route home with a flown stretch pays one take-off and one landing, this long each at
+  /// P_A, s.
+  double switch_time_s = 0.0;
+
+  void validate() const;
+};
+
 struct PlannerCommonOptions {
   VehicleCostParams vehicle;          ///< eq. (3)-(4), PARAMETERS.md "Vehicle and cost model"
   PenaltyParams penalty;              ///< kappa_E, kappa_T, Supp. 9.1
   NormalizationParams normalization;  ///< N(), Supp. 9.2
   GuidanceOptions guidance;           ///< the guidance TSP, Sec. V-C
   IgSource ig_source = IgSource::kVisibleFrontiers;
+  ReturnSafety return_safety;         ///< E(G_i, p_H), T(G_i, p_H) of Supp. 4 ii
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const {
+    return_safety.validate();
     vehicle.validate();
     penalty.validate();
     normalization.validate();

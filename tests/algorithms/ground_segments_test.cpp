@@ -267,3 +267,34 @@ TEST(GroundSegmentsTest, RejectsBadOptionsNamingTheField) {
 
 }  // namespace
 }  // namespace tabv::algorithms
+
+namespace tabv::algorithms {
+namespace {
+
+// A disk of floor made known in one update (as the episode's home pad), on a grid whose box
+// starts below the floor: the incremental labelling gives what a fresh segmentation gives, one
+// valid segment. (Cells are addressed by integer offsets: home lies on a cell boundary.)
+TEST(GroundSegmentsTest, DiskPadInOneUpdateIsOneValidSegmentLikeAFreshSegmentation) {
+  OccupancyGrid grid(Eigen::AlignedBox3d(Eigen::Vector3d(-0.2, -0.2, -0.2), Eigen::Vector3d(4.2, 4.2, 2.2)),
+                     {.resolution_m = 0.1});
+  GroundSegments ground(grid);
+  std::vector<std::int32_t> free, occupied;
+  const Eigen::Vector3d home(2.0, 2.0, 0.0);
+  for (int dx = -10; dx <= 10; ++dx)
+    for (int dy = -10; dy <= 10; ++dy) {
+      if (dx * dx + dy * dy > 100) continue;
+      const Eigen::Vector3i c = grid.index_to_cell(*grid.coord_to_index(home + Eigen::Vector3d(0.05, 0.05, 0.05))) +
+                                Eigen::Vector3i(dx, dy, 0);
+      occupied.push_back(grid.cell_to_index(c - Eigen::Vector3i(0, 0, 1)));
+      for (int k = 0; k < 10; ++k) free.push_back(grid.cell_to_index(c + Eigen::Vector3i(0, 0, k)));
+    }
+  ground.update(grid.update_cells(free, occupied));
+  const GroundSegments fresh(grid);
+  EXPECT_EQ(fresh.valid_segment_ids().size(), 1u);
+  EXPECT_EQ(ground.valid_segment_ids().size(), 1u);
+  EXPECT_EQ(ground.ground_cell_count(), fresh.ground_cell_count());
+  EXPECT_TRUE(ground.ground_cell_below(home + Eigen::Vector3d(0, 0, 0.25)).has_value());
+}
+
+}  // namespace
+}  // namespace tabv::algorithms
