@@ -111,6 +111,13 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
   if (o.iterations < 0) throw scenarios::InputError("command line", "--iterations", "must be positive");
 
   EpisodeResult result;
+  EpisodeStageTimes& stages = result.stages;
+  auto stage_t0 = Clock::now();
+  auto lap = [&stage_t0](double& total) {
+    const auto now = Clock::now();
+    total += std::chrono::duration<double>(now - stage_t0).count();
+    stage_t0 = now;
+  };
   result.scene = scenarios::load_scene(o.scene, o.scene_seed);
   const scenarios::Scene& scene = result.scene;
   const std::string sensor_name = o.sensor.empty() ? scene.default_sensor : o.sensor;
@@ -141,7 +148,11 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
   algorithms::ExplorationStack& stack = *result.stack;
   CoverageMeter coverage(truth, stack.map());
   coverage.add(stack.assume_known_pad(scene.home, o.home_pad_radius_m, o.home_pad_clearance_m).map, stack.map());
-  algorithms::BimodalMotionPlanner motion(stack.map(), stack.ground(), stack.views(), params);
+  // `ugv-only` is the vehicle that never flies (Supp. 8.2): its motion never takes off either.
+  algorithms::MotionPlannerOptions motion_options;
+  motion_options.terrestrial_only = o.planner == "ugv-only";
+  algorithms::BimodalMotionPlanner motion(stack.map(), stack.ground(), stack.views(), params, motion_options);
+  lap(stages.scene_s);
 
   const double sim_limit = o.sim_time_limit_s > 0 ? o.sim_time_limit_s : 2 * o.time_budget + 300;
   const double dt = tabv.step_s();
@@ -188,9 +199,13 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
     if (scanned && moved < o.min_scan_translation_m && turned < o.min_scan_rotation_rad) return;
     scanned = true;
     last_scan_pose = pose;
+    stage_t0 = Clock::now();
     const auto scan = engine->scan(pose, vehicle::for_modality(sensor.model, tabv.modality()));
+    lap(stages.sensing_s);
     const auto integration = stack.integrate(scan);
+    stage_t0 = Clock::now();
     coverage.add(integration.map, stack.map());
+    lap(stages.coverage_s);
     stack.record_pose(pose.translation(), tabv.modality());
     result.path.push_back(tabv.state().body.position);
     result.path_modes.push_back(tabv.modality());
@@ -233,7 +248,10 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
       state.paths = &stack.paths();
       state.total = {o.energy_budget, o.time_budget};
       const auto t0 = Clock::now();
-      const Decision d = planner->decide(state, remaining());
+      algorithms::Budget budget = remaining();
+      budget.energy -= o.transition_reserve_s * planner_options.common.vehicle.power_aerial;
+      budget.time_s -= o.transition_reserve_s;
+      const Decision d = planner->decide(state, budget);
       DecisionRow row;
       row.plan_ms = ms_since(t0);
       plan_ms.push_back(row.plan_ms);
@@ -294,7 +312,12 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
         hold = vehicle::Command::hold(tabv.modality(), tabv.state().body.position, yaw_of(tabv.state().body.pose()));
       }
     } else if (step % sense_every == 0) {
-      const bool finished = !trajectory || t - trajectory_t0 >= trajectory->duration();
+      // Finished: the trajectory's time is up and the vehicle is in its final modality (a
+      // landing that outlasts the trajectory's landing hold is waited for, up to 3 s more).
+      const bool finished =
+          !trajectory || (t - trajectory_t0 >= trajectory->duration() &&
+                          (trajectory->sample(trajectory->duration()).modality == tabv.modality() ||
+                           t - trajectory_t0 >= trajectory->duration() + 3.0));
       if (returning) {
         const auto s = tabv.state();
         const Eigen::Vector3d ground = s.body.position - Eigen::Vector3d(0, 0, params.rest_height_m());
@@ -339,7 +362,9 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
       command.track_position = true;
       hold = vehicle::Command::hold(sp.modality, sp.position, sp.yaw);
     }
+    stage_t0 = Clock::now();
     const auto status = tabv.step(command);
+    lap(stages.physics_s);
     ++step;
     if (status != vehicle::VehicleStatus::kOk) {
       error = tabv.meter().status_message;
@@ -363,6 +388,11 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
     }
   }
 
+  stages.stack = stack.stage_times();
+  for (const auto& d : result.decisions) {
+    stages.planner_s += d.plan_ms / 1000.0;
+    stages.motion_s += d.motion_ms / 1000.0;
+  }
   const auto& m = tabv.meter();
   SummaryRow& r = result.summary;
   r.scene = scene.name;

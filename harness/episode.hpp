@@ -29,7 +29,7 @@ struct EpisodeOptions {
   std::string sensor;                     ///< depth, lidar, livox; empty: the scene's default
   std::string sensor_engine;              ///< bullet, gl; empty: the sensor's default
   double sense_hz = 10;                   ///< sensing rate (issue 5 default)
-  double min_scan_translation_m = 0.05;   ///< skip a scan unless the sensor moved this much ...
+  double min_scan_translation_m = 0.1;    ///< skip a scan unless the sensor moved this much (a voxel) ...
   double min_scan_rotation_rad = 0.035;   ///< ... or turned this much (2 deg)
   double trajectory_interval_s = 1.0;     ///< trajectory.csv row spacing, sim s
   /// Supp. 4 iii "a predefined time interval" (not given): replan at least this often, sim s.
@@ -48,6 +48,11 @@ struct EpisodeOptions {
   /// x1.25 and one take-off plus one landing of 2 s each at P_A when the route flies (chosen:
   /// without it large_two_story at E = 900 ran dry 5.6 m short of home, 2026-12-12).
   algorithms::ReturnSafety return_safety{.factor = 1.25, .switch_time_s = 2.0};
+  /// The planner decides with the remaining budgets less one take-off and one landing
+  /// (this long at P_A, and this long in time), s: eq. (3)-(4) price neither, and a flight
+  /// started with its bare cost in hand cannot land again (chosen: the motion planner's holds,
+  /// 1.5 + 2.5 s; without it two_rooms at E = 150 ran dry in the air 1 m from home).
+  double transition_reserve_s = 4.0;
   algorithms::ExplorationStackOptions stack;
   vehicle::TabvOptions vehicle;
 };
@@ -73,6 +78,17 @@ struct DecisionRow {
   double motion_ms = 0;
 };
 
+/// Wall time per stage of one episode, s (the README's per-stage breakdown; measurement only).
+struct EpisodeStageTimes {
+  double scene_s = 0;    ///< scene build, ground truth, Bullet world, sensor engine
+  double sensing_s = 0;  ///< range-sensor scans
+  algorithms::StackStageTimes stack;  ///< map, frontiers, ground, inflation, viewpoints
+  double coverage_s = 0;  ///< coverage against the ground truth
+  double planner_s = 0;   ///< the planner's decide()
+  double motion_s = 0;    ///< bimodal motion planning
+  double physics_s = 0;   ///< vehicle control and Bullet steps
+};
+
 struct EpisodeResult {
   SummaryRow summary;
   std::vector<TrajectoryRow> trajectory;
@@ -81,6 +97,7 @@ struct EpisodeResult {
   std::unique_ptr<algorithms::ExplorationStack> stack;  ///< the final map (map.bt, final.png)
   std::vector<Eigen::Vector3d> path;                    ///< body centre at every sensing tick
   std::vector<vehicle::Modality> path_modes;
+  EpisodeStageTimes stages;
 };
 
 /// Runs one episode. Bad input (unknown scene, planner, sensor, engine; bad budgets) throws

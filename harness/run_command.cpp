@@ -35,6 +35,20 @@ std::string decisions_csv(const std::vector<DecisionRow>& rows, const std::strin
   return s;
 }
 
+std::string stages_csv(const EpisodeStageTimes& t, double wall_s) {
+  const std::vector<std::pair<const char*, double>> rows = {
+      {"scene", t.scene_s},           {"sensing", t.sensing_s},
+      {"map", t.stack.map_s},         {"frontiers", t.stack.frontiers_s},
+      {"ground", t.stack.ground_s},   {"inflation", t.stack.inflation_s},
+      {"viewpoints", t.stack.viewpoints_s}, {"coverage", t.coverage_s},
+      {"planner", t.planner_s},       {"motion", t.motion_s},
+      {"physics", t.physics_s}};
+  std::string s = "stage,wall_s,share\n";
+  for (const auto& [name, v] : rows)
+    s += csv_line({name, csv_number(v), csv_number(wall_s > 0 ? v / wall_s : 0.0)}) + "\n";
+  return s;
+}
+
 }  // namespace
 
 std::string run_id_of(const EpisodeOptions& e) {
@@ -55,6 +69,8 @@ void write_episode_files(const EpisodeResult& result, const std::filesystem::pat
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / "trajectory.csv", trajectory_csv(result.trajectory));
   write_file_atomically(dir / "decisions.csv", decisions_csv(result.decisions, result.summary.planner));
+  // Not in CONTRACTS.md's list: an extra file, the per-stage wall time of the README's breakdown.
+  write_file_atomically(dir / "stages.csv", stages_csv(result.stages, result.summary.wall_s));
   algorithms::write_octomap_bt(result.stack->map(), dir / "map.bt");
   if (render) write_final_picture(result, dir / "final.png");
   // summary.csv last: its presence means the run's files are all there.

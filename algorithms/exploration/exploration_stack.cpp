@@ -1,10 +1,20 @@
 #include "algorithms/exploration/exploration_stack.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace tabv::algorithms {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Adds the seconds since `t0` to `total` and restarts `t0`.
+void lap(Clock::time_point& t0, double& total) {
+  const auto now = Clock::now();
+  total += std::chrono::duration<double>(now - t0).count();
+  t0 = now;
+}
 
 PathEstimateOptions with_home(PathEstimateOptions o, const Eigen::Vector3d& home) {
   o.home = home;
@@ -29,6 +39,7 @@ ExplorationStack::ExplorationStack(const Eigen::AlignedBox3d& box,
 
 ScanIntegration ExplorationStack::integrate(const vehicle::Scan& scan) {
   ScanIntegration out;
+  auto t0 = Clock::now();
   if (options_.hit_push_m > 0.0) {
     // Each hit a hair beyond the surface, along its ray: a floor or wall lying exactly on a
     // voxel boundary (every built-in scene's floors do) is then always discretized into the
@@ -47,8 +58,26 @@ ScanIntegration ExplorationStack::integrate(const vehicle::Scan& scan) {
   } else {
     out.map = map_.update(scan);
   }
+  lap(t0, times_.map_s);
   propagate(out);
+  restore_pad(out);
   return out;
+}
+
+void ExplorationStack::restore_pad(ScanIntegration& out) {
+  if (pad_floor_.empty()) return;
+  std::vector<std::int32_t> lost;
+  for (const std::int32_t c : out.map.changed)
+    if (pad_floor_[c] && map_.state(c) != CellState::kOccupied) lost.push_back(c);
+  // A cleared cell's log-odds may sit at the clamp: a few hits bring it back (bounded).
+  for (int round = 0; round < 8 && !lost.empty(); ++round) {
+    ScanIntegration fix;
+    fix.map = map_.update_cells({}, lost);
+    propagate(fix);
+    out.removed_clusters.insert(out.removed_clusters.end(), fix.removed_clusters.begin(),
+                                fix.removed_clusters.end());
+    std::erase_if(lost, [&](std::int32_t c) { return map_.state(c) == CellState::kOccupied; });
+  }
 }
 
 ScanIntegration ExplorationStack::assume_known_pad(const Eigen::Vector3d& floor_point, double radius_m,
@@ -62,6 +91,7 @@ ScanIntegration ExplorationStack::assume_known_pad(const Eigen::Vector3d& floor_
   if (!centre) return out;
   const Eigen::Vector3i c0 = map_.index_to_cell(*centre);
   std::vector<std::int32_t> free, occupied;
+  pad_floor_.resize(static_cast<std::size_t>(map_.cell_count()), 0);
   const int n = static_cast<int>(std::ceil(radius_m / r - 1e-9));
   const int up = std::max(1, static_cast<int>(std::ceil(clearance_m / r - 1e-9)));
   auto add = [&](const Eigen::Vector3i& c, std::vector<std::int32_t>& to) {
@@ -73,7 +103,9 @@ ScanIntegration ExplorationStack::assume_known_pad(const Eigen::Vector3d& floor_
     for (int dy = -n; dy <= n; ++dy) {
       if (dx * dx + dy * dy > n * n) continue;
       const Eigen::Vector3i column = c0 + Eigen::Vector3i(dx, dy, 0);
-      add(column - Eigen::Vector3i(0, 0, 1), occupied);  // the floor cell, just below the surface
+      const Eigen::Vector3i floor = column - Eigen::Vector3i(0, 0, 1);  // just below the surface
+      add(floor, occupied);
+      if (map_.contains_cell(floor)) pad_floor_[map_.cell_to_index(floor)] = 1;
       for (int k = 0; k < up; ++k) add(column + Eigen::Vector3i(0, 0, k), free);
     }
   out.map = map_.update_cells(free, occupied);
@@ -85,14 +117,28 @@ void ExplorationStack::propagate(ScanIntegration& out) {
   if (out.map.empty()) return;
   // Order matters: frontiers and ground read the map; the inflated views read both map and
   // ground; viewpoints read all of them (Supp. 1-2).
+  auto t0 = Clock::now();
   const FrontierUpdate frontier = frontiers_.update(out.map);
+  lap(t0, times_.frontiers_s);
   const GroundUpdate ground = ground_.update(out.map);
+  lap(t0, times_.ground_s);
   views_.update(out.map, ground);
+  lap(t0, times_.inflation_s);
   for (const auto& c : frontier.removed) {
     out.removed_clusters.push_back(c.id);
     paths_.invalidate_cluster(c.id);
   }
-  out.regenerated = cache_.update(frontiers_.clusters(), generator_);
+  clusters_changed_ = true;
+}
+
+const std::vector<ViewpointGroup>& ExplorationStack::groups() {
+  if (clusters_changed_) {
+    auto t0 = Clock::now();
+    (void)cache_.update(frontiers_.clusters(), generator_);
+    lap(t0, times_.viewpoints_s);
+    clusters_changed_ = false;
+  }
+  return cache_.groups();
 }
 
 void ExplorationStack::record_pose(const Eigen::Vector3d& position, vehicle::Modality modality) {

@@ -36,10 +36,15 @@ struct ExplorationStackOptions {
   double hit_push_m = 1e-4;
 };
 
+/// Wall time spent in each stage since construction, s: for the README's per-stage breakdown
+/// (measurement only: nothing decides by it).
+struct StackStageTimes {
+  double map_s = 0, frontiers_s = 0, ground_s = 0, inflation_s = 0, viewpoints_s = 0;
+};
+
 /// What one scan changed, for the episode's bookkeeping and logs.
 struct ScanIntegration {
   MapUpdate map;                    ///< cells whose state changed (coverage counts from these)
-  std::vector<int> regenerated;     ///< clusters whose viewpoint groups were (re)generated
   std::vector<int> removed_clusters;
 };
 
@@ -52,14 +57,18 @@ class ExplorationStack {
   ExplorationStack(const ExplorationStack&) = delete;
   ExplorationStack& operator=(const ExplorationStack&) = delete;
 
-  /// Integrates one scan: map, frontiers, ground, inflation, then viewpoints of the clusters
-  /// that changed (Sec. IV-A: regenerated only for changed clusters).
+  /// Integrates one scan: map, frontiers, ground, inflation. Viewpoints of the clusters that
+  /// changed (Sec. IV-A: regenerated only for changed clusters) are generated when groups() is
+  /// next asked for: a decision every few seconds, not every scan at 10 Hz.
   ScanIntegration integrate(const vehicle::Scan& scan);
 
   /// The home station is a known pad: marks the floor disk of `radius_m` around `floor_point`
   /// (a point on the floor surface) occupied and the `clearance_m` above it free, where those
   /// cells are still unknown. Without it a rolling robot at home stands on ground its sensor
   /// cannot see (the terrestrial FoV meets the floor about 1 m ahead), and could not move.
+  /// The pad's floor stays known: a later scan that clears one of its cells (grazing rays
+  /// carve floors, most with the GL depth engine's depth rounding) is followed by hits that
+  /// restore it, so the way home never loses its landing spot.
   ScanIntegration assume_known_pad(const Eigen::Vector3d& floor_point, double radius_m,
                                    double clearance_m);
 
@@ -74,12 +83,16 @@ class ExplorationStack {
   [[nodiscard]] const MapPathEstimator& paths() const { return paths_; }
   /// One group per live frontier cluster, ascending id; a group may be empty (no viewpoint
   /// sees the cluster: kept so it is not regenerated). Callers skip ViewpointGroup::empty().
-  [[nodiscard]] const std::vector<ViewpointGroup>& groups() const { return cache_.groups(); }
+  /// Regenerates the groups of clusters that changed since the last call, on the current map.
+  [[nodiscard]] const std::vector<ViewpointGroup>& groups();
   [[nodiscard]] std::int64_t viewpoint_generations() const { return cache_.generated_count(); }
+  [[nodiscard]] const StackStageTimes& stage_times() const { return times_; }
 
  private:
   /// Propagates a map update to frontiers, ground, inflation and viewpoints.
   void propagate(ScanIntegration& out);
+  /// Re-marks the home pad's floor cells that `out` cleared (assume_known_pad).
+  void restore_pad(ScanIntegration& out);
 
   ExplorationStackOptions options_;
   OccupancyGrid map_;
@@ -92,6 +105,9 @@ class ExplorationStack {
   TopoGraph topo_;
   MapPathEstimator paths_;
   vehicle::Scan pushed_;  ///< integrate()'s copy of the scan, reused
+  StackStageTimes times_;
+  bool clusters_changed_ = false;  ///< groups() has clusters to (re)generate
+  std::vector<std::uint8_t> pad_floor_;  ///< per cell: 1 for the home pad's floor cells
 };
 
 }  // namespace tabv::algorithms

@@ -209,7 +209,7 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
             relax(e.id, e.g, ni, Modality::kTerrestrial, len * per_m_ground);
           }
       }
-      if (!aerial_target || at_start) {
+      if ((!aerial_target || at_start) && !options_.terrestrial_only) {
         if (const std::int32_t up = takeoff_cell(cell); up >= 0)
           relax(e.id, e.g, up, Modality::kAerial, takeoff_cost);
       }

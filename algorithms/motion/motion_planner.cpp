@@ -122,13 +122,17 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
     from.cell = snap(map_, under, snap_cells, ground_ok);
     // Rolling where no ground is near (a tread, a patch too small to be ground, a segment
     // the map has since shrunk): the plan starts with a take-off from where the vehicle is.
-    if (from.cell < 0 && under >= 0 && ground_.is_surface(under))
+    if (from.cell < 0 && under >= 0 && ground_.is_surface(under) && !options_.terrestrial_only)
       from = {search.takeoff_cell(under), Modality::kAerial};
   } else {
     from.cell = snap(map_, index_of(start.position), snap_cells, flyable);
   }
-  if (from.cell < 0) {
+  if (from.cell < 0 || (options_.terrestrial_only && from.modality != Modality::kTerrestrial)) {
     plan.status = MotionStatus::kStartBlocked;
+    return plan;
+  }
+  if (options_.terrestrial_only && goal.modality != Modality::kTerrestrial) {
+    plan.status = MotionStatus::kGoalBlocked;
     return plan;
   }
   // Goal: the ground cell under a terrestrial viewpoint's sensor, or the body centre's cell.

@@ -85,6 +85,8 @@ struct MotionPlannerOptions {
   /// for a trajectory as long. A take-off plus a landing alone cost ~200 (the cost of ~100 m of
   /// driving), so the bound only lets a needless flight replace a drive of over ~65 m.
   double heuristic_weight = 1.5;
+  /// A vehicle that never flies (`ugv-only`): no take-off, aerial goals are blocked.
+  bool terrestrial_only = false;
 
   /// Throws std::invalid_argument naming the first bad field: a negative or non-finite value,
   /// a non-positive aerial_penalty or takeoff_height_m, or heuristic_weight below 1.

@@ -1,0 +1,107 @@
+// End-to-end episodes on tiny scenes (issue 5 "Tests"), each in well under a second: the closed
+// loop explores, returns home when a budget says so, meters energy as power x time per modality,
+// and a vehicle that never flies never crosses the partition it cannot roll over.
+
+#include "harness/episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace tabv::harness {
+namespace {
+
+const std::string kScenes = std::string(TABV_SOURCE_DIR) + "/harness/experiments/scenes/";
+
+EpisodeResult run(const std::string& scene, const std::string& planner, double energy, double time) {
+  EpisodeOptions o;
+  o.scene = kScenes + scene;
+  o.planner = planner;
+  o.energy_budget = energy;
+  o.time_budget = time;
+  return run_episode(o);
+}
+
+// energy_used == P_T x ground_time + P_A x air_time (+- 0.5%), the meter against its own clock.
+void expect_energy_identity(const SummaryRow& r) {
+  const double expected = 1.0 * r.ground_time + 7.0 * r.air_time;
+  EXPECT_NEAR(r.energy_used, expected, 0.005 * expected + 1e-9) << r.scene << " " << r.planner;
+  EXPECT_NEAR(r.time_used, r.ground_time + r.air_time, 1e-6);
+}
+
+TEST(EpisodeTest, TwoRoomsWithAmpleBudgetIsExploredAndTheVehicleEndsHome) {
+  const EpisodeResult e = run("two_rooms.toml", "bm-mcts", 900, 900);
+  const SummaryRow& r = e.summary;
+  EXPECT_EQ(r.status, "ok") << r.error;
+  EXPECT_GE(r.coverage, 0.95);
+  EXPECT_TRUE(r.returned_home);
+  EXPECT_EQ(r.exit_reason, "no_clusters");
+  EXPECT_GT(r.energy_remaining, 0.0);
+  expect_energy_identity(r);
+}
+
+// A tight energy budget: the Supp. 4 ii exit brings it home with energy to spare.
+class TightEnergy : public ::testing::TestWithParam<double> {};
+
+TEST_P(TightEnergy, VehicleReturnsHomeWithEnergyRemaining) {
+  const EpisodeResult e = run("two_rooms.toml", "bm-mcts", GetParam(), 600);
+  const SummaryRow& r = e.summary;
+  EXPECT_EQ(r.status, "ok") << r.error;
+  EXPECT_EQ(r.exit_reason, "budget_return");
+  EXPECT_TRUE(r.returned_home);
+  EXPECT_GE(r.energy_remaining, 0.0);
+  EXPECT_LT(r.coverage, 0.95);  // the budget really was tight
+  expect_energy_identity(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(80.0, 300.0));
+
+// Time is soft (paper-gaps): a tight time budget also returns, with the overrun visible.
+TEST(EpisodeTest, TightTimeBudgetReturnsHome) {
+  const EpisodeResult e = run("two_rooms.toml", "bm-mcts", 900, 40);
+  EXPECT_EQ(e.summary.exit_reason, "budget_return");
+  EXPECT_TRUE(e.summary.returned_home);
+  expect_energy_identity(e.summary);
+}
+
+// small_partition: a 1 m partition at y = 3 splits the room; home is south of it. A vehicle
+// that never flies stays south (body centre plus its half width), never takes off, and is home.
+TEST(EpisodeTest, UgvOnlyNeverCrossesThePartitionAndNeverFlies) {
+  const EpisodeResult e = run("small_partition.toml", "ugv-only", 900, 900);
+  const SummaryRow& r = e.summary;
+  EXPECT_EQ(r.status, "ok") << r.error;
+  EXPECT_EQ(r.air_time, 0.0);
+  EXPECT_EQ(r.mode_switches, 0);
+  EXPECT_TRUE(r.returned_home);
+  ASSERT_FALSE(e.path.empty());
+  for (const auto& p : e.path) EXPECT_LT(p.y(), 3.0 - 0.05 - 0.15) << p.transpose();
+  expect_energy_identity(r);
+}
+
+// The bimodal planner crosses it by flying, and explores both halves.
+TEST(EpisodeTest, BmMctsFliesOverThePartitionAndExploresBothHalves) {
+  const EpisodeResult e = run("small_partition.toml", "bm-mcts", 900, 900);
+  const SummaryRow& r = e.summary;
+  EXPECT_EQ(r.status, "ok") << r.error;
+  EXPECT_GE(r.coverage, 0.95);
+  EXPECT_TRUE(r.returned_home);
+  EXPECT_GT(r.air_time, 0.0);
+  bool north = false;
+  for (const auto& p : e.path) north = north || p.y() > 3.2;
+  EXPECT_TRUE(north);
+  expect_energy_identity(r);
+}
+
+// Same options, same result: the episode has no hidden source of randomness or timing.
+TEST(EpisodeTest, SameSeedGivesTheSameEpisode) {
+  const EpisodeResult a = run("two_rooms.toml", "bm-mcts", 300, 600);
+  const EpisodeResult b = run("two_rooms.toml", "bm-mcts", 300, 600);
+  EXPECT_EQ(a.summary.coverage, b.summary.coverage);
+  EXPECT_EQ(a.summary.energy_used, b.summary.energy_used);
+  EXPECT_EQ(a.summary.sim_time, b.summary.sim_time);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]);
+}
+
+}  // namespace
+}  // namespace tabv::harness
