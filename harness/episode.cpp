@@ -388,6 +388,13 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
     }
   }
 
+  if (std::getenv("TABV_DEBUG_CLUSTERS")) {
+    for (const auto& c : stack.frontiers().clusters())
+      fprintf(stderr, "cluster %d size %d mean %.2f %.2f %.2f bbox %.2f %.2f %.2f - %.2f %.2f %.2f normal %.2f %.2f %.2f\n", c.id, c.size(), c.mean.x(), c.mean.y(), c.mean.z(),
+              c.bbox.min().x(), c.bbox.min().y(), c.bbox.min().z(), c.bbox.max().x(), c.bbox.max().y(), c.bbox.max().z(), c.normal.x(), c.normal.y(), c.normal.z());
+    for (const auto& g : stack.groups())
+      fprintf(stderr, "group %d as %zu hs %zu\n", g.cluster_id, g.as.size(), g.hs.size());
+  }
   stages.stack = stack.stage_times();
   for (const auto& d : result.decisions) {
     stages.planner_s += d.plan_ms / 1000.0;

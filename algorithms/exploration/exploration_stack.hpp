@@ -23,7 +23,7 @@
 namespace tabv::algorithms {
 
 struct ExplorationStackOptions {
-  OccupancyGridOptions map;
+  OccupancyGridOptions map{.trace_to_hit_point = true};  ///< see OccupancyGridOptions
   FrontierOptions frontier;
   GroundOptions ground;
   InflationOptions inflation;

@@ -81,10 +81,29 @@ TopoRoute topo_astar(const TopoGraph& graph, int start, int goal) {
   return search.run({{start, 0.0}}, {{goal, 0.0}});
 }
 
+namespace {
+
+// Where a query point joins the graph: the visible nodes near it (attach_nodes) or, for a
+// point of the map that sees none (a frontier group beyond the travelled path, across a wall),
+// its nearest nodes at any distance, joined by a straight stretch that is flown (`blind`). Without
+// that fallback every frontier group more than attach_radius_m from the travelled path has an
+// infeasible cost home, is pruned (Sec. V-E), and a large building is never explored beyond
+// the rooms already visited. A point outside the map joins nothing.
+std::vector<int> join_nodes(const TopoGraph& graph, const Eigen::Vector3d& p, bool& blind) {
+  blind = false;
+  std::vector<int> ids = graph.attach_nodes(p);
+  if (!ids.empty() || !graph.grid().coord_to_index(p)) return ids;
+  blind = true;
+  return graph.nearest(p, graph.options().attach_candidates);
+}
+
+}  // namespace
+
 TopoRoute topo_route(const TopoGraph& graph, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const std::vector<int> from = graph.attach_nodes(a);
+  bool a_blind = false, b_blind = false;
+  const std::vector<int> from = join_nodes(graph, a, a_blind);
   if (from.empty()) return {};
-  const std::vector<int> to = graph.attach_nodes(b);
+  const std::vector<int> to = join_nodes(graph, b, b_blind);
   if (to.empty()) return {};
   std::vector<std::pair<int, double>> sources, exits;
   for (const int id : from) sources.emplace_back(id, (graph.node(id).position - a).norm());
@@ -94,8 +113,9 @@ TopoRoute topo_route(const TopoGraph& graph, const Eigen::Vector3d& a, const Eig
   if (!route.found) return route;
   const TopoNode& first = graph.node(route.nodes.front());
   const TopoNode& last = graph.node(route.nodes.back());
-  route.stretches.insert(route.stretches.begin(), {a, first.position, first.modality});
-  route.stretches.push_back({last.position, b, last.modality});
+  route.stretches.insert(route.stretches.begin(),
+                         {a, first.position, a_blind ? vehicle::Modality::kAerial : first.modality});
+  route.stretches.push_back({last.position, b, b_blind ? vehicle::Modality::kAerial : last.modality});
   return route;
 }
 

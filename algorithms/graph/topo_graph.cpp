@@ -145,6 +145,18 @@ std::vector<int> TopoGraph::nearby(const Eigen::Vector3d& p, double radius_m) co
   return ids;
 }
 
+std::vector<int> TopoGraph::nearest(const Eigen::Vector3d& p, int count) const {
+  std::vector<std::pair<double, int>> all;
+  all.reserve(nodes_.size());
+  for (int id = 0; id < static_cast<int>(nodes_.size()); ++id)
+    all.emplace_back((nodes_[id].position - p).norm(), id);
+  const auto n = std::min(all.size(), static_cast<std::size_t>(std::max(0, count)));
+  std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n), all.end());
+  std::vector<int> ids;
+  for (std::size_t i = 0; i < n; ++i) ids.push_back(all[i].second);
+  return ids;
+}
+
 std::vector<int> TopoGraph::attach_nodes(const Eigen::Vector3d& p) const {
   std::vector<int> out;
   for (const int id : nearby(p, options_.attach_radius_m)) {

@@ -93,6 +93,9 @@ class TopoGraph {
   /// Node ids within `radius_m` of `p`, nearest first (ties by id).
   [[nodiscard]] std::vector<int> nearby(const Eigen::Vector3d& p, double radius_m) const;
 
+  /// The `count` nodes nearest to `p` at any distance, nearest first (ties by id).
+  [[nodiscard]] std::vector<int> nearest(const Eigen::Vector3d& p, int count) const;
+
   /// Up to attach_candidates nodes within attach_radius_m visible from `p`, nearest first:
   /// where a query point joins the graph (topo_astar.hpp).
   [[nodiscard]] std::vector<int> attach_nodes(const Eigen::Vector3d& p) const;

@@ -102,7 +102,9 @@ MapUpdate OccupancyGrid::update(const vehicle::Scan& scan) {
         if (scan_marks_[index] & kMarkOccupied) continue;
         mark(index, kMarkOccupied);
       }
-      tracer_.trace_indices(origin, tracer_.key_to_point(*key), key_box_, strides_, mark_free);
+      tracer_.trace_indices(origin,
+                            options_.trace_to_hit_point ? scan.endpoints[i] : tracer_.key_to_point(*key),
+                            key_box_, strides_, mark_free);
     } else {
       // A miss clears its ray up to max range (OcTree: the endpoint's cell stays untouched).
       tracer_.trace_indices(origin, scan.endpoints[i], key_box_, strides_, mark_free);

@@ -30,6 +30,12 @@ struct OccupancyGridOptions {
   double clamping_thres_min = 0.1192;  ///< lower clamp of a cell's probability
   double clamping_thres_max = 0.971;   ///< upper clamp of a cell's probability
   double occupancy_thres = 0.5;        ///< probability >= this counts as occupied
+  /// false (OctoMap's insertPointCloud(discretize = true)): a hit's free cells are traced to
+  /// its endpoint cell's centre. true: to the hit point itself. Tracing to the centre, a ray
+  /// grazing a floor runs inside the floor's own voxel layer for the last half voxel of
+  /// height (0.05 m / tan(angle): 0.6 m at 5 deg) and clears floor voxels other rays found
+  /// solid; the exploration stack traces to the hit point (ExplorationStackOptions).
+  bool trace_to_hit_point = false;
 };
 
 /// A cell's state as the planner sees it.

@@ -222,18 +222,22 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
       const double target = j + 1 == found.path.size() ? goal.yaw : yaw;
       const double turn = wrap_pi(target - yaw);
       std::vector<Eigen::Vector3d> legs;  // the vertices actually flown to (moves of >= 2 cm)
-      double total = 0.0;
       for (const Eigen::Vector3d& p : points) {
         const double len = (p - (legs.empty() ? here : legs.back())).norm();
         if (len < 0.02) continue;
         legs.push_back(p);
-        total += len;
       }
-      const double yaw_run = yaw;
-      double done = 0.0;
-      for (const Eigen::Vector3d& p : legs) {
-        done += (p - here).norm();
-        add(p, yaw_run + turn * std::min(1.0, done / total), m, limits);
+      if (!legs.empty()) {
+        // One run through the flight's vertices (no stop at each); a first flight keeps the
+        // speed the vehicle already has along it.
+        const double v_start =
+            traj->empty() && start.modality == Modality::kAerial
+                ? std::max(0.0, start.velocity.dot((legs.front() - here).normalized()))
+                : 0.0;
+        traj->append_run(here, legs, yaw, yaw + turn, m, limits, v_start);
+        here = traj->end_position();
+        yaw = traj->end_yaw();
+        mode = m;
       }
     }
     i = j + 1;

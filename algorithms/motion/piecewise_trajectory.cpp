@@ -42,6 +42,71 @@ void PiecewiseTrajectory::append(const Eigen::Vector3d& from, const Eigen::Vecto
   pieces_.push_back(p);
 }
 
+void PiecewiseTrajectory::append_run(const Eigen::Vector3d& from,
+                                     const std::vector<Eigen::Vector3d>& points, double yaw0,
+                                     double yaw1, vehicle::Modality modality,
+                                     const PieceLimits& limits, double v_start) {
+  std::vector<Eigen::Vector3d> v{pieces_.empty() ? from : pieces_.back().p1};
+  for (const Eigen::Vector3d& p : points)
+    if ((p - v.back()).norm() > 1e-6) v.push_back(p);
+  const double y0 = pieces_.empty() ? yaw0 : pieces_.back().yaw1;
+  const double turn = wrap_pi(yaw1 - y0);
+  const std::size_t n = v.size() - 1;  // segments
+  if (n == 0) {
+    if (std::abs(turn) > 1e-9) append(v[0], v[0], y0, y0 + turn, modality, limits);
+    return;
+  }
+  std::vector<double> len(n);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) total += len[i] = (v[i + 1] - v[i]).norm();
+  // The yaw turns in proportion to distance: turn/total rad per metre, so the speed must stay
+  // below yaw_rate x total / |turn|.
+  double vmax = limits.max_speed_mps;
+  if (std::abs(turn) > 1e-9) vmax = std::min(vmax, limits.max_yaw_rate_radps * total / std::abs(turn));
+  const double a = limits.max_accel_mps2;
+  // Vertex speeds: the corner limit, then what accelerating forward and braking backward allow.
+  std::vector<double> speed(n + 1, vmax);
+  speed[0] = std::clamp(v_start, 0.0, vmax);
+  speed[n] = 0.0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const double c = std::max(0.0, (v[i] - v[i - 1]).normalized().dot((v[i + 1] - v[i]).normalized()));
+    speed[i] = vmax * c * c;
+  }
+  for (std::size_t i = 1; i <= n; ++i)
+    speed[i] = std::min(speed[i], std::sqrt(speed[i - 1] * speed[i - 1] + 2 * a * len[i - 1]));
+  for (std::size_t i = n; i-- > 0;)
+    speed[i] = std::min(speed[i], std::sqrt(speed[i + 1] * speed[i + 1] + 2 * a * len[i]));
+  double done = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    TrajectoryPiece p;
+    p.t0 = duration();
+    p.p0 = v[i];
+    p.p1 = v[i + 1];
+    p.yaw0 = y0 + turn * done / total;
+    done += len[i];
+    p.yaw1 = y0 + turn * done / total;
+    p.modality = modality;
+    p.trapezoid = true;
+    p.accel = a;
+    p.v0 = speed[i];
+    p.v1 = speed[i + 1];
+    const double L = len[i];
+    const double d_up = (vmax * vmax - p.v0 * p.v0) / (2 * a);
+    const double d_down = (vmax * vmax - p.v1 * p.v1) / (2 * a);
+    if (d_up + d_down <= L) {
+      p.v_peak = vmax;
+      p.t_accel = (vmax - p.v0) / a;
+      p.t_cruise = (L - d_up - d_down) / vmax;
+    } else {
+      p.v_peak = std::sqrt(std::max(0.0, (2 * a * L + p.v0 * p.v0 + p.v1 * p.v1) / 2));
+      p.t_accel = (p.v_peak - p.v0) / a;
+      p.t_cruise = 0.0;
+    }
+    p.duration = std::max(1e-3, p.t_accel + p.t_cruise + (p.v_peak - p.v1) / a);
+    pieces_.push_back(p);
+  }
+}
+
 double PiecewiseTrajectory::duration() const {
   return pieces_.empty() ? 0.0 : pieces_.back().t0 + pieces_.back().duration;
 }
@@ -53,6 +118,46 @@ TrajectorySample PiecewiseTrajectory::sample(double t) const {
   auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
                              [](double time, const TrajectoryPiece& p) { return time < p.t0; });
   const TrajectoryPiece& p = *std::prev(it == pieces_.begin() ? std::next(it) : it);
+  if (p.trapezoid) {
+    const double local = std::clamp(t - p.t0, 0.0, p.duration);
+    const double L = (p.p1 - p.p0).norm();
+    const Eigen::Vector3d u = L > 0 ? Eigen::Vector3d((p.p1 - p.p0) / L) : Eigen::Vector3d::Zero();
+    double dist, speed, acc;
+    if (local < p.t_accel) {
+      dist = p.v0 * local + 0.5 * p.accel * local * local;
+      speed = p.v0 + p.accel * local;
+      acc = p.accel;
+    } else if (local < p.t_accel + p.t_cruise) {
+      dist = p.v0 * p.t_accel + 0.5 * p.accel * p.t_accel * p.t_accel + p.v_peak * (local - p.t_accel);
+      speed = p.v_peak;
+      acc = 0.0;
+    } else {
+      const double b = local - p.t_accel - p.t_cruise;
+      dist = p.v0 * p.t_accel + 0.5 * p.accel * p.t_accel * p.t_accel + p.v_peak * p.t_cruise +
+             p.v_peak * b - 0.5 * p.accel * b * b;
+      speed = std::max(0.0, p.v_peak - p.accel * b);
+      acc = -p.accel;
+    }
+    dist = std::clamp(dist, 0.0, L);
+    const double f = L > 0 ? dist / L : 1.0;
+    s.position = p.p0 + f * (p.p1 - p.p0);
+    s.velocity = speed * u;
+    s.acceleration = acc * u;
+    s.yaw = wrap_pi(p.yaw0 + f * (p.yaw1 - p.yaw0));
+    s.yaw_rate = L > 0 ? speed / L * (p.yaw1 - p.yaw0) : 0.0;
+    s.modality = p.modality;
+  } else {
+    sample_min_jerk(p, t, s);
+  }
+  if (t >= duration()) {  // at rest at the end
+    s.velocity.setZero();
+    s.acceleration.setZero();
+    s.yaw_rate = 0;
+  }
+  return s;
+}
+
+void PiecewiseTrajectory::sample_min_jerk(const TrajectoryPiece& p, double t, TrajectorySample& s) {
   const double tau = std::clamp((t - p.t0) / p.duration, 0.0, 1.0);
   const double tau2 = tau * tau, tau3 = tau2 * tau;
   const double pos = 10 * tau3 - 15 * tau3 * tau + 6 * tau3 * tau2;
@@ -65,12 +170,6 @@ TrajectorySample PiecewiseTrajectory::sample(double t) const {
   s.yaw = wrap_pi(p.yaw0 + pos * (p.yaw1 - p.yaw0));
   s.yaw_rate = vel * (p.yaw1 - p.yaw0);
   s.modality = p.modality;
-  if (t >= duration()) {
-    s.velocity.setZero();
-    s.acceleration.setZero();
-    s.yaw_rate = 0;
-  }
-  return s;
 }
 
 }  // namespace tabv::algorithms

@@ -7,6 +7,13 @@
 // acceleration are continuous and bounded everywhere. Terrestrial pieces are straight lines
 // driven along their heading (turns happen in place): no sideways motion, and curvature is only
 // ever that of a turn in place, which the two-wheeled vehicle can do.
+//
+// Flights through several vertices are one *run* instead (append_run): a trapezoidal speed
+// profile along the polyline (accelerate, cruise, brake at the modality's limits) that keeps
+// moving through its vertices at a corner speed set by the turn there, vmax cos^2(turn), so a
+// flight does not stop at every vertex of its path (rest-to-rest pieces average at most
+// vmax / 1.875). Speed is continuous along a run; acceleration is bounded but steps between
+// phases, which the cascaded PD controller tracks.
 
 #include <vector>
 
@@ -19,6 +26,11 @@ struct TrajectoryPiece {
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), p1 = Eigen::Vector3d::Zero();
   double yaw0 = 0, yaw1 = 0;  ///< yaw1 - yaw0 is the (shortest) turn of the piece
   vehicle::Modality modality = vehicle::Modality::kTerrestrial;
+  /// A segment of a run (append_run): trapezoidal from speed v0 to v1 with acceleration
+  /// `accel`, cruising at `v_peak` (the other fields below); else a minimum-jerk piece.
+  bool trapezoid = false;
+  double v0 = 0, v1 = 0, v_peak = 0, accel = 0;
+  double t_accel = 0, t_cruise = 0;  ///< phase durations (the braking phase is the rest)
 };
 
 /// Limits a piece respects.
@@ -36,6 +48,14 @@ class PiecewiseTrajectory final : public BimodalTrajectory {
   void append(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double yaw0, double yaw1,
               vehicle::Modality modality, const PieceLimits& limits, double min_duration_s = 0.0);
 
+  /// Appends a run through `points` (from the current end, or `from` for the first piece),
+  /// starting at speed `v_start` along the first segment (capped so that it can still stop in
+  /// time) and ending at rest; the yaw turns from yaw0 to yaw1 in proportion to the distance.
+  /// The run's cruise speed is lowered where the turn needs it (yaw-rate limit).
+  void append_run(const Eigen::Vector3d& from, const std::vector<Eigen::Vector3d>& points, double yaw0,
+                  double yaw1, vehicle::Modality modality, const PieceLimits& limits,
+                  double v_start = 0.0);
+
   [[nodiscard]] double duration() const override;
   [[nodiscard]] TrajectorySample sample(double t) const override;
   [[nodiscard]] const std::vector<TrajectoryPiece>& pieces() const { return pieces_; }
@@ -45,6 +65,9 @@ class PiecewiseTrajectory final : public BimodalTrajectory {
   [[nodiscard]] double end_yaw() const { return pieces_.back().yaw1; }
 
  private:
+  /// A minimum-jerk piece's setpoint at trajectory time t.
+  static void sample_min_jerk(const TrajectoryPiece& p, double t, TrajectorySample& s);
+
   std::vector<TrajectoryPiece> pieces_;
 };
 

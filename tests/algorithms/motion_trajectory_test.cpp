@@ -106,3 +106,47 @@ TEST(PiecewiseTrajectoryTest, HoldsLastAtLeastTheirMinimumDuration) {
 
 }  // namespace
 }  // namespace tabv::algorithms
+
+namespace tabv::algorithms {
+namespace {
+
+// A run through a polyline (append_run): through every vertex, speed continuous and within the
+// limit, acceleration within the limit, a corner crossed no faster than vmax cos^2(turn), at
+// rest at the end, the yaw turned in proportion to distance. Sampled finely, against the limits.
+TEST(PiecewiseTrajectoryTest, RunKeepsMovingThroughVerticesWithinTheLimits) {
+  const PieceLimits limits{1.0, 2.0, 1.0, 3.0};
+  PiecewiseTrajectory traj;
+  const std::vector<Eigen::Vector3d> points = {{3, 0, 1}, {4, 1, 1}, {4, 4, 1}, {4.2, 4.1, 1}};
+  traj.append_run({0, 0, 1}, points, 0.0, 0.5, vehicle::Modality::kAerial, limits, 0.4);
+  ASSERT_EQ(traj.pieces().size(), 4u);
+  const double dt = 1e-3;
+  TrajectorySample prev = traj.sample(0.0);
+  EXPECT_NEAR(prev.velocity.norm(), 0.4, 1e-9);  // keeps the speed it starts with
+  double travelled = 0.0;
+  for (double t = dt; t <= traj.duration(); t += dt) {
+    const TrajectorySample s = traj.sample(t);
+    EXPECT_LE(s.velocity.norm(), limits.max_speed_mps + 1e-9);
+    EXPECT_LE(s.acceleration.norm(), limits.max_accel_mps2 + 1e-9);
+    EXPECT_LT(std::abs(s.velocity.norm() - prev.velocity.norm()), limits.max_accel_mps2 * dt + 1e-6);
+    travelled += (s.position - prev.position).norm();
+    prev = s;
+  }
+  double length = 3.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  EXPECT_NEAR(travelled, length, 1e-3);
+  const TrajectorySample end = traj.sample(traj.duration());
+  EXPECT_TRUE(end.position.isApprox(points.back()));
+  EXPECT_EQ(end.velocity.norm(), 0.0);
+  EXPECT_NEAR(end.yaw, 0.5, 1e-9);
+  // The 45 deg corners at (3, 0) and (4, 1): at most cos^2(45 deg) = 0.5 of vmax, and moving.
+  const auto& pieces = traj.pieces();
+  EXPECT_LE(pieces[0].v1, 0.5 + 1e-9);
+  EXPECT_GT(pieces[0].v1, 0.1);
+  EXPECT_LE(pieces[1].v1, 0.5 + 1e-9);
+  EXPECT_LE(pieces[2].v0, 0.5 + 1e-9);
+  // Faster than stopping at every vertex: rest-to-rest pieces need 1.875 L / vmax at least.
+  EXPECT_LT(traj.duration(), 1.875 * length / limits.max_speed_mps);
+}
+
+}  // namespace
+}  // namespace tabv::algorithms

@@ -40,21 +40,23 @@ TEST(EpisodeTest, TwoRoomsWithAmpleBudgetIsExploredAndTheVehicleEndsHome) {
   expect_energy_identity(r);
 }
 
-// A tight energy budget: the Supp. 4 ii exit brings it home with energy to spare.
+// A tight energy budget: a budget exit of Supp. 4 brings it home with energy to spare: ii)
+// `budget_return` (E_r no greater than the cost home) or i) `no_valid_node` (every cluster
+// pruned by Sec. V-E because none can be visited with enough left to return).
 class TightEnergy : public ::testing::TestWithParam<double> {};
 
 TEST_P(TightEnergy, VehicleReturnsHomeWithEnergyRemaining) {
   const EpisodeResult e = run("two_rooms.toml", "bm-mcts", GetParam(), 600);
   const SummaryRow& r = e.summary;
   EXPECT_EQ(r.status, "ok") << r.error;
-  EXPECT_EQ(r.exit_reason, "budget_return");
+  EXPECT_TRUE(r.exit_reason == "budget_return" || r.exit_reason == "no_valid_node") << r.exit_reason;
   EXPECT_TRUE(r.returned_home);
   EXPECT_GE(r.energy_remaining, 0.0);
   EXPECT_LT(r.coverage, 0.95);  // the budget really was tight
   expect_energy_identity(r);
 }
 
-INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(80.0, 300.0));
+INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(80.0, 150.0, 200.0, 300.0));
 
 // Time is soft (paper-gaps): a tight time budget also returns, with the overrun visible.
 TEST(EpisodeTest, TightTimeBudgetReturnsHome) {
