@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -26,18 +27,12 @@ std::string ChildOutcome::describe() const {
   return "unknown";
 }
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv,
-                           const std::filesystem::path& log_file, const ChildLimits& limits)
-    : limits_(limits), start_(std::chrono::steady_clock::now()) {
-  if (argv.empty()) throw std::invalid_argument("ChildProcess: empty argv");
-  std::vector<char*> cargv;
-  for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-  cargv.push_back(nullptr);
+template <class Then>
+void ChildProcess::start(const std::filesystem::path& log_file, Then&& then) {
   const std::string log = log_file.string();
   pid_ = ::fork();
   if (pid_ < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
   if (pid_ == 0) {
-    // Child: only async-signal-safe calls until exec.
     ::setpgid(0, 0);  // its own process group, so a timeout kills whatever it started too
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
@@ -50,10 +45,36 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv,
       const rlimit lim{bytes, bytes};
       ::setrlimit(RLIMIT_AS, &lim);
     }
-    ::execv(cargv[0], cargv.data());
+    then();
     ::_exit(127);
   }
   ::setpgid(pid_, pid_);
+}
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv,
+                           const std::filesystem::path& log_file, const ChildLimits& limits)
+    : limits_(limits), start_(std::chrono::steady_clock::now()) {
+  if (argv.empty()) throw std::invalid_argument("ChildProcess: empty argv");
+  std::vector<char*> cargv;
+  for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+  cargv.push_back(nullptr);
+  // Child: only async-signal-safe calls until exec.
+  start(log_file, [&] { ::execv(cargv[0], cargv.data()); });
+}
+
+ChildProcess::ChildProcess(const std::function<int()>& body, const std::filesystem::path& log_file,
+                           const ChildLimits& limits)
+    : limits_(limits), start_(std::chrono::steady_clock::now()) {
+  start(log_file, [&] {
+    int code = 1;
+    try {
+      code = body();
+    } catch (...) {
+      code = 1;
+    }
+    std::fflush(nullptr);
+    ::_exit(code);  // not exit(): the parent's atexit handlers and statics are not the child's
+  });
 }
 
 ChildProcess::~ChildProcess() {

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,12 @@ class ChildProcess {
  public:
   ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file,
                const ChildLimits& limits);
+  /// A forked copy of this process that runs `body` and exits with its result, without an
+  /// exec: no dynamic loading (libOSMesa pulls in LLVM: ~60 ms per exec here). Same limits,
+  /// log redirection and process group. The caller must be single-threaded when it forks
+  /// (the sweep's loop is), since only the forking thread exists in the child.
+  ChildProcess(const std::function<int()>& body, const std::filesystem::path& log_file,
+               const ChildLimits& limits);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -49,6 +56,10 @@ class ChildProcess {
   [[nodiscard]] pid_t pid() const { return pid_; }
 
  private:
+  /// fork(); in the child: process group, log redirection, limits, then `then()` (never returns).
+  template <class Then>
+  void start(const std::filesystem::path& log_file, Then&& then);
+
   pid_t pid_ = -1;
   ChildLimits limits_;
   std::chrono::steady_clock::time_point start_;

@@ -46,7 +46,7 @@ void add_run_command(CLI::App& app, tabv::harness::RunCommandOptions& o) {
   cmd->add_option("--energy", e.energy_budget, "Energy budget E_all (energy units)")->required();
   cmd->add_option("--time", e.time_budget, "Time budget T_all (s)")->required();
   cmd->add_option("--seed", e.seed, "Seed of the run (planner and everything random)")->capture_default_str();
-  cmd->add_option("--iterations", e.iterations, "BM-MCTS iterations (default: the paper's comparisons, 10)");
+  cmd->add_option("--iterations", e.iterations, "BM-MCTS iterations (default: 100; the paper's comparisons use 10)");
   cmd->add_option("--sensor", e.sensor, "depth, lidar or livox (default: the scene's)");
   cmd->add_option("--sensor-engine", e.sensor_engine, "bullet or gl (default: gl for depth, bullet for LiDARs)");
   cmd->add_option("--sim-time-limit", e.sim_time_limit_s, "Sim-time limit in s (default 2 x time budget + 300)");
@@ -94,7 +94,19 @@ std::pair<int, int> parse_shard(const std::string& s) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int tabvbench_main(int argc, char** argv);
+
+// A sweep's run in a forked child (SweepOptions::run_in_fork): the same command line as the
+// exec'd child would get, parsed afresh.
+int run_forked(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  spdlog::drop_all();  // the parent's logger (its sink is this child's stderr all the same)
+  return tabvbench_main(static_cast<int>(args.size()), argv.data());
+}
+
+int tabvbench_main(int argc, char** argv) {
   // Logs go to stderr; stdout carries only what the user asked for (STYLE.md 12).
   spdlog::set_default_logger(spdlog::stderr_color_mt("tabvbench"));
   spdlog::set_pattern("[%l] %v");
@@ -138,6 +150,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sweep")) {
       if (!shard.empty()) std::tie(sweep_options.shard_k, sweep_options.shard_n) = parse_shard(shard);
       sweep_options.executable = std::filesystem::read_symlink("/proc/self/exe");
+      sweep_options.run_in_fork = run_forked;
       return tabv::harness::run_sweep(sweep_options);
     }
     if (app.got_subcommand("report")) return tabv::harness::run_report(report_options);
@@ -151,3 +164,5 @@ int main(int argc, char** argv) {
   }
   return kExitFailure;
 }
+
+int main(int argc, char** argv) { return tabvbench_main(argc, argv); }

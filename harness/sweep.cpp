@@ -182,7 +182,10 @@ int run_sweep(const SweepOptions& options) {
       std::vector<std::string> argv = {options.executable.string()};
       for (const auto& a : r.params.run_arguments()) argv.push_back(a);
       argv.insert(argv.end(), {"--out", r.temp.string()});
-      r.child = std::make_unique<ChildProcess>(argv, r.temp / "run.log", limits);
+      r.child = options.run_in_fork
+                    ? std::make_unique<ChildProcess>([&] { return options.run_in_fork(argv); },
+                                                     r.temp / "run.log", limits)
+                    : std::make_unique<ChildProcess>(argv, r.temp / "run.log", limits);
       running.push_back(std::move(r));
     }
     bool any = false;

@@ -6,6 +6,7 @@
 // same DIR skips complete runs and re-runs missing or failed ones.
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ struct SweepOptions {
   bool dry_run = false;                ///< list the runs, run nothing, write nothing
   bool allow_mixed_builds = false;     ///< resume into a folder made by another build
   std::filesystem::path executable;    ///< the tabvbench binary the children run
+  /// When set, a run's child is a fork of this process that calls this with the run's
+  /// command line (argv[0] included) instead of exec'ing `executable` (ChildProcess).
+  std::function<int(const std::vector<std::string>&)> run_in_fork;
 };
 
 /// The identity of this build, recorded in manifests (git commit, build type).

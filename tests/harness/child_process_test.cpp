@@ -5,6 +5,12 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <functional>
+#include <stdexcept>
+#include <vector>
 
 #include "tests/support/temp_dir.hpp"
 
@@ -52,6 +58,34 @@ TEST(ChildProcessTest, MemoryLimitStopsAGreedyChild) {
   const auto o = run_sh("x=$(head -c 200000000 /dev/zero | tr '\\0' a); echo ${#x}",
                         {.memory_mb = 64}, dir);
   EXPECT_FALSE(o.ok());
+}
+
+// The forked form (no exec), as sweeps run their episodes: the same outcomes.
+TEST(ChildProcessTest, ForkedBodyReportsExitCrashTimeoutAndMemory) {
+  test::TempDir dir;
+  auto run = [&](const std::function<int()>& body, ChildLimits limits) {
+    ChildProcess p(body, dir.path() / "log.txt", limits);
+    return p.wait();
+  };
+  const auto exited = run([] { std::printf("hello\n"); return 3; }, {});
+  EXPECT_EQ(exited.kind, ChildOutcome::Kind::kExited);
+  EXPECT_EQ(exited.exit_code, 3);
+  EXPECT_EQ(tail_of_file(dir.path() / "log.txt"), "hello");
+  const auto threw = run([]() -> int { throw std::runtime_error("boom"); }, {});
+  EXPECT_EQ(threw.exit_code, 1);
+  const auto crashed = run([] { ::raise(SIGSEGV); return 0; }, {});
+  EXPECT_EQ(crashed.kind, ChildOutcome::Kind::kSignaled);
+  EXPECT_EQ(crashed.signal, SIGSEGV);
+  const auto hung = run([] { while (true) ::pause(); return 0; }, {.wall_s = 0.2, .kill_grace_s = 1});
+  EXPECT_EQ(hung.kind, ChildOutcome::Kind::kTimedOut);
+  const auto greedy = run(
+      [] {
+        std::vector<std::vector<char>> hog;
+        for (int i = 0; i < 64; ++i) hog.emplace_back(std::size_t{64} << 20, 'a');  // 4 GiB
+        return 0;
+      },
+      {.memory_mb = 256});
+  EXPECT_FALSE(greedy.ok());
 }
 
 }  // namespace
