@@ -126,6 +126,9 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
   algorithms::PlannerOptions planner_options;
   planner_options.seed = o.seed;
   planner_options.common.return_safety = o.return_safety;
+  // A 360 deg LiDAR sees the same at every yaw: no turns are planned or charged for it.
+  const bool yaw_free = sensor.model.h_fov_deg >= 360.0;
+  planner_options.common.yaw_free = yaw_free;
   if (o.iterations > 0) planner_options.bm_mcts.iterations = o.iterations;
   std::unique_ptr<algorithms::Planner> planner;
   try {
@@ -276,7 +279,8 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
       row.goal_yaw = goal.viewpoint.yaw_rad;
       row.goal_modality = vehicle::to_string(goal.viewpoint.modality);
       const auto t1 = Clock::now();
-      auto plan = motion.plan(motion_start(), {goal.viewpoint.position, goal.viewpoint.yaw_rad, goal.viewpoint.modality});
+      const double goal_yaw = yaw_free ? yaw_of(s.body.pose()) : goal.viewpoint.yaw_rad;
+      auto plan = motion.plan(motion_start(), {goal.viewpoint.position, goal_yaw, goal.viewpoint.modality});
       row.motion_ms = ms_since(t1);
       row.motion_status = algorithms::to_string(plan.status);
       result.decisions.push_back(row);

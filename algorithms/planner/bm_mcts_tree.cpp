@@ -175,7 +175,7 @@ void BmMctsTree::build_guidance() {
           paths.group_length(ctx_.state().groups[active[i]].cluster_id, pi.position,
                              ctx_.state().groups[active[j]].cluster_id, pj.position, m);
       // T(G_i, G_j, M) of eq. (3), the guidance path's edge cost (Fig. 5(c)).
-      const double t = model.time_s(length, yaw_difference(pi.yaw_rad, pj.yaw_rad), m);
+      const double t = model.time_s(length, ctx_.turn(pi.yaw_rad, pj.yaw_rad), m);
       costs.between[static_cast<std::size_t>(i) * a + j] = t;
       costs.between[static_cast<std::size_t>(j) * a + i] = t;
     }

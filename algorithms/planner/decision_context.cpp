@@ -150,7 +150,11 @@ Cost DecisionContext::move(const ViewPose& from, const CandidateViewpoint& to) c
 
 Cost DecisionContext::move(const ViewPose& from, const ViewPose& to, CostModality m) const {
   const double length = state_.paths->length(from.position, to.position, m);
-  return model_.move(length, yaw_difference(from.yaw_rad, to.yaw_rad), m);
+  return model_.move(length, turn(from.yaw_rad, to.yaw_rad), m);
+}
+
+double DecisionContext::turn(double from_yaw, double to_yaw) const {
+  return options_.yaw_free ? 0.0 : yaw_difference(from_yaw, to_yaw);
 }
 
 CostModality DecisionContext::guidance_modality() const {

@@ -70,6 +70,9 @@ class DecisionContext {
   /// Eq. (3)-(4) for a move between two poses in modality m (path from the estimator).
   [[nodiscard]] Cost move(const ViewPose& from, const ViewPose& to, CostModality m) const;
 
+  /// The turn between two yaws that eq. (3) charges: 0 for a yaw-free sensor.
+  [[nodiscard]] double turn(double from_yaw, double to_yaw) const;
+
   /// The modality of the guidance path: (T+A)/2 for the bimodal set (Sec. V-C), else the
   /// set's only modality.
   [[nodiscard]] CostModality guidance_modality() const;

@@ -28,7 +28,7 @@ Decision NbvPlanner::decide(const ExplorationState& state, const Budget& remaini
     const double length =
         state.paths->length(state.robot.position, cand.viewpoint->position, cand.travel);
     if (!is_feasible_length(length)) continue;
-    const double dyaw = yaw_difference(state.robot.yaw_rad, cand.viewpoint->yaw_rad);
+    const double dyaw = ctx.turn(state.robot.yaw_rad, cand.viewpoint->yaw_rad);
     valid.push_back({c, ctx.model().move(length, dyaw, cand.travel)});
     igs.push_back(cand.ig);
   }

@@ -38,6 +38,9 @@ struct PlannerCommonOptions {
   GuidanceOptions guidance;           ///< the guidance TSP, Sec. V-C
   IgSource ig_source = IgSource::kVisibleFrontiers;
   ReturnSafety return_safety;         ///< E(G_i, p_H), T(G_i, p_H) of Supp. 4 ii
+  /// The sensor sees all around (the 360 deg LiDAR): a viewpoint's yaw does not matter, so
+  /// the dyaw / omega_M term of eq. (3) is dropped (every yaw sees the same).
+  bool yaw_free = false;
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const {

@@ -295,3 +295,27 @@ TEST(BmMctsTest, RewardDifferenceFavoursFlyingWhenTimeIsShortAndRollingWhenEnerg
 
 }  // namespace
 }  // namespace tabv::algorithms
+
+namespace tabv::algorithms {
+namespace {
+
+// A yaw-free sensor (PlannerCommonOptions::yaw_free, the 360 deg LiDAR): eq. (3) charges no
+// turn, so a move costs its length at the modality's speed whatever the two yaws are; with a
+// yaw that matters the turn can dominate a short move (max(length / v, dyaw / omega)).
+TEST(DecisionContextTest, YawFreeSensorChargesNoTurn) {
+  const std::vector<ViewpointGroup> groups = {group(1, {aerial(0.5, 0, 1.0, 10)}, {})};
+  const EuclideanPathEstimator paths;
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, {1000, 600});
+  PlannerCommonOptions common;
+  const ViewPose from{Eigen::Vector3d(0, 0, 1.0), 0.0};
+  const ViewPose to{Eigen::Vector3d(0.5, 0, 1.0), 3.0};  // half a metre, a 3 rad turn
+  const DecisionContext with_yaw(state, {1000, 600}, common, ModalitySet::kBimodal, ReturnModel::kRecorded);
+  EXPECT_NEAR(with_yaw.move(from, to, CostModality::kAerial).time_s, 3.0, 1e-9);
+  common.yaw_free = true;
+  const DecisionContext free(state, {1000, 600}, common, ModalitySet::kBimodal, ReturnModel::kRecorded);
+  EXPECT_NEAR(free.move(from, to, CostModality::kAerial).time_s, 0.5, 1e-9);
+  EXPECT_NEAR(free.move(from, to, CostModality::kAerial).energy, 3.5, 1e-9);
+}
+
+}  // namespace
+}  // namespace tabv::algorithms
