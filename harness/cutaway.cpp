@@ -48,10 +48,15 @@ Cutaway choose_cutaway(const scenarios::TriangleMesh& mesh, const CutawayOptions
       }
   }
   if (storeys.empty()) return {};
-  const Storey& top = storeys.back();
   // Geometry well above the top storey's ceiling (more than a roof slab): walls of an open
   // storey on top, whose rooms are visible from above already.
-  if (box.max().z() > top.ceiling_z + options.max_roof_m) return {};
+  const bool open_top = box.max().z() > storeys.back().ceiling_z + options.max_roof_m;
+  // Storeys above the point of interest go (the one whose floor it stands on stays).
+  std::size_t keep = storeys.size();
+  while (keep > 1 && storeys[keep - 1].floor_z > options.interest_top_m) --keep;
+  if (keep == storeys.size() && open_top) return {};
+  storeys.resize(keep);
+  const Storey& top = storeys.back();
   const Storey* main = &top;
   for (const Storey& s : storeys)
     if (s.floor_area_m2 > main->floor_area_m2) main = &s;

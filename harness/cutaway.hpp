@@ -29,6 +29,10 @@ struct CutawayOptions {
   double max_roof_m = 0.5;            ///< geometry higher above the top ceiling: an open storey
   double cut_fraction = 0.6;          ///< where in a storey's height the cut lies
   double main_floor_share = 0.5;      ///< top floor smaller than this x the largest: translucent
+  /// The highest point of interest (a trajectory's top), world z: storeys whose floor lies
+  /// above it are cut away too, so a path on a lower floor is not hidden under the floors
+  /// above it. +inf: the whole building.
+  double interest_top_m = std::numeric_limits<double>::infinity();
 };
 
 /// Storeys are read from the mesh's horizontal faces (winding per mesh.hpp: up-facing faces

@@ -3,12 +3,21 @@
 #include "harness/cutaway.hpp"
 #include "harness/render.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace tabv::harness {
 
 void write_final_picture(const EpisodeResult& result, const std::filesystem::path& png) {
   const auto& map = result.stack->map();
   const auto box = result.scene.bounds();
-  const Cutaway cutaway = choose_cutaway(result.scene.mesh);
+  // Cut above the storey the robot reached highest: a run that stayed downstairs is seen
+  // under the cut-away floors above it. Rolling body centres sit 0.1 m above their floor.
+  CutawayOptions cut_options;
+  double top = -std::numeric_limits<double>::infinity();
+  for (const auto& p : result.path) top = std::max(top, p.z());
+  if (!result.path.empty()) cut_options.interest_top_m = top;
+  const Cutaway cutaway = choose_cutaway(result.scene.mesh, cut_options);
   const double cut = cutaway.cut_above_m;
   Picture picture;
   scenarios::SceneDrawOptions draw;

@@ -54,6 +54,17 @@ TEST(CutawayTest, CutsTheTopStoreyWhenItsFloorIsLarge) {
   EXPECT_TRUE(std::isinf(c.translucent_above_m));
 }
 
+TEST(CutawayTest, APathThatStayedDownstairsCutsTheGroundStorey) {
+  // The ground storey: floor 0, ceiling (the upper slab's underside) 2.5 m; a path up to 1.8 m
+  // (below the upper floor at 2.7 m) is shown under a cut at 60% of it; one that reached the
+  // upper floor keeps the usual cut.
+  CutawayOptions o;
+  o.interest_top_m = 1.8;
+  EXPECT_NEAR(choose_cutaway(two_storeys(8.0), o).cut_above_m, 0.6 * 2.5, 1e-9);
+  o.interest_top_m = 3.1;
+  EXPECT_NEAR(choose_cutaway(two_storeys(8.0), o).cut_above_m, 2.7 + 0.6 * (5.0 - 2.7), 1e-9);
+}
+
 TEST(CutawayTest, MakesASmallTopStoreyTranslucentAboveTheMainOne) {
   // Upper floor over 4.8 x 7.6 m only (less than half the ground floor): cut the top storey,
   // and show the ground storey through everything above its own cut height.
