@@ -129,6 +129,7 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
   // A 360 deg LiDAR sees the same at every yaw: no turns are planned or charged for it.
   const bool yaw_free = sensor.model.h_fov_deg >= 360.0;
   planner_options.common.yaw_free = yaw_free;
+  planner_options.common.switch_time_s = o.switch_time_s;
   if (o.iterations > 0) planner_options.bm_mcts.iterations = o.iterations;
   std::unique_ptr<algorithms::Planner> planner;
   try {

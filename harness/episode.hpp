@@ -53,6 +53,11 @@ struct EpisodeOptions {
   /// started with its bare cost in hand cannot land again (chosen: the motion planner's holds,
   /// 1.5 + 2.5 s; without it two_rooms at E = 150 ran dry in the air 1 m from home).
   double transition_reserve_s = 4.0;
+  /// What the planners charge for one take-off or landing, s at P_A (PlannerCommonOptions::
+  /// switch_time_s; eq. 3-4 price none): 2 s, the mean of the vehicle's take-off (1.2 s) and
+  /// landing (2.0 s) measured in Bullet. Chosen: without it BM-MCTS on large_two_story spent a
+  /// third of its energy on 18 transitions (2026-12-12).
+  double switch_time_s = 2.0;
   algorithms::ExplorationStackOptions stack;
   vehicle::TabvOptions vehicle;
 };

@@ -153,6 +153,11 @@ Cost DecisionContext::move(const ViewPose& from, const ViewPose& to, CostModalit
   return model_.move(length, turn(from.yaw_rad, to.yaw_rad), m);
 }
 
+Cost DecisionContext::switch_cost(CostModality from, CostModality to) const {
+  if (from == to || options_.switch_time_s <= 0.0) return {};
+  return {options_.switch_time_s, model_.energy_for(options_.switch_time_s, CostModality::kAerial)};
+}
+
 double DecisionContext::turn(double from_yaw, double to_yaw) const {
   return options_.yaw_free ? 0.0 : yaw_difference(from_yaw, to_yaw);
 }

@@ -70,6 +70,10 @@ class DecisionContext {
   /// Eq. (3)-(4) for a move between two poses in modality m (path from the estimator).
   [[nodiscard]] Cost move(const ViewPose& from, const ViewPose& to, CostModality m) const;
 
+  /// A take-off or landing between moves in modalities `from` and `to` (none when they
+  /// agree): PlannerCommonOptions::switch_time_s at P_A.
+  [[nodiscard]] Cost switch_cost(CostModality from, CostModality to) const;
+
   /// The turn between two yaws that eq. (3) charges: 0 for a yaw-free sensor.
   [[nodiscard]] double turn(double from_yaw, double to_yaw) const;
 

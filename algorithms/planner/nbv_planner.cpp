@@ -29,7 +29,8 @@ Decision NbvPlanner::decide(const ExplorationState& state, const Budget& remaini
         state.paths->length(state.robot.position, cand.viewpoint->position, cand.travel);
     if (!is_feasible_length(length)) continue;
     const double dyaw = ctx.turn(state.robot.yaw_rad, cand.viewpoint->yaw_rad);
-    valid.push_back({c, ctx.model().move(length, dyaw, cand.travel)});
+    valid.push_back({c, ctx.model().move(length, dyaw, cand.travel) +
+                            ctx.switch_cost(to_cost_modality(state.robot_modality), cand.travel)});
     igs.push_back(cand.ig);
   }
   if (valid.empty()) return return_home_decision(ctx, DecisionReason::kNoValidNode);

@@ -2,6 +2,7 @@
 // Options every planner shares: the cost model, penalties, normalisation and guidance TSP.
 
 #include <cstdint>
+#include <stdexcept>
 
 #include "algorithms/cost/cost_model.hpp"
 #include "algorithms/cost/normalization.hpp"
@@ -41,9 +42,14 @@ struct PlannerCommonOptions {
   /// The sensor sees all around (the 360 deg LiDAR): a viewpoint's yaw does not matter, so
   /// the dyaw / omega_M term of eq. (3) is dropped (every yaw sees the same).
   bool yaw_free = false;
+  /// Time of one take-off or landing at P_A, s, charged on a move whose modality differs from
+  /// the one before it (the robot's, or the parent node's). 0: eq. (3)-(4) as in the paper,
+  /// which prices none; the closed-loop episode sets the vehicle's real transition time.
+  double switch_time_s = 0.0;
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const {
+    if (!(switch_time_s >= 0.0)) throw std::invalid_argument("switch_time_s must be >= 0");
     return_safety.validate();
     vehicle.validate();
     penalty.validate();

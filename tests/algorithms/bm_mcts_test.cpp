@@ -317,5 +317,23 @@ TEST(DecisionContextTest, YawFreeSensorChargesNoTurn) {
   EXPECT_NEAR(free.move(from, to, CostModality::kAerial).energy, 3.5, 1e-9);
 }
 
+// PlannerCommonOptions::switch_time_s: a change of modality costs that long at P_A; none
+// without a change, and none at the paper's default of 0.
+TEST(DecisionContextTest, ModalitySwitchCostsItsTimeAtAerialPower) {
+  const std::vector<ViewpointGroup> groups = {group(1, {aerial(0.5, 0, 1.0, 10)}, {})};
+  const EuclideanPathEstimator paths;
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, {1000, 600});
+  PlannerCommonOptions common;
+  const DecisionContext paper(state, {1000, 600}, common, ModalitySet::kBimodal, ReturnModel::kRecorded);
+  EXPECT_EQ(paper.switch_cost(CostModality::kTerrestrial, CostModality::kAerial).energy, 0.0);
+  common.switch_time_s = 2.0;
+  const DecisionContext ctx(state, {1000, 600}, common, ModalitySet::kBimodal, ReturnModel::kRecorded);
+  const Cost up = ctx.switch_cost(CostModality::kTerrestrial, CostModality::kAerial);
+  EXPECT_NEAR(up.time_s, 2.0, 1e-12);
+  EXPECT_NEAR(up.energy, 14.0, 1e-12);
+  EXPECT_NEAR(ctx.switch_cost(CostModality::kAerial, CostModality::kTerrestrial).energy, 14.0, 1e-12);
+  EXPECT_EQ(ctx.switch_cost(CostModality::kAerial, CostModality::kAerial).energy, 0.0);
+}
+
 }  // namespace
 }  // namespace tabv::algorithms

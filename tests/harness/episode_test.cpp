@@ -56,11 +56,11 @@ TEST_P(TightEnergy, VehicleReturnsHomeWithEnergyRemaining) {
   expect_energy_identity(r);
 }
 
-INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(80.0, 150.0, 200.0, 300.0));
+INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(80.0, 120.0, 150.0, 200.0));
 
 // Time is soft (paper-gaps): a tight time budget also returns, with the overrun visible.
 TEST(EpisodeTest, TightTimeBudgetReturnsHome) {
-  const EpisodeResult e = run("two_rooms.toml", "bm-mcts", 900, 40);
+  const EpisodeResult e = run("two_rooms.toml", "bm-mcts", 900, 25);
   EXPECT_EQ(e.summary.exit_reason, "budget_return");
   EXPECT_TRUE(e.summary.returned_home);
   expect_energy_identity(e.summary);
