@@ -15,6 +15,7 @@
 
 #include "harness/regress.hpp"
 #include "harness/report.hpp"
+#include "harness/reproduce.hpp"
 #include "harness/run_command.hpp"
 #include "harness/scene_command.hpp"
 #include "harness/sweep.hpp"
@@ -48,7 +49,7 @@ void add_run_command(CLI::App& app, tabv::harness::RunCommandOptions& o) {
   cmd->add_option("--seed", e.seed, "Seed of the run (planner and everything random)")->capture_default_str();
   cmd->add_option("--iterations", e.iterations, "BM-MCTS iterations (default: 100; the paper's comparisons use 10)");
   cmd->add_option("--sensor", e.sensor, "depth, lidar or livox (default: the scene's)");
-  cmd->add_option("--sensor-engine", e.sensor_engine, "bullet or gl (default: gl for depth, bullet for LiDARs)");
+  cmd->add_option("--sensor-engine", e.sensor_engine, "bullet or gl (default: gl)");
   cmd->add_option("--sim-time-limit", e.sim_time_limit_s, "Sim-time limit in s (default 2 x time budget + 300)");
   cmd->add_option("--out", o.out, "Output folder")->required();
   cmd->add_flag("!--no-render", o.render, "Skip final.png");
@@ -68,6 +69,19 @@ void add_report_command(CLI::App& app, tabv::harness::ReportOptions& o) {
   CLI::App* cmd = app.add_subcommand("report", "Aggregate sweep folders (shards merged) into tables and plots");
   cmd->add_option("dirs", o.folders, "Sweep folder(s)")->required();
   cmd->add_option("--out", o.out, "Report folder (default: <first DIR>/report)");
+}
+
+void add_reproduce_command(CLI::App& app, tabv::harness::ReproduceOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "reproduce", "Run one experiment of the paper (or all): sweep, report and paper.md side by side");
+  cmd->add_option("target", o.target,
+                  "fig7-house, fig8-budgets, fig8-iterations, s6-extreme, s7-large-house, table1-2, "
+                  "s8.3-decision, s8.3-compute or all")
+      ->required();
+  cmd->add_flag("--quick", o.quick, "The small variants (<id>.quick.toml): all of them in ~10 min on 2 cores");
+  cmd->add_option("--jobs", o.jobs, "Parallel runs per sweep (default: the number of cores)");
+  cmd->add_option("--out", o.out, "Output folder: DIR/<id>/ per experiment")->required();
+  cmd->add_flag("--allow-mixed-builds", o.allow_mixed_builds, "Resume into folders made by another build");
 }
 
 void add_regress_command(CLI::App& app, tabv::harness::RegressOptions& o) {
@@ -127,6 +141,8 @@ int tabvbench_main(int argc, char** argv) {
   add_sweep_command(app, sweep_options, shard);
   tabv::harness::ReportOptions report_options;
   add_report_command(app, report_options);
+  tabv::harness::ReproduceOptions reproduce_options;
+  add_reproduce_command(app, reproduce_options);
   tabv::harness::RegressOptions regress_options;
   add_regress_command(app, regress_options);
 
@@ -154,6 +170,11 @@ int tabvbench_main(int argc, char** argv) {
       return tabv::harness::run_sweep(sweep_options);
     }
     if (app.got_subcommand("report")) return tabv::harness::run_report(report_options);
+    if (app.got_subcommand("reproduce")) {
+      reproduce_options.executable = std::filesystem::read_symlink("/proc/self/exe");
+      reproduce_options.run_in_fork = run_forked;
+      return tabv::harness::run_reproduce(reproduce_options);
+    }
     if (app.got_subcommand("regress")) return tabv::harness::run_regress(regress_options);
   } catch (const tabv::scenarios::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

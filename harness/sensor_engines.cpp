@@ -15,14 +15,13 @@ SensorChoice choose_sensor(const std::string& sensor, const std::string& engine,
   } catch (const std::invalid_argument& e) {
     throw scenarios::InputError("command line", "--sensor", e.what());
   }
-  const bool pinhole = c.model.projection == vehicle::Projection::kPinhole;
-  c.engine = engine.empty() ? (pinhole ? "gl" : "bullet") : engine;
+  // Default gl for every sensor: it passes the cross-engine test for the depth camera and,
+  // through cube faces with exact ray-triangle hits, for the LiDARs, at 1/11 of Bullet's cost
+  // for a LiDAR scan (README, Performance).
+  c.engine = engine.empty() ? "gl" : engine;
   if (c.engine != "gl" && c.engine != "bullet")
     throw scenarios::InputError("command line", "--sensor-engine",
                                 "unknown engine '" + c.engine + "' (expected bullet or gl)");
-  if (c.engine == "gl" && !pinhole)
-    throw scenarios::InputError("command line", "--sensor-engine",
-                                "the gl engine draws pinhole cameras only, not '" + sensor + "'");
   return c;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // Which range-sensor engine a run uses (CONTRACTS.md `--sensor`, `--sensor-engine`). Each
 // sensor's default is the fastest engine that passes the cross-engine test
-// (tests/vehicle/gl_depth_engine_test.cpp): the OSMesa depth render for the pinhole depth camera,
-// Bullet ray casts for the LiDARs (the GL engine draws pinhole images only).
+// (tests/vehicle/gl_depth_engine_test.cpp): the OSMesa engine for all of them (a depth render for
+// the pinhole depth camera, cube faces of triangle ids and exact ray-triangle hits for the
+// LiDARs); `--sensor-engine bullet` casts every ray in Bullet instead.
 
 #include <memory>
 #include <string>

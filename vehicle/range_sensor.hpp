@@ -16,7 +16,7 @@ class RangeSensorEngine {
   /// "bullet" or "gl".
   [[nodiscard]] virtual std::string_view name() const = 0;
 
-  /// Whether this engine can produce `model`'s ray layout (GL: pinhole only).
+  /// Whether this engine can produce `model`'s ray layout.
   [[nodiscard]] virtual bool supports(const SensorModel& model) const = 0;
 
   /// Casts `model`'s rays (vehicle::ray_directions, in that order) from `sensor_pose`

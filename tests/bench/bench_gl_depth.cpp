@@ -2,8 +2,12 @@
 // including read-back). One frame = depth render + glReadPixels(GL_DEPTH_COMPONENT) +
 // conversion to a world-frame Scan, in the calling thread (LP_NUM_THREADS=0). The Bullet
 // engine's frame of the same poses is measured beside it for scale.
+// BM_GlSphericalScan / BM_BulletSphericalScan: the same for the voxel-matched LiDAR
+// (sensor:0, 283 x 49 rays) and Livox (sensor:1, 159 x 54); GL = cube faces of triangle IDs,
+// one read-back, exact plane crossings per ray.
 //
 //   build/bench_gl_depth --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/bench_gl_depth --benchmark_filter=Spherical
 
 #include <benchmark/benchmark.h>
 
@@ -117,6 +121,47 @@ BENCHMARK(BM_BulletDepthFrame)
     ->ArgsProduct({{0, 1}, {56}, {38}})
     ->ArgsProduct({{0, 1}, {160}, {120}})
     ->ArgNames({"scene", "cols", "rows"})
+    ->Unit(benchmark::kMicrosecond);
+
+/// range(1): 0 = the LiDAR, 1 = the Livox, both voxel-matched (sensor_by_name).
+vehicle::SensorModel spherical_model(std::int64_t index) {
+  return vehicle::sensor_by_name(index == 0 ? "lidar" : "livox");
+}
+
+/// The timed loop shared by the spherical benchmarks: one scan per iteration over the poses.
+void time_scans(benchmark::State& state, Fixture& f, vehicle::RangeSensorEngine& engine,
+                const vehicle::SensorModel& m) {
+  std::size_t k = 0, hits = 0, rays = 0;
+  for (auto _ : state) {
+    const vehicle::Scan scan = engine.scan(f.poses[k++ % f.poses.size()], m);
+    benchmark::DoNotOptimize(scan.endpoints.data());
+    for (auto h : scan.hit) hits += h;
+    rays += scan.size();
+  }
+  report(state, f, m, hits, rays);
+}
+
+void BM_GlSphericalScan(benchmark::State& state) {
+  Fixture& f = fixture(state.range(0));
+  vehicle::GlDepthEngine engine(f.scene.mesh);
+  const auto m = spherical_model(state.range(1));
+  (void)engine.scan(f.poses[0], m);  // context growth and cube layout outside the loop
+  time_scans(state, f, engine, m);
+}
+BENCHMARK(BM_GlSphericalScan)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"scene", "sensor"})
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_BulletSphericalScan(benchmark::State& state) {
+  Fixture& f = fixture(state.range(0));
+  scenarios::World world(f.scene.mesh);
+  vehicle::BulletRayEngine engine(world);
+  time_scans(state, f, engine, spherical_model(state.range(1)));
+}
+BENCHMARK(BM_BulletSphericalScan)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"scene", "sensor"})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

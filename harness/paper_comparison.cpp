@@ -1,0 +1,522 @@
+#include "harness/paper_comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "harness/csv.hpp"
+#include "harness/paper_figures.hpp"
+#include "harness/summary_row.hpp"
+
+namespace tabv::harness {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(p.string() + ": cannot be read");
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// One row of report/cells.csv: parameters, run counts, metric means.
+struct CellView {
+  std::map<std::string, std::string> params;
+  int expected = 0, ok = 0, failed = 0, timeout = 0, missing = 0;
+  std::map<std::string, double> mean;
+  std::map<std::string, int> n;
+
+  [[nodiscard]] std::string p(const std::string& k) const {
+    const auto it = params.find(k);
+    return it == params.end() ? std::string() : it->second;
+  }
+  [[nodiscard]] double num(const std::string& k) const {
+    const std::string v = p(k);
+    return v.empty() ? kNaN : std::stod(v);
+  }
+  [[nodiscard]] double m(const std::string& metric) const {
+    const auto it = mean.find(metric);
+    const auto c = n.find(metric);
+    return it == mean.end() || c == n.end() || c->second == 0 ? kNaN : it->second;
+  }
+  /// modality_ratio with "all ground" (ok runs but none flew) as +infinity.
+  [[nodiscard]] double ratio() const {
+    const double r = m("modality_ratio");
+    return std::isnan(r) && ok > 0 ? kInf : r;
+  }
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::vector<CellView> read_cells(const fs::path& file) {
+  const auto table = parse_csv(slurp(file));
+  static const std::set<std::string> kParams = {"scene", "scene_seed", "planner", "energy", "time",
+                                                "iterations", "sensor", "sensor_engine"};
+  std::vector<CellView> cells;
+  for (const auto& row : table.rows) {
+    CellView c;
+    for (std::size_t i = 0; i < table.header.size() && i < row.size(); ++i) {
+      const std::string& h = table.header[i];
+      const std::string& v = row[i];
+      if (kParams.contains(h)) c.params[h] = v;
+      else if (h == "expected") c.expected = std::stoi(v);
+      else if (h == "ok") c.ok = std::stoi(v);
+      else if (h == "failed") c.failed = std::stoi(v);
+      else if (h == "timeout") c.timeout = std::stoi(v);
+      else if (h == "missing") c.missing = std::stoi(v);
+      else if (ends_with(h, "_mean")) c.mean[h.substr(0, h.size() - 5)] = v.empty() ? kNaN : std::stod(v);
+      else if (ends_with(h, "_n")) c.n[h.substr(0, h.size() - 2)] = v.empty() ? 0 : std::stoi(v);
+    }
+    cells.push_back(std::move(c));
+  }
+  return cells;
+}
+
+std::vector<SummaryRow> read_rows(const fs::path& file) {
+  std::vector<SummaryRow> rows;
+  if (!fs::exists(file)) return rows;
+  const auto table = parse_csv(slurp(file));
+  for (const auto& r : table.rows) rows.push_back(parse_summary_row(table.header, r));
+  return rows;
+}
+
+std::string f(double v, int decimals = 1) {
+  if (std::isnan(v)) return "–";
+  if (std::isinf(v)) return "∞ (no flight)";
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  return buf;
+}
+
+std::string verdict(int holds, int total) {
+  if (total == 0) return "not evaluated (no data)";
+  if (holds == total) return "holds";
+  if (holds == 0) return "does not hold";
+  return "partly (" + std::to_string(holds) + " of " + std::to_string(total) + ")";
+}
+
+bool same(double a, double b) { return std::abs(a - b) < 1e-9; }
+
+struct Checks {
+  std::ostringstream md;
+  Checks() { md << "\n## Checks\n\n| claim (paper) | evaluated on our runs | verdict |\n|---|---|---|\n"; }
+  void add(const std::string& claim, const std::string& how, int holds, int total) {
+    md << "| " << claim << " | " << how << " | " << verdict(holds, total) << " |\n";
+  }
+};
+
+// "no_clusters x2, budget_return x1"
+std::string exit_reasons(const std::vector<const SummaryRow*>& rows) {
+  std::map<std::string, int> count;
+  for (const auto* r : rows) ++count[r->exit_reason];
+  std::string s;
+  for (const auto& [k, n] : count) s += (s.empty() ? "" : ", ") + k + " ×" + std::to_string(n);
+  return s.empty() ? "–" : s;
+}
+
+std::vector<const SummaryRow*> ok_rows(const std::vector<SummaryRow>& rows,
+                                       const std::function<bool(const SummaryRow&)>& pred) {
+  std::vector<const SummaryRow*> out;
+  for (const auto& r : rows)
+    if (r.status == "ok" && pred(r)) out.push_back(&r);
+  return out;
+}
+
+// Per-run table: the columns a phase-style experiment (fig7, s7, s6) is judged by.
+void run_table(std::ostringstream& md, const std::vector<const SummaryRow*>& rows) {
+  md << "| run | scene | coverage % | time used s | E left | T left s | ground s | air s | "
+        "switches | returned home | exit |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto* r : rows)
+    md << "| " << r->run_id << " | " << r->scene << " | " << f(100 * r->coverage) << " | "
+       << f(r->time_used) << " | " << f(r->energy_remaining) << " | " << f(r->time_remaining) << " | "
+       << f(r->ground_time) << " | " << f(r->air_time) << " | " << r->mode_switches << " | "
+       << (r->returned_home ? "yes" : "no") << " | " << r->exit_reason << " |\n";
+  if (rows.empty()) md << "| (no ok runs) |||||||||||\n";
+}
+
+// Counts adjacent pairs (sorted by `x`) where `value` rises; +inf == +inf counts as rising
+// (saturated: both cells never flew).
+std::pair<int, int> rising_pairs(std::vector<std::pair<double, double>> xv, bool falling = false) {
+  std::sort(xv.begin(), xv.end());
+  int holds = 0, total = 0;
+  for (std::size_t i = 1; i < xv.size(); ++i) {
+    const double a = xv[i - 1].second, b = xv[i].second;
+    if (std::isnan(a) || std::isnan(b)) continue;
+    ++total;
+    if (std::isinf(a) && std::isinf(b)) ++holds;
+    else if (falling ? b < a : b > a) ++holds;
+  }
+  return {holds, total};
+}
+
+void table12(std::ostringstream& md, const std::vector<CellView>& cells) {
+  md << "\n## Tables 1-2: coverage, energy used, time taken\n\n"
+        "| case | planner | coverage % (paper) | coverage % (ours) | energy used (paper) | energy used "
+        "(ours) | time taken s (paper) | time taken s (ours) | runs ok / expected |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  auto find = [&](const std::string& planner, double e, double t) -> const CellView* {
+    for (const auto& c : cells)
+      if (c.p("planner") == planner && same(c.num("energy"), e) && same(c.num("time"), t)) return &c;
+    return nullptr;
+  };
+  for (const auto& pe : paper_tables_1_2()) {
+    const CellView* c = find(pe.planner, pe.energy_budget, pe.time_budget);
+    auto paper_val = [](const std::optional<double>& v, bool used_up) {
+      return v ? f(*v, 0) + (used_up ? "*" : "") : std::string("not given");
+    };
+    auto ours_val = [&](const std::string& metric, double budget) {
+      if (!c) return std::string("not run");
+      const double v = c->m(metric);
+      return f(v, 0) + (!std::isnan(v) && v >= 0.95 * budget ? "*" : "");
+    };
+    md << "| E" << f(pe.energy_budget, 0) << ", T" << f(pe.time_budget, 0) << " | " << pe.planner
+       << " | " << f(pe.coverage_pct) << (pe.note.empty() ? "" : " (" + pe.note + ")") << " | "
+       << (c ? f(100 * c->m("coverage")) : "not run") << " | "
+       << paper_val(pe.energy_used, pe.energy_used_up) << " | " << ours_val("energy_used", pe.energy_budget)
+       << " | " << paper_val(pe.time_taken_s, pe.time_used_up) << " | "
+       << ours_val("time_used", pe.time_budget) << " | "
+       << (c ? std::to_string(c->ok) + " / " + std::to_string(c->expected) : "–") << " |\n";
+  }
+  md << "\nOurs: mean over the cell's ok runs; * = at least 95% of the budget used (the paper's * "
+        "marks a resource used up).\n";
+
+  Checks checks;
+  struct Case { double e, t; std::vector<std::string> rivals; std::string claim; };
+  const std::vector<Case> cases = {
+      {300, 400, {"fuel", "uav-only", "ugv-only", "ugv-cross"},
+       "case E300, T400: BM-MCTS covers the most (93.2 % vs at most 92.1 %)"},
+      {800, 100, {"ugv-only", "ugv-cross"},
+       "case E800, T100: BM-MCTS covers more than the ground-bound UGV-only and UGV-cross"}};
+  for (const auto& k : cases) {
+    const CellView* bm = find("bm-mcts", k.e, k.t);
+    int holds = 0, total = 0;
+    std::string how = "BM-MCTS coverage ≥ each rival that ran:";
+    for (const auto& rival : k.rivals) {
+      const CellView* r = find(rival, k.e, k.t);
+      if (!bm || !r || std::isnan(bm->m("coverage")) || std::isnan(r->m("coverage"))) continue;
+      ++total;
+      const bool ok = bm->m("coverage") >= r->m("coverage");
+      holds += ok;
+      how += " " + rival + " " + f(100 * r->m("coverage")) + (ok ? " ✓" : " ✗") + ";";
+    }
+    if (bm) how += " (BM-MCTS " + f(100 * bm->m("coverage")) + ")";
+    checks.add(k.claim, how, holds, total);
+  }
+  md << checks.md.str();
+}
+
+void fig8_budgets(std::ostringstream& md, const std::vector<CellView>& all) {
+  std::vector<CellView> cells;
+  for (const auto& c : all)
+    if (c.p("planner") == "bm-mcts" && c.ok > 0) cells.push_back(c);
+  std::set<double> es, ts;
+  for (const auto& c : cells) es.insert(c.num("energy")), ts.insert(c.num("time"));
+  auto at = [&](double e, double t) -> const CellView* {
+    for (const auto& c : cells)
+      if (same(c.num("energy"), e) && same(c.num("time"), t)) return &c;
+    return nullptr;
+  };
+  auto matrix = [&](const std::string& title, const std::function<double(const CellView&)>& v, int dec) {
+    md << "\n### " << title << " (rows E, columns T)\n\n| E \\ T |";
+    for (double t : ts) md << " " << f(t, 0) << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < ts.size(); ++i) md << "---|";
+    md << "\n";
+    for (double e : es) {
+      md << "| " << f(e, 0) << " |";
+      for (double t : ts) {
+        const CellView* c = at(e, t);
+        md << " " << (c ? f(v(*c), dec) : "–") << " |";
+      }
+      md << "\n";
+    }
+  };
+  md << "\n## Fig. 8(a)-(b): BM-MCTS over the budget grid\n\nThe paper gives these as heatmaps, "
+        "not numbers; its trends are checked below. Means over each cell's ok runs.\n";
+  matrix("(a) modality ratio = ground time / air time", [](const CellView& c) { return c.ratio(); }, 2);
+  matrix("(b) energy remaining", [](const CellView& c) { return c.m("energy_remaining"); }, 0);
+  matrix("(b) time remaining, s", [](const CellView& c) { return c.m("time_remaining"); }, 0);
+
+  // Each trend: over the varying budget, with the other one fixed, count adjacent pairs.
+  auto trend = [&](bool vary_time, const std::function<double(const CellView&)>& v, bool falling) {
+    int holds = 0, total = 0;
+    for (double fixed : vary_time ? es : ts) {
+      std::vector<std::pair<double, double>> xv;
+      for (double x : vary_time ? ts : es) {
+        const CellView* c = vary_time ? at(fixed, x) : at(x, fixed);
+        if (c) xv.emplace_back(x, v(*c));
+      }
+      const auto [h, n] = rising_pairs(xv, falling);
+      holds += h;
+      total += n;
+    }
+    return std::pair{holds, total};
+  };
+  Checks checks;
+  auto add = [&](const std::string& claim, const std::string& how, std::pair<int, int> r) {
+    checks.add(claim, how + " (" + std::to_string(r.first) + " of " + std::to_string(r.second) +
+                          " neighbouring cell pairs)", r.first, r.second);
+  };
+  add("modality ratio rises as T grows", "same E, next larger T: higher ratio",
+      trend(true, [](const CellView& c) { return c.ratio(); }, false));
+  add("modality ratio rises as E shrinks", "same T, next smaller E: higher ratio",
+      trend(false, [](const CellView& c) { return c.ratio(); }, true));
+  add("same E: larger T -> more E left", "same E, next larger T: more energy remaining",
+      trend(true, [](const CellView& c) { return c.m("energy_remaining"); }, false));
+  add("same T: larger E -> more T left", "same T, next larger E: more time remaining",
+      trend(false, [](const CellView& c) { return c.m("time_remaining"); }, false));
+  md << checks.md.str()
+     << "\nA cell whose runs never flew has ratio ∞; two such neighbours count as rising (saturated).\n";
+}
+
+void fig8_iterations(std::ostringstream& md, const std::vector<CellView>& all) {
+  std::vector<const CellView*> cells;
+  for (const auto& c : all)
+    if (c.p("planner") == "bm-mcts") cells.push_back(&c);
+  std::sort(cells.begin(), cells.end(),
+            [](const CellView* a, const CellView* b) { return a->num("iterations") < b->num("iterations"); });
+  auto imbalance = [](const CellView& c) {
+    return std::abs(c.m("energy_remaining") / c.num("energy") - c.m("time_remaining") / c.num("time"));
+  };
+  md << "\n## Fig. 8(c): remaining E/T and compute against iterations\n\nThe paper plots these; "
+        "its trends are checked below. Imbalance = |E_r / E_all − T_r / T_all|.\n\n"
+        "| iterations | runs ok / expected | decision ms (mean) | E remaining | T remaining s | "
+        "imbalance | coverage % |\n|---|---|---|---|---|---|---|\n";
+  std::vector<std::pair<double, double>> compute, balance;
+  for (const auto* c : cells) {
+    const double it = c->num("iterations");
+    md << "| " << (it == 0 ? std::string("default") : f(it, 0)) << " | " << c->ok << " / "
+       << c->expected << " | " << f(c->m("plan_ms_mean"), 2) << " | " << f(c->m("energy_remaining"))
+       << " | " << f(c->m("time_remaining")) << " | " << f(imbalance(*c), 3) << " | "
+       << f(100 * c->m("coverage")) << " |\n";
+    if (c->ok > 0) {
+      compute.emplace_back(it, c->m("plan_ms_mean"));
+      balance.emplace_back(it, imbalance(*c));
+    }
+  }
+  Checks checks;
+  const auto [ch, cn] = rising_pairs(compute);
+  checks.add("more iterations -> more compute", "next larger iteration count: higher mean decision ms", ch, cn);
+  const auto [bh, bn] = rising_pairs(balance, true);
+  checks.add("more iterations -> E_r and T_r more balanced",
+             "next larger iteration count: smaller imbalance", bh, bn);
+  md << checks.md.str();
+}
+
+void s6_extreme(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
+  const auto paper = paper_s6_extreme();
+  const auto ok = ok_rows(rows, [](const SummaryRow&) { return true; });
+  md << "\n## Supp. 6: extreme budgets\n\n| | E | T | E remaining | T remaining s | returned home | "
+        "coverage % |\n|---|---|---|---|---|---|---|\n| paper | "
+     << f(paper.energy_budget, 0) << " | " << f(paper.time_budget, 0) << " | "
+     << f(paper.energy_remaining, 0) << " | " << f(paper.time_remaining_s, 0) << " | yes | not given |\n";
+  for (const auto* r : ok)
+    md << "| ours: " << r->run_id << " | " << f(r->energy_budget, 0) << " | " << f(r->time_budget, 0)
+       << " | " << f(r->energy_remaining) << " | " << f(r->time_remaining) << " | "
+       << (r->returned_home ? "yes" : "no") << " (" << r->exit_reason << ") | " << f(100 * r->coverage, 2)
+       << " |\n";
+  Checks checks;
+  int home = 0, left = 0;
+  for (const auto* r : ok) {
+    home += r->returned_home;
+    left += r->returned_home && r->energy_remaining > 0 && r->time_remaining > 0;
+  }
+  checks.add("returns home", "ok runs that ended at home", home, static_cast<int>(ok.size()));
+  checks.add("returns with budget left (paper: E_r = 5, T_r = 10)",
+             "ok runs home with E_r > 0 and T_r > 0", left, static_cast<int>(ok.size()));
+  md << checks.md.str();
+}
+
+void s7_large_house(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
+  const auto ok = ok_rows(rows, [](const SummaryRow&) { return true; });
+  md << "\n## Supp. 7: the large two-story house\n\nPaper: completed in " << f(kPaperS7CompletionS, 0)
+     << " s (E = T = 900). Ours, per run:\n\n";
+  run_table(md, ok);
+  Checks checks;
+  int done = 0, fast = 0;
+  for (const auto* r : ok) {
+    const bool complete = r->returned_home && r->exit_reason == "no_clusters";
+    done += complete;
+    fast += complete && r->time_used <= kPaperS7CompletionS;
+  }
+  checks.add("completes the exploration and returns home",
+             "ok runs with exit no_clusters and home", done, static_cast<int>(ok.size()));
+  checks.add("completed in 243 s", "ok runs complete within 243 s", fast, static_cast<int>(ok.size()));
+  md << checks.md.str();
+}
+
+void fig7_house(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
+  const auto ok = ok_rows(rows, [](const SummaryRow&) { return true; });
+  md << "\n## Fig. 7: the two-story house\n\nThe paper shows the phases and curves of one run (no "
+        "table); coverage and remaining E/T over time are plotted in [report/](report/report.md). "
+        "Ours, per run:\n\n";
+  run_table(md, ok);
+  Checks checks;
+  int both = 0, phases = 0, home = 0;
+  for (const auto* r : ok) {
+    both += r->ground_time > 0 && r->air_time > 0;
+    phases += r->mode_switches >= 4;
+    home += r->returned_home;
+  }
+  const int n = static_cast<int>(ok.size());
+  checks.add("both modalities are used", "ok runs with ground and air time", both, n);
+  checks.add("phases fly, roll, fly, roll, fly", "ok runs with at least 4 modality switches", phases, n);
+  checks.add("returns home", "ok runs that ended at home", home, n);
+  md << checks.md.str();
+}
+
+void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
+  md << "\n## Supp. 8.3: NBV vs TSP-2^n vs BM-MCTS\n\n| planner | runs ok | returned home | exits | "
+        "coverage % | E remaining | T remaining s |\n|---|---|---|---|---|---|---|\n";
+  auto of = [&](const std::string& planner) {
+    return ok_rows(rows, [&](const SummaryRow& r) { return r.planner == planner; });
+  };
+  auto mean = [](const std::vector<const SummaryRow*>& v, double SummaryRow::*field) {
+    if (v.empty()) return kNaN;
+    double s = 0;
+    for (const auto* r : v) s += r->*field;
+    return s / static_cast<double>(v.size());
+  };
+  for (const char* planner : {"nbv", "tsp", "bm-mcts"}) {
+    const auto v = of(planner);
+    int home = 0;
+    for (const auto* r : v) home += r->returned_home;
+    md << "| " << planner << " | " << v.size() << " | " << home << " | " << exit_reasons(v) << " | "
+       << f(100 * mean(v, &SummaryRow::coverage)) << " | " << f(mean(v, &SummaryRow::energy_remaining))
+       << " | " << f(mean(v, &SummaryRow::time_remaining)) << " |\n";
+  }
+  Checks checks;
+  // Out of energy: the budget ended the exploration (exhausted, or a forced return) and energy,
+  // not time, was the scarcer resource.
+  const auto nbv = of("nbv");
+  int short_of_energy = 0;
+  for (const auto* r : nbv)
+    short_of_energy += (r->exit_reason == "budget_exhausted" || r->exit_reason == "budget_return") &&
+                       r->energy_remaining / r->energy_budget <= r->time_remaining / r->time_budget;
+  checks.add("NBV runs out of energy",
+             "NBV runs ended by the budget (exhausted or forced return) with energy the scarcer share",
+             short_of_energy, static_cast<int>(nbv.size()));
+  for (const char* planner : {"tsp", "bm-mcts"}) {
+    const auto v = of(planner);
+    int finished = 0;
+    for (const auto* r : v) finished += r->exit_reason == "no_clusters" && r->returned_home;
+    checks.add(std::string(planner) + " finishes", "runs with exit no_clusters and home", finished,
+               static_cast<int>(v.size()));
+  }
+  md << checks.md.str();
+}
+
+}  // namespace
+
+std::string paper_markdown(const std::string& id, const fs::path& report_dir, const std::string& spec_label) {
+  const auto cells = read_cells(report_dir / "cells.csv");
+  const auto rows = read_rows(report_dir / "summary.csv");
+  int expected = 0, ok = 0, failed = 0, timeout = 0, missing = 0;
+  for (const auto& c : cells) {
+    expected += c.expected;
+    ok += c.ok;
+    failed += c.failed;
+    timeout += c.timeout;
+    missing += c.missing;
+  }
+  std::ostringstream md;
+  md << "# " << id << ": the paper's figures next to ours\n\n"
+     << "Spec: `" << spec_label << "`. Runs: " << expected << " expected, " << ok << " ok, " << failed
+     << " failed, " << timeout << " timed out, " << missing << " missing. Full tables and plots: "
+     << "[report/report.md](report/report.md).\n\n"
+     << "**Paper** (PARAMETERS.md): " << paper_claim(id) << "\n";
+  if (id == "table1-2") table12(md, cells);
+  else if (id == "fig8-budgets") fig8_budgets(md, cells);
+  else if (id == "fig8-iterations") fig8_iterations(md, cells);
+  else if (id == "s6-extreme") s6_extreme(md, rows);
+  else if (id == "s7-large-house") s7_large_house(md, rows);
+  else if (id == "fig7-house") fig7_house(md, rows);
+  else if (id == "s8.3-decision") s8_3_decision(md, rows);
+  else throw std::invalid_argument("paper_markdown: no comparison for experiment '" + id + "'");
+  if (failed + timeout + missing > 0)
+    md << "\nFailed, timed-out and missing runs are left out of every figure and check above; "
+          "report.md lists them per cell.\n";
+  return md.str();
+}
+
+std::string compute_markdown(const fs::path& bench_json) {
+  const auto j = nlohmann::json::parse(slurp(bench_json));
+  // family -> clusters -> CPU ms
+  std::map<std::string, std::map<int, double>> t;
+  std::set<int> clusters;
+  for (const auto& b : j.at("benchmarks")) {
+    if (b.value("run_type", "iteration") != "iteration") continue;
+    const std::string name = b.at("name").get<std::string>();
+    const auto slash = name.find('/');
+    if (slash == std::string::npos) continue;
+    const std::string family = name.substr(0, slash);
+    const int n = std::stoi(name.substr(slash + 1));
+    const std::string unit = b.value("time_unit", "ns");
+    const double scale = unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
+    t[family][n] = b.at("cpu_time").get<double>() * scale;  // repetitions: the last one
+    clusters.insert(n);
+  }
+  static const std::vector<std::pair<std::string, std::string>> kFamilies = {
+      {"BM_BmMcts10", "bm-mcts 10 it"}, {"BM_BmMcts100", "bm-mcts 100 it"},
+      {"BM_BmMcts1000", "bm-mcts 1000 it"}, {"BM_Nbv", "nbv"}, {"BM_Fuel", "fuel"}, {"BM_Tsp", "tsp (2^n)"}};
+  std::ostringstream md;
+  md << "# s8.3-compute: the paper's figures next to ours\n\n"
+     << "**Paper** (PARAMETERS.md): " << paper_claim("s8.3-compute") << "\n\n"
+     << "Ours: no episodes; this is the decision-time benchmark `bench_planner` "
+        "(tests/bench/bench_planner.cpp: synthetic instances, one core), raw output in "
+        "`bench_planner.json`. CPU ms per decision against the number of frontier clusters:\n\n"
+     << "| planner |";
+  for (int n : clusters) md << " " << n << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < clusters.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& [family, label] : kFamilies) {
+    if (!t.contains(family)) continue;
+    md << "| " << label << " |";
+    for (int n : clusters) md << " " << (t[family].contains(n) ? f(t[family][n], 3) : "") << " |";
+    md << "\n";
+  }
+  Checks checks;
+  {  // TSP-2^n: every 2 more clusters multiply the time by at least 4 (exponential growth).
+    const auto& tsp = t["BM_Tsp"];
+    int holds = 0, total = 0;
+    std::string how = "growth per step:";
+    for (auto it = tsp.begin(); it != tsp.end() && std::next(it) != tsp.end(); ++it) {
+      const auto nx = std::next(it);
+      if (it->first < 6) continue;  // below 6 clusters the timer's resolution dominates
+      ++total;
+      const double g = nx->second / it->second;
+      holds += g >= 4.0;
+      how += " " + std::to_string(it->first) + "→" + std::to_string(nx->first) + " ×" + f(g, 1) + ";";
+    }
+    checks.add("TSP-2^n explodes", "each +2 clusters (from 6) multiplies the time by ≥ 4; " + how, holds, total);
+  }
+  double tsp_max = 0;
+  for (const auto& [n, ms] : t["BM_Tsp"]) tsp_max = std::max(tsp_max, ms);
+  for (const auto& [family, label] : {std::pair<std::string, std::string>{"BM_Nbv", "NBV"},
+                                      {"BM_BmMcts10", "BM-MCTS (10 it, the paper's setting)"}}) {
+    if (!t.contains(family)) continue;
+    int holds = 0, total = 0;
+    for (const auto& [n, ms] : t[family]) {
+      ++total;
+      holds += ms < 10.0;
+    }
+    checks.add(label + " stays flat",
+               "below 10 ms at every cluster count (TSP's largest: " + f(tsp_max, 1) + " ms)", holds, total);
+  }
+  md << checks.md.str();
+  return md.str();
+}
+
+}  // namespace tabv::harness

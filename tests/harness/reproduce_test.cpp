@@ -1,0 +1,218 @@
+// `tabvbench reproduce` (CONTRACTS.md): the checked-in specs of every experiment id, paper.md
+// over hand-made report folders (the paper's numbers next to chosen ones, trends as checks), and
+// the real command: an unknown target, and one small experiment end to end.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "harness/atomic_file.hpp"
+#include "harness/experiment_spec.hpp"
+#include "harness/paper_comparison.hpp"
+#include "harness/reproduce.hpp"
+#include "harness/summary_row.hpp"
+#include "harness/sweep.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace tabv::harness {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+const fs::path kExperiments = fs::path(TABV_SOURCE_DIR) / "harness" / "experiments";
+
+struct Result {
+  int status = -1;
+  std::string stdout_text, stderr_text;
+};
+
+Result run_tabvbench(const std::string& args, const fs::path& dir) {
+  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string(TABV_BINARY_DIR) + "/tabvbench " + args + " >" + out.string() +
+                          " 2>" + err.string();
+  const int raw = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream o(out), e(err);
+  r.stdout_text.assign(std::istreambuf_iterator<char>(o), {});
+  r.stderr_text.assign(std::istreambuf_iterator<char>(e), {});
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+TEST(ReproduceTest, UnknownTargetExitsTwoWithOneLineNamingTheIdsAndWritesNothing) {
+  TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto r = run_tabvbench("reproduce fig99 --quick --out " + out.string(), dir.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(std::count(r.stderr_text.begin(), r.stderr_text.end(), '\n'), 1) << r.stderr_text;
+  for (const auto& id : reproduce_ids()) EXPECT_TRUE(contains(r.stderr_text, id)) << r.stderr_text;
+  EXPECT_TRUE(contains(r.stderr_text, "fig99")) << r.stderr_text;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ReproduceTest, SpecsAreFoundFromTheBuildFolder) {
+  const auto found = experiments_dir_for(fs::path(TABV_BINARY_DIR) / "tabvbench");
+  EXPECT_TRUE(fs::equivalent(found, kExperiments)) << found;
+}
+
+TEST(ReproduceTest, EveryIdHasAFullAndAQuickSpecThatParseAndNameKnownScenesAndPlanners) {
+  const auto vocabulary = default_vocabulary();
+  const std::set<std::string> scenes(vocabulary.builtin_scenes.begin(), vocabulary.builtin_scenes.end());
+  for (const auto& id : reproduce_ids()) {
+    if (id == "s8.3-compute") continue;  // the decision-time benchmark, no spec
+    std::size_t full_runs = 0;
+    for (bool quick : {false, true}) {
+      const auto file = reproduce_spec(kExperiments, id, quick);
+      ExperimentSpec spec;
+      ASSERT_NO_THROW(spec = load_experiment_spec(file, vocabulary)) << file;
+      EXPECT_TRUE(spec.name.starts_with(id)) << file;
+      for (const auto& s : spec.scenes) EXPECT_TRUE(scenes.contains(s)) << file << ": " << s;
+      if (!quick) full_runs = spec.expand().size();
+      else EXPECT_LT(spec.expand().size(), full_runs) << id << ": the quick variant is not smaller";
+    }
+  }
+}
+
+TEST(ReproduceTest, FullSpecsHaveThePapersBudgetsAndRunCounts) {
+  const auto v = default_vocabulary();
+  const auto table = load_experiment_spec(reproduce_spec(kExperiments, "table1-2", false), v);
+  EXPECT_EQ(table.scenes, std::vector<std::string>{"large_two_story"});
+  EXPECT_EQ(table.planners.size(), 5u);
+  EXPECT_EQ(table.energies, (std::vector<double>{300, 800}));
+  EXPECT_EQ(table.times, (std::vector<double>{400, 100}));
+  const auto iters = load_experiment_spec(reproduce_spec(kExperiments, "fig8-iterations", false), v);
+  EXPECT_EQ(iters.iterations, (std::vector<int>{1, 10, 100, 1000}));
+  EXPECT_EQ(iters.seeds.size(), 10u);
+  const auto budgets = load_experiment_spec(reproduce_spec(kExperiments, "fig8-budgets", false), v);
+  EXPECT_EQ(budgets.seeds.size(), 5u);
+  EXPECT_GE(budgets.energies.size() * budgets.times.size(), 4u);
+  const auto s6 = load_experiment_spec(reproduce_spec(kExperiments, "s6-extreme", true), v);
+  EXPECT_EQ(s6.energies, std::vector<double>{25});
+  EXPECT_EQ(s6.times, std::vector<double>{30});
+  const auto s7 = load_experiment_spec(reproduce_spec(kExperiments, "s7-large-house", false), v);
+  EXPECT_EQ(s7.energies, std::vector<double>{900});
+  EXPECT_EQ(s7.times, std::vector<double>{900});
+}
+
+// A report folder by hand: cells.csv with the columns paper.md reads, summary.csv from rows.
+void write_cells(const fs::path& dir, const std::string& header, const std::vector<std::string>& rows) {
+  fs::create_directories(dir);
+  std::string text = header + "\n";
+  for (const auto& r : rows) text += r + "\n";
+  write_file_atomically(dir / "cells.csv", text);
+}
+
+TEST(PaperMarkdownTest, TablesOneAndTwoShowThePapersNumbersNextToOurs) {
+  TempDir dir;
+  const std::string header =
+      "scene,planner,energy,time,iterations,expected,ok,failed,timeout,missing,coverage_n,coverage_mean,"
+      "energy_used_n,energy_used_mean,time_used_n,time_used_mean";
+  write_cells(dir.path(), header,
+              {"large_two_story,bm-mcts,300,400,0,1,1,0,0,0,1,0.877,1,290,1,51",
+               "large_two_story,ugv-cross,300,400,0,1,1,0,0,0,1,0.5,1,200,1,60",
+               "large_two_story,fuel,800,100,0,1,0,1,0,0,0,,0,,0,"});
+  write_file_atomically(dir.path() / "summary.csv", summary_csv({}));
+  const std::string md = paper_markdown("table1-2", dir.path(), "table1-2.toml");
+  for (const char* paper : {"93.2", "282*", "48", "65.1", "300*", "92.1", "236*", "94.6", "460",
+                            "94*", "61.5", "66.4", "58.4", "95.4", "energy shortage"})
+    EXPECT_TRUE(contains(md, paper)) << paper << "\n" << md;
+  EXPECT_TRUE(contains(md, "87.7")) << md;   // ours, as a percentage
+  EXPECT_TRUE(contains(md, "290*")) << md;   // >= 95% of E = 300 used
+  EXPECT_TRUE(contains(md, "not run")) << md;
+  EXPECT_TRUE(contains(md, "| holds |")) << md;  // case 1: 87.7 >= 50 (the one rival that ran)
+}
+
+TEST(PaperMarkdownTest, BudgetTrendsAreEvaluatedAsChecks) {
+  TempDir dir;
+  // Ratio rises with T (holds), but not as E shrinks (does not hold); E left rises with T.
+  const std::string header =
+      "scene,planner,energy,time,iterations,expected,ok,failed,timeout,missing,modality_ratio_n,"
+      "modality_ratio_mean,energy_remaining_n,energy_remaining_mean,time_remaining_n,time_remaining_mean";
+  write_cells(dir.path(), header,
+              {"office_partition,bm-mcts,200,100,0,2,2,0,0,0,2,1.0,2,10,2,5",
+               "office_partition,bm-mcts,200,400,0,2,2,0,0,0,2,3.0,2,40,2,50",
+               "office_partition,bm-mcts,500,100,0,2,2,0,0,0,2,2.0,2,30,2,9",
+               "office_partition,bm-mcts,500,400,0,2,2,0,0,0,0,,2,90,2,80"});
+  const std::string md = paper_markdown("fig8-budgets", dir.path(), "quick.toml");
+  auto line_of = [&](const std::string& claim) {
+    const auto at = md.find("| " + claim + " |");
+    return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
+  };
+  EXPECT_TRUE(contains(line_of("modality ratio rises as T grows"), "| holds |")) << md;
+  EXPECT_TRUE(contains(line_of("modality ratio rises as E shrinks"), "| does not hold |")) << md;
+  EXPECT_TRUE(contains(line_of("same E: larger T -> more E left"), "| holds |")) << md;
+  EXPECT_TRUE(contains(line_of("same T: larger E -> more T left"), "| holds |")) << md;
+  EXPECT_TRUE(contains(md, "∞")) << md;  // the cell that never flew
+}
+
+TEST(PaperMarkdownTest, ExtremeBudgetShowsThePapersRemainingBudgetAndOurs) {
+  TempDir dir;
+  write_cells(dir.path(), "scene,planner,energy,time,expected,ok,failed,timeout,missing",
+              {"two_story_house,bm-mcts,25,30,1,1,0,0,0"});
+  SummaryRow r;
+  r.run_id = "two_story_house_bm-mcts_e25_t30_s1_x";
+  r.scene = "two_story_house";
+  r.planner = "bm-mcts";
+  r.energy_budget = 25;
+  r.time_budget = 30;
+  r.energy_remaining = 24.9;
+  r.time_remaining = 29.9;
+  r.returned_home = true;
+  r.exit_reason = "budget_return";
+  write_file_atomically(dir.path() / "summary.csv", summary_csv({r}));
+  const std::string md = paper_markdown("s6-extreme", dir.path(), "s6.toml");
+  EXPECT_TRUE(contains(md, "| paper | 25 | 30 | 5 | 10 | yes |")) << md;
+  EXPECT_TRUE(contains(md, "24.9")) << md;
+  EXPECT_TRUE(contains(md, "| returns home | ok runs that ended at home | holds |")) << md;
+}
+
+TEST(PaperMarkdownTest, ComputeTimeComesFromTheBenchmarksJson) {
+  TempDir dir;
+  const auto json = dir.path() / "bench.json";
+  std::ofstream(json) << R"({"benchmarks": [
+    {"name": "BM_BmMcts10/10", "run_type": "iteration", "cpu_time": 0.03, "time_unit": "ms"},
+    {"name": "BM_BmMcts10/200", "run_type": "iteration", "cpu_time": 2.9, "time_unit": "ms"},
+    {"name": "BM_Nbv/200", "run_type": "iteration", "cpu_time": 48000, "time_unit": "ns"},
+    {"name": "BM_Tsp/6", "run_type": "iteration", "cpu_time": 0.066, "time_unit": "ms"},
+    {"name": "BM_Tsp/8", "run_type": "iteration", "cpu_time": 1.2, "time_unit": "ms"},
+    {"name": "BM_Tsp/10", "run_type": "iteration", "cpu_time": 26, "time_unit": "ms"}]})";
+  const std::string md = compute_markdown(json);
+  EXPECT_TRUE(contains(md, "TSP-2^n explodes")) << md;
+  EXPECT_TRUE(contains(md, "| holds |")) << md;
+  EXPECT_TRUE(contains(md, "0.048")) << md;  // ns converted to ms
+  EXPECT_TRUE(contains(md, "bench_planner")) << md;
+}
+
+TEST(ReproduceTest, QuickExtremeBudgetRunsEndToEndWithReportAndPaperComparison) {
+  TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto r = run_tabvbench("reproduce s6-extreme --quick --jobs 2 --out " + out.string(), dir.path());
+  ASSERT_EQ(r.status, 0) << r.stderr_text;
+  const auto exp = out / "s6-extreme";
+  EXPECT_TRUE(fs::exists(exp / "summary.csv"));
+  EXPECT_TRUE(fs::exists(exp / "manifest.json"));
+  for (const char* f : {"report.md", "cells.csv", "summary.csv"}) EXPECT_TRUE(fs::exists(exp / "report" / f)) << f;
+  const std::string md = slurp(exp / "paper.md");
+  EXPECT_TRUE(contains(md, "| paper | 25 | 30 | 5 | 10 | yes |")) << md;
+  EXPECT_TRUE(contains(md, "ours: two_story_house_bm-mcts_e25_t30_s1")) << md;
+  EXPECT_TRUE(contains(r.stdout_text, "paper.md")) << r.stdout_text;
+  EXPECT_FALSE(fs::exists(out / "index.md"));  // only for `all`
+  // Again into the same folder: every run is complete, nothing re-runs, same exit status.
+  const auto again = run_tabvbench("reproduce s6-extreme --quick --jobs 2 --out " + out.string(), dir.path());
+  EXPECT_EQ(again.status, 0) << again.stderr_text;
+  EXPECT_TRUE(contains(again.stderr_text, "already complete")) << again.stderr_text;
+}
+
+}  // namespace
+}  // namespace tabv::harness
