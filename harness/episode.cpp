@@ -199,7 +199,10 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
   auto sense = [&]() {
     const Eigen::Isometry3d pose = tabv.sensor_pose();
     const double moved = (pose.translation() - last_scan_pose.translation()).norm();
-    const double turned = Eigen::AngleAxisd(last_scan_pose.rotation().transpose() * pose.rotation()).angle();
+    // A 360 deg LiDAR turned about its own vertical axis sees what it saw: only its tilt counts.
+    const double turned =
+        yaw_free ? std::acos(std::clamp(last_scan_pose.rotation().col(2).dot(pose.rotation().col(2)), -1.0, 1.0))
+                 : Eigen::AngleAxisd(last_scan_pose.rotation().transpose() * pose.rotation()).angle();
     if (scanned && moved < o.min_scan_translation_m && turned < o.min_scan_rotation_rad) return;
     scanned = true;
     last_scan_pose = pose;
