@@ -340,9 +340,10 @@ void write_rgb_png(const std::filesystem::path& path, int width, int height,
   image.width = static_cast<png_uint_32>(width);
   image.height = static_cast<png_uint_32>(height);
   image.format = PNG_FORMAT_RGB;
-  png_alloc_size_t bytes = 0;
-  if (!png_image_write_to_memory(&image, nullptr, &bytes, 0, rgb.data(), 0, nullptr))
-    throw std::runtime_error("write_rgb_png: " + std::string(image.message));
+  // Fast compression: a picture per run of a sweep; the default level took ~20 ms per
+  // 1024 x 768 picture, and sizing the buffer by a first encode doubled it.
+  image.flags = PNG_IMAGE_FLAG_FAST;
+  png_alloc_size_t bytes = PNG_IMAGE_PNG_SIZE_MAX(image);
   std::string encoded(bytes, '\0');
   if (!png_image_write_to_memory(&image, encoded.data(), &bytes, 0, rgb.data(), 0, nullptr))
     throw std::runtime_error("write_rgb_png: " + std::string(image.message));
