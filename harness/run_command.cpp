@@ -66,13 +66,22 @@ std::string run_id_of(const EpisodeOptions& e) {
 }
 
 void write_episode_files(const EpisodeResult& result, const std::filesystem::path& dir, bool render) {
+  auto t0 = std::chrono::steady_clock::now();
+  auto lap = [&t0](const char* what) {
+    const auto now = std::chrono::steady_clock::now();
+    spdlog::debug("files: {} {:.1f} ms", what, std::chrono::duration<double, std::milli>(now - t0).count());
+    t0 = now;
+  };
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / "trajectory.csv", trajectory_csv(result.trajectory));
   write_file_atomically(dir / "decisions.csv", decisions_csv(result.decisions, result.summary.planner));
   // Not in CONTRACTS.md's list: an extra file, the per-stage wall time of the README's breakdown.
   write_file_atomically(dir / "stages.csv", stages_csv(result.stages, result.summary.wall_s));
+  lap("csv");
   algorithms::write_octomap_bt(result.stack->map(), dir / "map.bt");
+  lap("map.bt");
   if (render) write_final_picture(result, dir / "final.png");
+  lap("final.png");
   // summary.csv last: its presence means the run's files are all there.
   write_file_atomically(dir / "summary.csv", summary_csv({result.summary}));
 }
