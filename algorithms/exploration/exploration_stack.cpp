@@ -124,6 +124,7 @@ void ExplorationStack::propagate(ScanIntegration& out) {
   lap(t0, times_.ground_s);
   views_.update(out.map, ground);
   lap(t0, times_.inflation_s);
+  paths_.note_changed_cells(out.map.changed);
   for (const auto& c : frontier.removed) {
     out.removed_clusters.push_back(c.id);
     paths_.invalidate_cluster(c.id);

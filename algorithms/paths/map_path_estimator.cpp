@@ -34,6 +34,8 @@ MapPathEstimator::MapPathEstimator(const InflatedViews& views, const TopoGraph& 
   if (&graph.grid() != &views.grid())
     throw std::invalid_argument("MapPathEstimator: the topo-graph belongs to another grid");
   voxel_ = std::make_unique<VoxelAstar>(views_, options_.voxel);
+  blocks_ = (views_.grid().dims().array() + kBlockCells - 1) / kBlockCells;
+  block_changed_.assign(static_cast<std::size_t>(blocks_.prod()), 0);
 }
 
 MapPathEstimator::~MapPathEstimator() = default;
@@ -55,7 +57,13 @@ PathEstimate MapPathEstimator::estimate(const Eigen::Vector3d& a, const Eigen::V
   if (terrestrial && !same_ground_segment(a, b)) return out;
 
   // i) Nearby: the voxel map, under the expansion budget.
-  if ((a - b).norm() < options_.dis_thres_m) {
+  if (!terrestrial && (a - b).norm() < options_.dis_thres_m) {
+    const PathEstimate near = aerial_stage_i(a, b);
+    if (near.stage != EstimateStage::kInfeasible) return near;
+    out.voxel_tried = near.voxel_tried;
+    out.voxel_status = near.voxel_status;
+    out.expansions = near.expansions;
+  } else if ((a - b).norm() < options_.dis_thres_m) {
     if (!terrestrial && views_.aerial_line_free(a, b)) {
       out.length_m = (a - b).norm();
       out.stage = EstimateStage::kStraightLine;
@@ -83,6 +91,80 @@ PathEstimate MapPathEstimator::estimate(const Eigen::Vector3d& a, const Eigen::V
   out.length_m = kInfeasibleLength;
   out.stage = EstimateStage::kInfeasible;
   return out;
+}
+
+std::size_t MapPathEstimator::point_pair_hash(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  std::size_t h = 0;
+  for (const double v : {a.x(), a.y(), a.z(), b.x(), b.y(), b.z()})
+    h = h * 1000003u ^ std::hash<double>{}(v);
+  return h;
+}
+
+PathEstimate MapPathEstimator::aerial_stage_i(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const std::size_t key = point_pair_hash(a, b);
+  const auto [lo, hi] = stage_i_.equal_range(key);
+  for (auto it = lo; it != hi; ++it)
+    if (it->second.a == a && it->second.b == b) {
+      if (unchanged_since(it->second)) {
+        ++stage_i_hits_;
+        return it->second.outcome;
+      }
+      stage_i_.erase(it);
+      break;
+    }
+  PathEstimate out;
+  if (views_.aerial_line_free(a, b)) {
+    out.length_m = (a - b).norm();
+    out.stage = EstimateStage::kStraightLine;
+  } else {
+    const VoxelPath path = voxel_->aerial(a, b);
+    out.voxel_tried = true;
+    out.voxel_status = path.status;
+    out.expansions = path.expansions;
+    if (path.status == SearchStatus::kFound) {
+      out.length_m = path.length_m;
+      out.stage = EstimateStage::kVoxel;
+    }
+  }
+  // What the outcome read: the voxel search box (the points' box grown by the margin, whole
+  // cells) and, through the aerial view, occupied cells up to the inflation radius beyond it.
+  const double grow = options_.voxel.box_margin_m + views_.options().aerial_radius_m +
+                      2.0 * views_.grid().resolution();
+  StageI e{a, b, block_of(a.cwiseMin(b) - Eigen::Vector3d::Constant(grow)),
+            block_of(a.cwiseMax(b) + Eigen::Vector3d::Constant(grow)), update_count_, out};
+  // Bounded memory: a long episode's worth of decisions fits; beyond it, start afresh.
+  if (stage_i_.size() >= 50000) stage_i_.clear();
+  stage_i_.emplace(key, e);
+  return out;
+}
+
+Eigen::Vector3i MapPathEstimator::block_of(const Eigen::Vector3d& p) const {
+  const OccupancyGrid& grid = views_.grid();
+  const Eigen::Vector3d origin = grid.index_to_coord(0);
+  Eigen::Vector3i b;
+  for (int i = 0; i < 3; ++i) {
+    const int cell = static_cast<int>(std::floor((p[i] - origin[i]) / grid.resolution() + 0.5));
+    b[i] = std::clamp(cell < 0 ? 0 : cell / kBlockCells, 0, blocks_[i] - 1);
+  }
+  return b;
+}
+
+bool MapPathEstimator::unchanged_since(const StageI& e) const {
+  for (int z = e.block_lo.z(); z <= e.block_hi.z(); ++z)
+    for (int y = e.block_lo.y(); y <= e.block_hi.y(); ++y)
+      for (int x = e.block_lo.x(); x <= e.block_hi.x(); ++x)
+        if (block_changed_[x + blocks_.x() * (y + blocks_.y() * z)] > e.made) return false;
+  return true;
+}
+
+void MapPathEstimator::note_changed_cells(const std::vector<std::int32_t>& cells) {
+  if (cells.empty()) return;
+  const OccupancyGrid& grid = views_.grid();
+  ++update_count_;
+  for (const std::int32_t c : cells) {
+    const Eigen::Vector3i b = grid.index_to_cell(c) / kBlockCells;
+    block_changed_[b.x() + blocks_.x() * (b.y() + blocks_.y() * b.z())] = update_count_;
+  }
 }
 
 double MapPathEstimator::length(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

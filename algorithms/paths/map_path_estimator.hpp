@@ -98,6 +98,14 @@ class MapPathEstimator final : public PathEstimator {
 
   /// Drops the cached group lengths involving cluster `id`.
   void invalidate_cluster(int id);
+  /// Records the cells a map update changed (call after every update: ExplorationStack
+  /// does). Aerial stage-i outcomes (straight line or voxel A*) between two exact points are
+  /// remembered and reused only while no cell they could have read (the search box grown by
+  /// the aerial inflation radius, tracked in 1 m blocks) has changed since: the answer is the
+  /// one a fresh search would give. BM-MCTS asks for the same viewpoint-to-viewpoint moves at
+  /// every decision, and the aerial voxel A* was a third of an episode's CPU.
+  void note_changed_cells(const std::vector<std::int32_t>& cells);
+  [[nodiscard]] std::int64_t stage_i_hits() const { return stage_i_hits_; }
   void clear_cache();
   [[nodiscard]] std::size_t cache_size() const { return cache_.size(); }
   [[nodiscard]] std::int64_t cache_hits() const { return cache_hits_; }
@@ -129,12 +137,31 @@ class MapPathEstimator final : public PathEstimator {
   /// Whether both ends stand on ground of one segment (the terrestrial precondition).
   [[nodiscard]] bool same_ground_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
+  /// A remembered aerial stage-i outcome between two exact points.
+  struct StageI {
+    Eigen::Vector3d a, b;
+    Eigen::Vector3i block_lo, block_hi;  ///< blocks of what the outcome read
+    std::uint32_t made = 0;              ///< update_count_ when it was computed
+    PathEstimate outcome;                ///< kStraightLine, kVoxel, or not found (voxel_status)
+  };
+  static constexpr int kBlockCells = 10;
+  [[nodiscard]] Eigen::Vector3i block_of(const Eigen::Vector3d& p) const;
+  [[nodiscard]] bool unchanged_since(const StageI& e) const;
+  [[nodiscard]] static std::size_t point_pair_hash(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+  /// Stage i) for an aerial query, remembered (see invalidate_region).
+  [[nodiscard]] PathEstimate aerial_stage_i(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+
   const InflatedViews& views_;
   const TopoGraph& graph_;
   PathEstimateOptions options_;
   std::unique_ptr<VoxelAstar> voxel_;  ///< mutable scratch (const queries)
   mutable std::unordered_map<CacheKey, CacheEntry, CacheKeyHash> cache_;
   mutable std::int64_t cache_hits_ = 0;
+  mutable std::unordered_multimap<std::size_t, StageI> stage_i_;
+  std::vector<std::uint32_t> block_changed_;  ///< per 1 m block: update_count_ of its last change
+  Eigen::Vector3i blocks_ = Eigen::Vector3i::Zero();
+  std::uint32_t update_count_ = 0;
+  mutable std::int64_t stage_i_hits_ = 0;
 };
 
 }  // namespace tabv::algorithms

@@ -155,6 +155,7 @@ TEST(MapPathEstimatorTest, GroupLengthsAreCachedUntilTheirClusterIsInvalidated) 
   p.occupied({{100, 20, 1}, {119, 20, 11}});
   const MapUpdate mu = p.apply(s.grid);
   s.views.update(mu, s.ground.update(mu));
+  est.note_changed_cells(mu.changed);  // as ExplorationStack does after every update
   EXPECT_DOUBLE_EQ(est.group_length(3, a, 7, b, CostModality::kAerial), first);
   // ...until cluster 7 changes: then the estimate is recomputed (now via the topo-graph, whose
   // straight turn edge no longer matters: the estimate follows the recorded route).
@@ -189,6 +190,37 @@ TEST(MapPathEstimatorTest, ReturnHomeSplitsTheTopoRouteByRecordedModality) {
   EXPECT_NEAR(from_floor.terrestrial_m, 20.0 + 0.25, 1e-9);  // + the node's 0.25 m to the pad
   // From beyond every node's reach: no way home is known.
   EXPECT_FALSE(est.return_home({30.0, 1.0, 0.5}).feasible);
+}
+
+// The remembered aerial stage i (note_changed_cells): a repeated query is answered from memory
+// while nothing near it changed, and a change it could see (the gap past the wall closing) makes
+// it search again: the answers equal a fresh estimator's every time.
+TEST(MapPathEstimatorTest, RememberedAerialSearchesMatchAFreshEstimatorAcrossMapChanges) {
+  Scene s;
+  MapPathEstimator est = s.estimator();
+  const Eigen::Vector3d a = centre({95, 15, 5}), b = centre({95, 25, 5});
+  const double before = est.length(a, b, CostModality::kAerial);
+  EXPECT_EQ(est.stage_i_hits(), 0);
+  EXPECT_DOUBLE_EQ(est.length(a, b, CostModality::kAerial), before);
+  EXPECT_EQ(est.stage_i_hits(), 1);
+  // A change far away (more than the search box and the inflation radius): still remembered.
+  VoxelPainter far(s.grid);
+  far.occupied({{5, 5, 1}, {6, 6, 2}});
+  const MapUpdate mf = far.apply(s.grid);
+  s.views.update(mf, s.ground.update(mf));
+  est.note_changed_cells(mf.changed);
+  EXPECT_DOUBLE_EQ(est.length(a, b, CostModality::kAerial), s.estimator().length(a, b, CostModality::kAerial));
+  EXPECT_EQ(est.stage_i_hits(), 2);
+  // The gap past the wall closes: searched again, as a fresh estimator would.
+  VoxelPainter p(s.grid);
+  p.occupied({{100, 20, 1}, {119, 20, 11}});
+  const MapUpdate mu = p.apply(s.grid);
+  s.views.update(mu, s.ground.update(mu));
+  est.note_changed_cells(mu.changed);
+  const double after = est.length(a, b, CostModality::kAerial);
+  EXPECT_EQ(est.stage_i_hits(), 2);
+  EXPECT_DOUBLE_EQ(after, s.estimator().length(a, b, CostModality::kAerial));
+  EXPECT_NE(after, before);
 }
 
 }  // namespace
