@@ -56,28 +56,13 @@ PathEstimate MapPathEstimator::estimate(const Eigen::Vector3d& a, const Eigen::V
   // Different ground segments (or no ground) prove there is no rolling path at all.
   if (terrestrial && !same_ground_segment(a, b)) return out;
 
-  // i) Nearby: the voxel map, under the expansion budget.
-  if (!terrestrial && (a - b).norm() < options_.dis_thres_m) {
-    const PathEstimate near = aerial_stage_i(a, b);
+  // i) Nearby: the voxel map, under the expansion budget (aerial outcomes remembered).
+  if ((a - b).norm() < options_.dis_thres_m) {
+    const PathEstimate near = terrestrial ? stage_i(a, b, true) : aerial_stage_i(a, b);
     if (near.stage != EstimateStage::kInfeasible) return near;
     out.voxel_tried = near.voxel_tried;
     out.voxel_status = near.voxel_status;
     out.expansions = near.expansions;
-  } else if ((a - b).norm() < options_.dis_thres_m) {
-    if (!terrestrial && views_.aerial_line_free(a, b)) {
-      out.length_m = (a - b).norm();
-      out.stage = EstimateStage::kStraightLine;
-      return out;
-    }
-    const VoxelPath path = terrestrial ? voxel_->terrestrial(a, b) : voxel_->aerial(a, b);
-    out.voxel_tried = true;
-    out.voxel_status = path.status;
-    out.expansions = path.expansions;
-    if (path.status == SearchStatus::kFound) {
-      out.length_m = path.length_m;
-      out.stage = EstimateStage::kVoxel;
-      return out;
-    }
   }
   // ii) Far, or stage i) found nothing: the topo-graph.
   const TopoRoute route = topo_route(graph_, a, b);
@@ -90,6 +75,25 @@ PathEstimate MapPathEstimator::estimate(const Eigen::Vector3d& a, const Eigen::V
   // iii) Both failed.
   out.length_m = kInfeasibleLength;
   out.stage = EstimateStage::kInfeasible;
+  return out;
+}
+
+PathEstimate MapPathEstimator::stage_i(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                       bool terrestrial) const {
+  PathEstimate out;
+  if (!terrestrial && views_.aerial_line_free(a, b)) {
+    out.length_m = (a - b).norm();
+    out.stage = EstimateStage::kStraightLine;
+    return out;
+  }
+  const VoxelPath path = terrestrial ? voxel_->terrestrial(a, b) : voxel_->aerial(a, b);
+  out.voxel_tried = true;
+  out.voxel_status = path.status;
+  out.expansions = path.expansions;
+  if (path.status == SearchStatus::kFound) {
+    out.length_m = path.length_m;
+    out.stage = EstimateStage::kVoxel;
+  }
   return out;
 }
 
@@ -112,20 +116,7 @@ PathEstimate MapPathEstimator::aerial_stage_i(const Eigen::Vector3d& a, const Ei
       stage_i_.erase(it);
       break;
     }
-  PathEstimate out;
-  if (views_.aerial_line_free(a, b)) {
-    out.length_m = (a - b).norm();
-    out.stage = EstimateStage::kStraightLine;
-  } else {
-    const VoxelPath path = voxel_->aerial(a, b);
-    out.voxel_tried = true;
-    out.voxel_status = path.status;
-    out.expansions = path.expansions;
-    if (path.status == SearchStatus::kFound) {
-      out.length_m = path.length_m;
-      out.stage = EstimateStage::kVoxel;
-    }
-  }
+  const PathEstimate out = stage_i(a, b, false);
   // What the outcome read: the voxel search box (the points' box grown by the margin, whole
   // cells) and, through the aerial view, occupied cells up to the inflation radius beyond it.
   const double grow = options_.voxel.box_margin_m + views_.options().aerial_radius_m +

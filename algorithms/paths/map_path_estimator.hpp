@@ -148,7 +148,9 @@ class MapPathEstimator final : public PathEstimator {
   [[nodiscard]] Eigen::Vector3i block_of(const Eigen::Vector3d& p) const;
   [[nodiscard]] bool unchanged_since(const StageI& e) const;
   [[nodiscard]] static std::size_t point_pair_hash(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
-  /// Stage i) for an aerial query, remembered (see invalidate_region).
+  /// Stage i): the aerial straight line, else voxel A* (kInfeasible stage when not found).
+  [[nodiscard]] PathEstimate stage_i(const Eigen::Vector3d& a, const Eigen::Vector3d& b, bool terrestrial) const;
+  /// Stage i) for an aerial query, remembered (see note_changed_cells).
   [[nodiscard]] PathEstimate aerial_stage_i(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
   const InflatedViews& views_;
