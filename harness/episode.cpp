@@ -184,6 +184,7 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
   Eigen::Isometry3d last_scan_pose = Eigen::Isometry3d::Identity();
   bool scanned = false;
   int home_attempts = 0;
+  int divergences = 0;
 
   auto remaining = [&]() -> algorithms::Budget {
     const auto& m = tabv.meter();
@@ -326,6 +327,13 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
           !trajectory || (t - trajectory_t0 >= trajectory->duration() &&
                           (trajectory->sample(trajectory->duration()).modality == tabv.modality() ||
                            t - trajectory_t0 >= trajectory->duration() + 3.0));
+      // Tracking diverged (a collision, a gust of the controller): replan from the real state.
+      const bool diverged =
+          trajectory && !finished &&
+          trajectory->sample(t - trajectory_t0).modality == tabv.modality() &&
+          (trajectory->sample(t - trajectory_t0).position - tabv.state().body.position).norm() >
+              o.divergence_m;
+      if (diverged) ++divergences;
       if (returning) {
         const auto s = tabv.state();
         const Eigen::Vector3d ground = s.body.position - Eigen::Vector3d(0, 0, params.rest_height_m());
@@ -335,7 +343,8 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
           returned_home = true;
           break;
         }
-        if (finished && t - last_decision_t >= (trajectory ? o.replan_interval_s : o.retry_interval_s) &&
+        if (((finished && t - last_decision_t >= (trajectory ? o.replan_interval_s : o.retry_interval_s)) ||
+             diverged) &&
             home_attempts < 20) {
           last_decision_t = t;
           DecisionRow row{.t = t, .kind = "return_home", .reason = exit_reason};
@@ -348,9 +357,10 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
         // mid-landing would climb back to the take-off height and land again, forever.
         const bool switching = trajectory && !finished &&
                                trajectory->sample(t - trajectory_t0).modality != tabv.modality();
-        if ((finished && (trajectory || t - last_decision_t >= o.retry_interval_s)) ||
+        if ((finished && (trajectory || t - last_decision_t >= o.retry_interval_s)) || diverged ||
             (!switching && (goal_covered_fraction() > 0.5 || t - last_decision_t >= o.replan_interval_s))) {
-          // Supp. 4: trajectory finished, goal cluster > 50% covered, or the interval elapsed.
+          // Supp. 4: trajectory finished, goal cluster > 50% covered, or the interval elapsed;
+          // and issue 5: tracking diverged.
           decide();
         }
       }
@@ -403,6 +413,7 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
     for (const auto& g : stack.groups())
       fprintf(stderr, "group %d as %zu hs %zu\n", g.cluster_id, g.as.size(), g.hs.size());
   }
+  if (divergences > 0) spdlog::debug("episode: {} replans after tracking diverged", divergences);
   stages.stack = stack.stage_times();
   for (const auto& d : result.decisions) {
     stages.planner_s += d.plan_ms / 1000.0;

@@ -36,6 +36,10 @@ struct EpisodeOptions {
   double replan_interval_s = 3.0;
   /// After a decision that produced no trajectory, wait this long before deciding again, sim s.
   double retry_interval_s = 1.0;
+  /// Replan from the real state when the body is this far from the trajectory's setpoint, m
+  /// (issue 5: "when tracking diverges"; chosen: a metre, far beyond the controllers'
+  /// tracking error of a few cm, tests/vehicle/controller_test.cpp).
+  double divergence_m = 1.0;
   double home_tolerance_m = 0.35;         ///< "home" = within this of p_H, rolling and still
   /// The home station is a known pad of this radius (ExplorationStack::assume_known_pad), m.
   double home_pad_radius_m = 1.0;

@@ -40,23 +40,32 @@ TEST(EpisodeTest, TwoRoomsWithAmpleBudgetIsExploredAndTheVehicleEndsHome) {
   expect_energy_identity(r);
 }
 
-// A tight energy budget: a budget exit of Supp. 4 brings it home with energy to spare: ii)
-// `budget_return` (E_r no greater than the cost home) or i) `no_valid_node` (every cluster
-// pruned by Sec. V-E because none can be visited with enough left to return).
+// A tight energy budget: Supp. 4 ii's exit (`budget_return`: E_r no greater than the cost
+// home) brings it home with energy to spare.
 class TightEnergy : public ::testing::TestWithParam<double> {};
 
 TEST_P(TightEnergy, VehicleReturnsHomeWithEnergyRemaining) {
   const EpisodeResult e = run("two_rooms.toml", "bm-mcts", GetParam(), 600);
   const SummaryRow& r = e.summary;
   EXPECT_EQ(r.status, "ok") << r.error;
-  EXPECT_TRUE(r.exit_reason == "budget_return" || r.exit_reason == "no_valid_node") << r.exit_reason;
+  EXPECT_EQ(r.exit_reason, "budget_return");
   EXPECT_TRUE(r.returned_home);
   EXPECT_GE(r.energy_remaining, 0.0);
   EXPECT_LT(r.coverage, 0.95);  // the budget really was tight
   expect_energy_identity(r);
 }
 
-INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(80.0, 120.0, 150.0, 200.0));
+INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(80.0, 120.0, 200.0));
+
+// At E = 150 the other budget exit comes first, Supp. 4 i (`no_valid_node`: every cluster
+// pruned by Sec. V-E, none can be visited with enough left to return): home all the same.
+TEST(EpisodeTest, NoValidNodeExitAlsoEndsHomeWithEnergyRemaining) {
+  const EpisodeResult e = run("two_rooms.toml", "bm-mcts", 150, 600);
+  EXPECT_EQ(e.summary.exit_reason, "no_valid_node");
+  EXPECT_TRUE(e.summary.returned_home);
+  EXPECT_GE(e.summary.energy_remaining, 0.0);
+  expect_energy_identity(e.summary);
+}
 
 // Time is soft (paper-gaps): a tight time budget also returns, with the overrun visible.
 TEST(EpisodeTest, TightTimeBudgetReturnsHome) {
