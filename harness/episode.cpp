@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <tuple>
@@ -327,12 +328,12 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
           !trajectory || (t - trajectory_t0 >= trajectory->duration() &&
                           (trajectory->sample(trajectory->duration()).modality == tabv.modality() ||
                            t - trajectory_t0 >= trajectory->duration() + 3.0));
+      // The setpoint now, read by the divergence and take-off/landing checks below.
+      const std::optional<algorithms::TrajectorySample> setpoint =
+          trajectory && !finished ? std::optional(trajectory->sample(t - trajectory_t0)) : std::nullopt;
       // Tracking diverged (a collision, a gust of the controller): replan from the real state.
-      const bool diverged =
-          trajectory && !finished &&
-          trajectory->sample(t - trajectory_t0).modality == tabv.modality() &&
-          (trajectory->sample(t - trajectory_t0).position - tabv.state().body.position).norm() >
-              o.divergence_m;
+      const bool diverged = setpoint && setpoint->modality == tabv.modality() &&
+                            (setpoint->position - tabv.state().body.position).norm() > o.divergence_m;
       if (diverged) ++divergences;
       if (returning) {
         const auto s = tabv.state();
@@ -355,8 +356,7 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
         // A take-off or landing under way (the vehicle is not yet in the modality the
         // trajectory commands) is not interrupted by triggers i) and iii): a new plan from
         // mid-landing would climb back to the take-off height and land again, forever.
-        const bool switching = trajectory && !finished &&
-                               trajectory->sample(t - trajectory_t0).modality != tabv.modality();
+        const bool switching = setpoint && setpoint->modality != tabv.modality();
         if ((finished && (trajectory || t - last_decision_t >= o.retry_interval_s)) || diverged ||
             (!switching && (goal_covered_fraction() > 0.5 || t - last_decision_t >= o.replan_interval_s))) {
           // Supp. 4: trajectory finished, goal cluster > 50% covered, or the interval elapsed;
@@ -406,13 +406,6 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
     }
   }
 
-  if (std::getenv("TABV_DEBUG_CLUSTERS")) {
-    for (const auto& c : stack.frontiers().clusters())
-      fprintf(stderr, "cluster %d size %d mean %.2f %.2f %.2f bbox %.2f %.2f %.2f - %.2f %.2f %.2f normal %.2f %.2f %.2f\n", c.id, c.size(), c.mean.x(), c.mean.y(), c.mean.z(),
-              c.bbox.min().x(), c.bbox.min().y(), c.bbox.min().z(), c.bbox.max().x(), c.bbox.max().y(), c.bbox.max().z(), c.normal.x(), c.normal.y(), c.normal.z());
-    for (const auto& g : stack.groups())
-      fprintf(stderr, "group %d as %zu hs %zu\n", g.cluster_id, g.as.size(), g.hs.size());
-  }
   if (divergences > 0) spdlog::debug("episode: {} replans after tracking diverged", divergences);
   stages.stack = stack.stage_times();
   for (const auto& d : result.decisions) {

@@ -83,11 +83,9 @@ void report(benchmark::State& state, const Fixture& f, const vehicle::SensorMode
   state.SetLabel(f.label);
 }
 
-void BM_GlDepthFrame(benchmark::State& state) {
-  Fixture& f = fixture(state.range(0));
-  vehicle::GlDepthEngine engine(f.scene.mesh);
-  const auto m = depth_model(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
-  (void)engine.scan(f.poses[0], m);  // context growth and frame constants outside the loop
+/// The timed loop shared by the benchmarks: one scan per iteration over the poses.
+void time_scans(benchmark::State& state, Fixture& f, vehicle::RangeSensorEngine& engine,
+                const vehicle::SensorModel& m) {
   std::size_t k = 0, hits = 0, rays = 0;
   for (auto _ : state) {
     const vehicle::Scan scan = engine.scan(f.poses[k++ % f.poses.size()], m);
@@ -96,6 +94,14 @@ void BM_GlDepthFrame(benchmark::State& state) {
     rays += scan.size();
   }
   report(state, f, m, hits, rays);
+}
+
+void BM_GlDepthFrame(benchmark::State& state) {
+  Fixture& f = fixture(state.range(0));
+  vehicle::GlDepthEngine engine(f.scene.mesh);
+  const auto m = depth_model(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  (void)engine.scan(f.poses[0], m);  // context growth and frame constants outside the loop
+  time_scans(state, f, engine, m);
 }
 BENCHMARK(BM_GlDepthFrame)
     ->ArgsProduct({{0, 1}, {56}, {38}})
@@ -108,14 +114,7 @@ void BM_BulletDepthFrame(benchmark::State& state) {
   scenarios::World world(f.scene.mesh);
   vehicle::BulletRayEngine engine(world);
   const auto m = depth_model(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
-  std::size_t k = 0, hits = 0, rays = 0;
-  for (auto _ : state) {
-    const vehicle::Scan scan = engine.scan(f.poses[k++ % f.poses.size()], m);
-    benchmark::DoNotOptimize(scan.endpoints.data());
-    for (auto h : scan.hit) hits += h;
-    rays += scan.size();
-  }
-  report(state, f, m, hits, rays);
+  time_scans(state, f, engine, m);
 }
 BENCHMARK(BM_BulletDepthFrame)
     ->ArgsProduct({{0, 1}, {56}, {38}})
@@ -126,19 +125,6 @@ BENCHMARK(BM_BulletDepthFrame)
 /// range(1): 0 = the LiDAR, 1 = the Livox, both voxel-matched (sensor_by_name).
 vehicle::SensorModel spherical_model(std::int64_t index) {
   return vehicle::sensor_by_name(index == 0 ? "lidar" : "livox");
-}
-
-/// The timed loop shared by the spherical benchmarks: one scan per iteration over the poses.
-void time_scans(benchmark::State& state, Fixture& f, vehicle::RangeSensorEngine& engine,
-                const vehicle::SensorModel& m) {
-  std::size_t k = 0, hits = 0, rays = 0;
-  for (auto _ : state) {
-    const vehicle::Scan scan = engine.scan(f.poses[k++ % f.poses.size()], m);
-    benchmark::DoNotOptimize(scan.endpoints.data());
-    for (auto h : scan.hit) hits += h;
-    rays += scan.size();
-  }
-  report(state, f, m, hits, rays);
 }
 
 void BM_GlSphericalScan(benchmark::State& state) {

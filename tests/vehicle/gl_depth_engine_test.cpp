@@ -32,11 +32,7 @@ TEST(GlDepthEngineTest, RayLengthsMatchAnalyticDistancesInABoxRoom) {
     const Eigen::Vector3d o = p.translation();
     for (std::size_t i = 0; i < dirs.size(); ++i) {
       const Eigen::Vector3d d = p.linear() * dirs[i].cast<double>();
-      double t = std::numeric_limits<double>::infinity();  // analytic: the first wall plane
-      for (int k = 0; k < 3; ++k) {
-        if (d[k] > 1e-12) t = std::min(t, (hi[k] - o[k]) / d[k]);
-        if (d[k] < -1e-12) t = std::min(t, (lo[k] - o[k]) / d[k]);
-      }
+      const double t = box_wall_distance(o, d, lo, hi);  // analytic: the first wall plane
       ASSERT_EQ(scan.hit[i], 1) << "ray " << i;
       const Eigen::Vector3d expected = o + t * d;
       EXPECT_LT((scan.endpoints[i].cast<double>() - expected).norm(), 1e-3) << "ray " << i;
@@ -144,11 +140,7 @@ TEST(GlDepthEngineTest, SphericalRayLengthsMatchAnalyticDistancesInABoxRoom) {
       double worst = 0.0;
       for (std::size_t i = 0; i < dirs.size(); ++i) {
         const Eigen::Vector3d d = p.linear() * dirs[i].cast<double>();
-        double t = std::numeric_limits<double>::infinity();  // analytic: the first wall plane
-        for (int k = 0; k < 3; ++k) {
-          if (d[k] > 1e-12) t = std::min(t, (hi[k] - o[k]) / d[k]);
-          if (d[k] < -1e-12) t = std::min(t, (lo[k] - o[k]) / d[k]);
-        }
+        const double t = box_wall_distance(o, d, lo, hi);  // analytic: the first wall plane
         ASSERT_EQ(scan.hit[i], 1) << model.name << " ray " << i;
         worst = std::max(worst, (scan.endpoints[i].cast<double>() - (o + t * d)).norm());
       }

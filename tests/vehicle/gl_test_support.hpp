@@ -180,4 +180,15 @@ inline Agreement compare(const SensorModel& m, const Scan& ref, const Scan& test
   return a;
 }
 
+/// Distance from `o` inside the box [lo, hi] along the unit direction `d` to its first wall.
+inline double box_wall_distance(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  double t = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] > 1e-12) t = std::min(t, (hi[k] - o[k]) / d[k]);
+    if (d[k] < -1e-12) t = std::min(t, (lo[k] - o[k]) / d[k]);
+  }
+  return t;
+}
+
 }  // namespace tabv::vehicle::gltest
