@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -30,10 +31,14 @@ std::string ChildOutcome::describe() const {
 template <class Then>
 void ChildProcess::start(const std::filesystem::path& log_file, Then&& then) {
   const std::string log = log_file.string();
+  const pid_t parent = ::getpid();
   pid_ = ::fork();
   if (pid_ < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
   if (pid_ == 0) {
     ::setpgid(0, 0);  // its own process group, so a timeout kills whatever it started too
+    // Dies with its parent; the check covers a parent that died before the prctl.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       ::dup2(fd, STDOUT_FILENO);
@@ -125,6 +130,10 @@ ChildOutcome ChildProcess::wait() {
     if (auto o = poll()) return *o;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
+}
+
+void ChildProcess::restart_wall_clock() {
+  if (!term_sent_) start_ = std::chrono::steady_clock::now();
 }
 
 std::string tail_of_file(const std::filesystem::path& file, std::size_t max_bytes) {

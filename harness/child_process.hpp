@@ -1,7 +1,9 @@
 #pragma once
 // Crash isolation for sweeps: each run executes in a child process with a wall-time limit
 // (SIGTERM, then SIGKILL after a grace period) and an address-space limit (RLIMIT_AS). A run
-// that segfaults, aborts, throws or hangs cannot take the sweep down with it.
+// that segfaults, aborts, throws or hangs cannot take the sweep down with it. A child never
+// outlives the process that started it (PR_SET_PDEATHSIG): a sweep killed with kill -9 leaves
+// no run behind writing into the folder its resumption will use.
 
 #include <sys/types.h>
 
@@ -53,6 +55,9 @@ class ChildProcess {
   std::optional<ChildOutcome> poll();
   /// Blocks until the child has ended (enforcing the limit).
   ChildOutcome wait();
+  /// Starts the wall-time limit afresh (a worker process's next run, harness/run_worker).
+  /// No effect once the limit has been enforced.
+  void restart_wall_clock();
   [[nodiscard]] pid_t pid() const { return pid_; }
 
  private:

@@ -110,8 +110,8 @@ std::pair<int, int> parse_shard(const std::string& s) {
 
 int tabvbench_main(int argc, char** argv);
 
-// A sweep's run in a forked child (SweepOptions::run_in_fork): the same command line as the
-// exec'd child would get, parsed afresh.
+// A sweep's run in a worker process (SweepOptions::run_in_fork, harness/run_worker.hpp): the
+// same command line an exec'd child would get, parsed afresh for every run.
 int run_forked(const std::vector<std::string>& args) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));

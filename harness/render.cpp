@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -32,7 +33,8 @@ struct ColouredVertex {
 };
 
 std::uint8_t to_byte(float v) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+  // Rounded to nearest (v is clamped, so + 0.5 and truncation is that rounding).
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
 }
 
 ColouredVertex vertex(const Eigen::Vector3d& p, const Rgba& c, float shade = 1.0f) {
@@ -116,11 +118,53 @@ void draw_polyline(const PolylineLayer& p) {
   glDisable(GL_BLEND);
 }
 
+/// Pictures draw into pooled contexts. Creating an OSMesa context and compiling the
+/// fixed-function shaders of a picture's states costs several times the drawing itself
+/// (build/bench_picture), so a context goes back to the pool with its compiled variants when
+/// its Picture is destroyed. The pool lives as long as the process and is never destroyed:
+/// no GL call runs during static destruction, after Mesa's own exit handlers. A sweep's worker
+/// process (harness/run_worker) draws every run's picture in the same warm context.
+class ContextPool {
+ public:
+  static ContextPool& instance() {
+    static auto* pool = new ContextPool;  // never destroyed (see above)
+    return *pool;
+  }
+
+  std::unique_ptr<scenarios::GlContext> acquire(int width, int height) {
+    std::unique_ptr<scenarios::GlContext> context;
+    {
+      const std::lock_guard lock(mutex_);
+      if (!free_.empty()) {
+        context = std::move(free_.back());
+        free_.pop_back();
+      }
+    }
+    if (!context) return std::make_unique<scenarios::GlContext>(width, height);
+    context->ensure_size(width, height);
+    return context;
+  }
+
+  void release(std::unique_ptr<scenarios::GlContext> context) {
+    const std::lock_guard lock(mutex_);
+    if (free_.size() < kKeep) free_.push_back(std::move(context));
+  }
+
+ private:
+  static constexpr std::size_t kKeep = 2;  // pictures drawn at once by one process, at most
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<scenarios::GlContext>> free_;
+};
+
 }  // namespace
 
 struct Picture::Layers {
-  explicit Layers(int width, int height) : context(width, height) {}
-  scenarios::GlContext context;  // first: destroyed last, after the GlScenes that use it
+  explicit Layers(int width, int height) : context(ContextPool::instance().acquire(width, height)) {}
+  ~Layers() {
+    layers.clear();  // the GlScenes' buffers go before their context returns to the pool
+    ContextPool::instance().release(std::move(context));
+  }
+  std::unique_ptr<scenarios::GlContext> context;
   std::vector<Layer> layers;
   std::optional<Camera> camera;
 };
@@ -200,7 +244,7 @@ Picture::~Picture() = default;
 void Picture::add_scene(const scenarios::TriangleMesh& mesh,
                         const scenarios::SceneDrawOptions& draw) {
   layers_->layers.emplace_back(
-      SceneLayer{std::make_unique<scenarios::GlScene>(layers_->context, mesh), draw});
+      SceneLayer{std::make_unique<scenarios::GlScene>(*layers_->context, mesh), draw});
 }
 
 void Picture::add_voxels(const std::vector<Eigen::Vector3d>& centres, double edge_m,
@@ -210,16 +254,22 @@ void Picture::add_voxels(const std::vector<Eigen::Vector3d>& centres, double edg
   check_colours("add_voxels", colours.size(), centres.size());
   TriangleLayer layer;
   if (centres.empty()) return;
-  // Integer cell keys relative to the first centre, so any grid offset works.
+  // Integer cell coordinates relative to the first centre, so any grid offset works; a
+  // neighbour's key is the cell's plus one step along an axis.
   const Eigen::Vector3d origin = centres.front();
-  const auto key = [&](const Eigen::Vector3d& c) {
-    const Eigen::Vector3d k = ((c - origin) / edge_m).array().round();
-    return (static_cast<std::int64_t>(k.x()) + (1 << 20)) << 42 |
-           (static_cast<std::int64_t>(k.y()) + (1 << 20)) << 21 |
-           (static_cast<std::int64_t>(k.z()) + (1 << 20));
+  constexpr int kBits = 21;
+  constexpr std::int64_t kBias = std::int64_t{1} << (kBits - 1);
+  const auto key = [](const Eigen::Vector3i& k) {
+    return (k.x() + kBias) << (2 * kBits) | (k.y() + kBias) << kBits | (k.z() + kBias);
   };
+  std::vector<Eigen::Vector3i> cells(centres.size());
   std::unordered_set<std::int64_t> occupied;
-  for (const auto& c : centres) occupied.insert(key(c));
+  occupied.reserve(centres.size() * 2);
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    const Eigen::Vector3d k = ((centres[i] - origin) / edge_m).array().round();
+    cells[i] = k.cast<int>();
+    occupied.insert(key(cells[i]));
+  }
   // Per face: its axis, sign, and a fixed shade (top brightest) so cubes read as solids.
   constexpr float kShade[3][2] = {{0.72f, 0.84f}, {0.66f, 0.78f}, {0.50f, 1.0f}};
   const double h = edge_m / 2.0;
@@ -229,7 +279,9 @@ void Picture::add_voxels(const std::vector<Eigen::Vector3d>& centres, double edg
       for (int side = 0; side < 2; ++side) {
         Eigen::Vector3d n = Eigen::Vector3d::Zero();
         n[axis] = side ? 1.0 : -1.0;
-        if (occupied.count(key(c + n * edge_m))) continue;  // hidden between two cubes
+        Eigen::Vector3i neighbour = cells[i];
+        neighbour[axis] += side ? 1 : -1;
+        if (occupied.count(key(neighbour))) continue;  // hidden between two cubes
         const int u = (axis + 1) % 3, v = (axis + 2) % 3;
         Eigen::Vector3d corner[4];
         for (int k = 0; k < 4; ++k) {
@@ -237,9 +289,11 @@ void Picture::add_voxels(const std::vector<Eigen::Vector3d>& centres, double edg
           corner[k][u] += ((k == 1 || k == 2) ? h : -h);
           corner[k][v] += (k >= 2 ? h : -h);
         }
-        const float shade = kShade[axis][side];
-        for (int k : {0, 1, 2, 0, 2, 3})
-          layer.vertices.push_back(vertex(corner[k], colour_at(colours, i), shade));
+        ColouredVertex face = vertex(corner[0], colour_at(colours, i), kShade[axis][side]);
+        for (int k : {0, 1, 2, 0, 2, 3}) {
+          for (int d = 0; d < 3; ++d) face.xyz[d] = static_cast<float>(corner[k][d]);
+          layer.vertices.push_back(face);
+        }
       }
   }
   layers_->layers.emplace_back(std::move(layer));
@@ -289,11 +343,17 @@ Camera Picture::camera() const {
 }
 
 std::vector<std::uint8_t> Picture::render() {
+  std::vector<std::uint8_t> pixels;
+  render_into(pixels);
+  return pixels;
+}
+
+void Picture::render_into(std::vector<std::uint8_t>& pixels) {
   const Camera cam = camera();
   const Eigen::Matrix4f view = cam.view();
   const Eigen::Matrix4f projection =
       cam.projection(static_cast<double>(options_.width) / options_.height);
-  scenarios::GlContext& ctx = layers_->context;
+  scenarios::GlContext& ctx = *layers_->context;
   const Rgba& bg = options_.background;
   const float clear[4] = {bg.r, bg.g, bg.b, 1.0f};
   ctx.begin_frame(options_.width, options_.height, clear);
@@ -315,13 +375,15 @@ std::vector<std::uint8_t> Picture::render() {
   load_matrices(view, projection);
   for (const Layer& layer : layers_->layers)
     if (const auto* m = std::get_if<MarkerLayer>(&layer); m && m->on_top) draw_markers(*m);
-  std::vector<std::uint8_t> pixels;
   ctx.read_rgba_top_down(options_.width, options_.height, pixels);
-  return pixels;
 }
 
 void Picture::write_png(const std::filesystem::path& path) {
-  write_rgb_png(path, options_.width, options_.height, render());
+  // Frame-sized buffers kept per thread: a fresh 3 MB buffer per picture costs ~3 ms of
+  // page faults here (bench_picture), a fifth of the picture.
+  thread_local std::vector<std::uint8_t> pixels;
+  render_into(pixels);
+  write_rgb_png(path, options_.width, options_.height, pixels);
 }
 
 void write_rgb_png(const std::filesystem::path& path, int width, int height,
@@ -331,9 +393,15 @@ void write_rgb_png(const std::filesystem::path& path, int width, int height,
     throw std::invalid_argument("write_rgb_png: " + std::to_string(rgba.size()) + " bytes for " +
                                 std::to_string(width) + " x " + std::to_string(height) +
                                 " RGBA pixels");
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width) * height * 3);
-  for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i)
-    std::copy_n(rgba.data() + 4 * i, 3, rgb.data() + 3 * i);
+  thread_local std::vector<std::uint8_t> rgb, encoded;  // reused (see Picture::write_png)
+  rgb.resize(static_cast<std::size_t>(width) * height * 3);
+  const std::uint8_t* in = rgba.data();
+  std::uint8_t* out = rgb.data();
+  for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i, in += 4, out += 3) {
+    out[0] = in[0];
+    out[1] = in[1];
+    out[2] = in[2];
+  }
   // libpng's simplified API: no setjmp, errors reported in image.message.
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
@@ -344,11 +412,10 @@ void write_rgb_png(const std::filesystem::path& path, int width, int height,
   // 1024 x 768 picture, and sizing the buffer by a first encode doubled it.
   image.flags = PNG_IMAGE_FLAG_FAST;
   png_alloc_size_t bytes = PNG_IMAGE_PNG_SIZE_MAX(image);
-  std::string encoded(bytes, '\0');
+  if (encoded.size() < bytes) encoded.resize(bytes);  // never shrunk: no zeroing next time
   if (!png_image_write_to_memory(&image, encoded.data(), &bytes, 0, rgb.data(), 0, nullptr))
     throw std::runtime_error("write_rgb_png: " + std::string(image.message));
-  encoded.resize(bytes);
-  write_file_atomically(path, std::string_view(encoded));
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(encoded.data()), bytes));
 }
 
 void render_scene_png(const scenarios::Scene& scene, const std::filesystem::path& path) {

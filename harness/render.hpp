@@ -103,6 +103,8 @@ class Picture {
 
   /// Draws every layer and returns RGBA8, top row first, width * height * 4 bytes.
   [[nodiscard]] std::vector<std::uint8_t> render();
+  /// The same into `rgba` (resized), so a caller drawing many pictures reuses one buffer.
+  void render_into(std::vector<std::uint8_t>& rgba);
 
   /// Renders and writes an RGB PNG atomically (temp file beside it, then rename).
   /// Throws std::runtime_error on I/O failure.

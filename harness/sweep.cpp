@@ -1,5 +1,7 @@
 #include "harness/sweep.hpp"
 
+#include <poll.h>
+#include <signal.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -15,6 +17,7 @@
 #include "harness/child_process.hpp"
 #include "harness/csv.hpp"
 #include "harness/manifest.hpp"
+#include "harness/run_worker.hpp"
 #include "algorithms/planner/planner_registry.hpp"
 #include "scenarios/input_error.hpp"
 #include "scenarios/scene_loader.hpp"
@@ -61,8 +64,41 @@ void publish(const fs::path& temp, const fs::path& final_dir, const std::string&
 struct Running {
   RunParams params;
   fs::path temp;
-  std::unique_ptr<ChildProcess> child;
+  std::unique_ptr<ChildProcess> child;  // exec mode: a process per run
+  RunWorker* worker = nullptr;          // fork mode: the worker running it
+
+  std::optional<ChildOutcome> poll() { return worker ? worker->poll() : child->poll(); }
 };
+
+/// Waits up to 2 ms for a run to end: on the workers' answers when every run has one
+/// (fork mode), otherwise a plain sleep (an exec'd child can only be polled).
+void wait_for_runs(const std::vector<Running>& running) {
+  std::vector<pollfd> fds;
+  for (const auto& r : running) {
+    if (!r.worker) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      return;
+    }
+    fds.push_back({r.worker->wait_fd(), POLLIN, 0});
+  }
+  ::poll(fds.data(), fds.size(), /*timeout_ms=*/2);
+}
+
+/// An available worker, or a new one in place of a dead or retired one.
+RunWorker& worker_for_next_run(std::vector<std::unique_ptr<RunWorker>>& workers, int jobs,
+                               const SweepOptions& options, const ChildLimits& limits) {
+  for (auto& w : workers)
+    if (w->available()) return *w;
+  for (auto& w : workers)
+    if (!w->busy()) {
+      w.reset();  // reaped before its successor forks
+      w = std::make_unique<RunWorker>(options.run_in_fork, limits);
+      return *w;
+    }
+  if (static_cast<int>(workers.size()) >= jobs) throw std::logic_error("sweep: every worker is busy");
+  workers.push_back(std::make_unique<RunWorker>(options.run_in_fork, limits));
+  return *workers.back();
+}
 
 class Progress {
  public:
@@ -169,6 +205,9 @@ int run_sweep(const SweepOptions& options) {
   const ChildLimits limits{.wall_s = spec.limits.run_wall_s, .kill_grace_s = 5,
                            .memory_mb = spec.limits.run_memory_mb};
 
+  // A worker whose sweep stopped reading gets EPIPE from its answer, not a SIGPIPE death.
+  if (options.run_in_fork) ::signal(SIGPIPE, SIG_IGN);
+  std::vector<std::unique_ptr<RunWorker>> workers;  // fork mode (harness/run_worker.hpp)
   std::vector<Running> running;
   while (!pending.empty() || !running.empty()) {
     while (!pending.empty() && static_cast<int>(running.size()) < jobs) {
@@ -180,17 +219,24 @@ int run_sweep(const SweepOptions& options) {
       fs::remove_all(r.temp, ec);  // left by a killed sweep
       fs::create_directories(r.temp);
       std::vector<std::string> argv = {options.executable.string()};
+      // The runs log at the sweep's level (--log-level debug shows their file stages).
+      if (const auto level = spdlog::get_level(); level != spdlog::level::info) {
+        const auto name = spdlog::level::to_string_view(level);
+        argv.insert(argv.end(), {"--log-level", std::string(name.data(), name.size())});
+      }
       for (const auto& a : r.params.run_arguments()) argv.push_back(a);
       argv.insert(argv.end(), {"--out", r.temp.string()});
-      r.child = options.run_in_fork
-                    ? std::make_unique<ChildProcess>([&] { return options.run_in_fork(argv); },
-                                                     r.temp / "run.log", limits)
-                    : std::make_unique<ChildProcess>(argv, r.temp / "run.log", limits);
+      if (options.run_in_fork) {
+        r.worker = &worker_for_next_run(workers, jobs, options, limits);
+        r.worker->start(argv, r.temp / "run.log");
+      } else {
+        r.child = std::make_unique<ChildProcess>(argv, r.temp / "run.log", limits);
+      }
       running.push_back(std::move(r));
     }
     bool any = false;
     for (auto it = running.begin(); it != running.end();) {
-      const auto outcome = it->child->poll();
+      const auto outcome = it->poll();
       if (!outcome) {
         ++it;
         continue;
@@ -209,8 +255,9 @@ int run_sweep(const SweepOptions& options) {
       progress.finished(it->params.run_id(), status, outcome->wall_s);
       it = running.erase(it);
     }
-    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (!any) wait_for_runs(running);
   }
+  workers.clear();  // idle: killed and reaped
 
   write_file_atomically(options.out / "summary.csv", summary_csv(collect_rows(options.out, runs)));
   finish_manifest(options.out, manifest);

@@ -1,6 +1,7 @@
 #pragma once
 // `tabvbench sweep EXPERIMENT.toml [--jobs N] [--shard K/N] --out DIR` (CONTRACTS.md, issue 6):
-// runs every episode of the grid in a child process, several at once, each into
+// runs every episode of the grid in a child process (a worker process that runs one run after
+// another, harness/run_worker.hpp, or an exec'd process per run), several at once, each into
 // DIR/runs/<run_id>/ atomically (a temp folder renamed into place, its completion marker
 // written last), then rebuilds DIR/summary.csv from the run folders. A second sweep into the
 // same DIR skips complete runs and re-runs missing or failed ones.
@@ -24,8 +25,9 @@ struct SweepOptions {
   bool dry_run = false;                ///< list the runs, run nothing, write nothing
   bool allow_mixed_builds = false;     ///< resume into a folder made by another build
   std::filesystem::path executable;    ///< the tabvbench binary the children run
-  /// When set, a run's child is a fork of this process that calls this with the run's
-  /// command line (argv[0] included) instead of exec'ing `executable` (ChildProcess).
+  /// When set, runs execute in forked worker processes (harness/run_worker.hpp) that call
+  /// this with each run's command line (argv[0] included), instead of exec'ing `executable`
+  /// once per run.
   std::function<int(const std::vector<std::string>&)> run_in_fork;
 };
 

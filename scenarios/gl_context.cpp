@@ -123,13 +123,14 @@ void GlContext::read_rgba_top_down(int width, int height, std::vector<std::uint8
   check_rect(width, height);
   make_current();
   const std::size_t row_bytes = static_cast<std::size_t>(width) * 4;
-  std::vector<std::uint8_t> bottom_up(row_bytes * height);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-  out.resize(bottom_up.size());
+  // Read straight into `out` and flip in place: a second frame-sized buffer costs more in
+  // fresh-page faults than the copy itself (bench_picture).
+  out.resize(row_bytes * height);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
   // GL row 0 is the bottom of the picture; image files start at the top.
-  for (int r = 0; r < height; ++r)
-    std::copy_n(bottom_up.data() + row_bytes * (height - 1 - r), row_bytes,
-                out.data() + row_bytes * r);
+  for (int top = 0, bottom = height - 1; top < bottom; ++top, --bottom)
+    std::swap_ranges(out.data() + row_bytes * top, out.data() + row_bytes * (top + 1),
+                     out.data() + row_bytes * bottom);
 }
 
 }  // namespace tabv::scenarios

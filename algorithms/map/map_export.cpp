@@ -1,10 +1,43 @@
 #include "algorithms/map/map_export.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
 namespace tabv::algorithms {
+namespace {
+
+/// Debian's liboctomap is built with its debug messages on: writeBinary prints "Writing N
+/// nodes to output stream... done." to stderr, which would land in every run's log and
+/// between the CLI's own lines. The file descriptor is pointed at /dev/null while it writes
+/// (a process-wide redirection: another thread's stderr in those few ms is lost too).
+class QuietStderr {
+ public:
+  QuietStderr() {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ < 0) return;
+    ::dup2(saved_, STDERR_FILENO);
+    ::close(saved_);
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+}  // namespace
 
 std::unique_ptr<octomap::OcTree> to_octree(const OccupancyGrid& grid) {
   auto tree = std::make_unique<octomap::OcTree>(grid.resolution());
@@ -27,7 +60,12 @@ void write_octomap_bt(const OccupancyGrid& grid, const std::filesystem::path& pa
   const std::unique_ptr<octomap::OcTree> tree = to_octree(grid);
   std::filesystem::path tmp = path;
   tmp += ".tmp";
-  if (!tree->writeBinary(tmp.string())) {
+  bool written = false;
+  {
+    const QuietStderr quiet;
+    written = tree->writeBinary(tmp.string());
+  }
+  if (!written) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
     throw std::runtime_error("cannot write OctoMap file '" + tmp.string() + "'");

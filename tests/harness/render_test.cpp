@@ -173,6 +173,39 @@ TEST(RenderTest, CutawayAndTranslucencyRevealWhatIsInside) {
   EXPECT_GT(translucent, 20);
 }
 
+// Pictures draw into pooled GL contexts (render.cpp): whatever a context drew before, at
+// whatever size, a picture comes out byte for byte the same, alone or with others alive.
+TEST(RenderTest, PooledContextsDrawThePictureTheSameWhateverCameBefore) {
+  const TriangleMesh building = two_storey_building();
+  const auto setup = [&](Picture& p) {
+    p.add_scene(building, {.cut_above_m = 4.0, .translucent_above_m = 2.6});
+    p.add_voxels({{2, 2, 0.05}, {2.1, 2, 0.05}}, 0.1, {kMagenta});
+    p.add_polyline({{1, 1, 0.1}, {6, 5, 0.1}}, {kRed}, 3.0f);
+    p.add_markers({{5, 4, 0.1}}, kRed, 10.0f, /*on_top=*/true);
+  };
+  const auto draw = [&] {
+    Picture p({.width = 320, .height = 240});
+    setup(p);
+    return p.render();
+  };
+  const auto first = draw();
+  {
+    // Something else, larger, in other states: no cut, markers under walls, another background.
+    Picture other({.width = 640, .height = 480, .background = {0.1f, 0.2f, 0.3f, 1.0f}});
+    other.add_scene(building);
+    other.add_markers({{5, 4, 1}}, kMagenta, 20.0f, /*on_top=*/false);
+    (void)other.render();
+  }
+  EXPECT_EQ(draw(), first);
+  // Three at once: more than the pool keeps, so at least one context is new.
+  Picture a({.width = 320, .height = 240}), b({.width = 320, .height = 240}),
+      c({.width = 320, .height = 240});
+  for (Picture* p : {&a, &b, &c}) setup(*p);
+  EXPECT_EQ(a.render(), first);
+  EXPECT_EQ(b.render(), first);
+  EXPECT_EQ(c.render(), first);
+}
+
 TEST(RenderTest, ThreeQuarterCameraFitsEveryCornerTightly) {
   const Eigen::AlignedBox3d box(Eigen::Vector3d(-3, 2, 0), Eigen::Vector3d(15, 26, 4));
   for (const double aspect : {4.0 / 3.0, 1.0, 0.5}) {
