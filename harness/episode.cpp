@@ -179,6 +179,9 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
   bool returning = false, returned_home = false;
   std::string exit_reason;
   double last_decision_t = -1e9;
+  // When the next decision must come at the latest so that Supp. 4 ii's return check is not
+  // missed between decisions (see decide()).
+  double budget_check_t = 1e18;
   std::vector<std::int32_t> goal_cells;  // the goal cluster's cells (the > 50% trigger)
   std::set<ViewpointKey> blacklist;
   std::vector<double> plan_ms;
@@ -227,12 +230,28 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
     return static_cast<double>(gone) / goal_cells.size();
   };
 
+  const algorithms::MotionGoal home_goal{home_sensor, 0.0, Modality::kTerrestrial, /*any_yaw=*/true};
   auto plan_home = [&](DecisionRow& row) {
-    const algorithms::MotionGoal home{home_sensor, 0.0, Modality::kTerrestrial};
+    const algorithms::MotionGoal& home = home_goal;
     const auto t0 = Clock::now();
     auto plan = motion.plan(motion_start(), home);
-    row.motion_ms += ms_since(t0);
     row.motion_status = algorithms::to_string(plan.status);
+    // Supp. 4 ii brings the vehicle home within both budgets, but the motion planner's cost
+    // is energy (Supp. 2): it rolls wherever it can, at half the aerial speed. When rolling
+    // home would outlast the time left, the fastest way is planned too and taken if it is
+    // faster and its energy fits: the estimate that triggered the return follows the
+    // modalities of the way out (ReturnLegs), flights included. (Without it large_two_story
+    // at E = 800, T = 100 rolled home for 105 s from 38 s left, 2026-12-12.)
+    const algorithms::Budget left = remaining();
+    if (!motion.options().terrestrial_only && !(plan.ok() && plan.trajectory->duration() <= left.time_s)) {
+      auto fastest = motion.plan(motion_start(), home, algorithms::MotionObjective::kTime);
+      if (fastest.ok() && (!plan.ok() || fastest.trajectory->duration() < plan.trajectory->duration()) &&
+          algorithms::trajectory_energy(*fastest.trajectory, params) <= left.energy) {
+        plan = std::move(fastest);
+        row.motion_status = "ok_fastest";
+      }
+    }
+    row.motion_ms += ms_since(t0);
     if (plan.ok()) {
       trajectory = std::move(plan.trajectory);
       trajectory_t0 = tabv.time_s();
@@ -260,9 +279,47 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
       algorithms::Budget budget = remaining();
       budget.energy -= o.transition_reserve_s * planner_options.common.vehicle.power_aerial;
       budget.time_s -= o.transition_reserve_s;
-      const Decision d = planner->decide(state, budget);
+      Decision d = planner->decide(state, budget);
+      const double decide_ms = ms_since(t0);
+      double slack_s = budget.time_s - d.home_cost.time_s;
+      double slack_e = budget.energy - d.home_cost.energy;
+      const double p_air = planner_options.common.vehicle.power_aerial;
+      // Near the end the estimate is made exact: a real way home from here (the motion
+      // planner's least-energy one, else its fastest) must still fit, with a margin for
+      // tracking; when none does, the vehicle returns now (Supp. 4 ii's check on what it will
+      // actually fly). Its time is motion planning, not the planner's decision.
+      const auto t_home = Clock::now();
+      if (d.is_goto() && (slack_s < o.exact_home_window_s || slack_e < o.exact_home_window_s * p_air)) {
+        const algorithms::Budget left = remaining();
+        std::optional<std::pair<double, double>> best;  // (time, energy) slack of the best way home
+        for (const auto objective : {algorithms::MotionObjective::kEnergy, algorithms::MotionObjective::kTime}) {
+          const auto way = motion.plan(motion_start(), home_goal, objective);
+          if (!way.ok()) continue;
+          const double ws = left.time_s - (o.home_plan_margin.factor * way.trajectory->duration() +
+                                           o.home_plan_margin.seconds);
+          const double we = left.energy - (o.home_plan_margin.factor * algorithms::trajectory_energy(*way.trajectory, params) +
+                                           o.home_plan_margin.seconds * p_air);
+          if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air)) best = {ws, we};
+          if (ws > 0.0 && we > 0.0) break;  // the least-energy way fits: no need for the fastest
+        }
+        if (best) {
+          slack_s = std::min(slack_s, best->first);
+          slack_e = std::min(slack_e, best->second);
+          if (best->first <= 0.0 || best->second <= 0.0) {
+            d.kind = algorithms::DecisionKind::kReturnHome;
+            d.reason = algorithms::DecisionReason::kBudgetReturn;
+            d.branch.clear();
+          }
+        }
+      }
+      const double home_check_ms = ms_since(t_home);
+      // The slack between the budget left and the cost home shrinks by at most 2 s per second
+      // (a second spent, and a second more to come back, flying or rolling away at full speed)
+      // and 2 P_A energy per second: the return check must run again before it can be gone.
+      budget_check_t = tabv.time_s() + std::max(0.1, std::min(slack_s / 2.0, slack_e / (2.0 * p_air)));
       DecisionRow row;
-      row.plan_ms = ms_since(t0);
+      row.plan_ms = decide_ms;
+      row.motion_ms = home_check_ms;
       plan_ms.push_back(row.plan_ms);
       row.t = tabv.time_s();
       row.kind = algorithms::to_string(d.kind);
@@ -285,9 +342,10 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
       row.goal_yaw = goal.viewpoint.yaw_rad;
       row.goal_modality = vehicle::to_string(goal.viewpoint.modality);
       const auto t1 = Clock::now();
-      const double goal_yaw = yaw_free ? yaw_of(s.body.pose()) : goal.viewpoint.yaw_rad;
-      auto plan = motion.plan(motion_start(), {goal.viewpoint.position, goal_yaw, goal.viewpoint.modality});
-      row.motion_ms = ms_since(t1);
+      // A 360 deg LiDAR sees the same at any heading: no turn to a viewpoint yaw at the end.
+      auto plan = motion.plan(motion_start(), {goal.viewpoint.position, goal.viewpoint.yaw_rad,
+                                               goal.viewpoint.modality, /*any_yaw=*/yaw_free});
+      row.motion_ms += ms_since(t1);
       row.motion_status = algorithms::to_string(plan.status);
       result.decisions.push_back(row);
       if (plan.ok()) {
@@ -358,7 +416,8 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
         // mid-landing would climb back to the take-off height and land again, forever.
         const bool switching = setpoint && setpoint->modality != tabv.modality();
         if ((finished && (trajectory || t - last_decision_t >= o.retry_interval_s)) || diverged ||
-            (!switching && (goal_covered_fraction() > 0.5 || t - last_decision_t >= o.replan_interval_s))) {
+            (!switching && (goal_covered_fraction() > 0.5 || t - last_decision_t >= o.replan_interval_s ||
+                            t >= budget_check_t))) {
           // Supp. 4: trajectory finished, goal cluster > 50% covered, or the interval elapsed;
           // and issue 5: tracking diverged.
           decide();

@@ -57,6 +57,17 @@ struct EpisodeOptions {
   /// started with its bare cost in hand cannot land again (chosen: the motion planner's holds,
   /// 1.5 + 2.5 s; without it two_rooms at E = 150 ran dry in the air 1 m from home).
   double transition_reserve_s = 4.0;
+  /// Near the end (the planner's estimated slack home below this, s, or this many seconds of
+  /// P_A in energy) every decision also plans the real ways home (least energy and fastest)
+  /// and returns when neither fits what is left with home_plan_margin. Chosen: the estimate
+  /// alone let tight-time runs end 2-10% over T (2026-12-12).
+  double exact_home_window_s = 20.0;
+  /// Margin on a planned way home for tracking (the controllers lag and brake): x factor, plus
+  /// this many seconds (and seconds of P_A in energy).
+  struct HomePlanMargin {
+    double factor = 1.1;
+    double seconds = 1.0;
+  } home_plan_margin;
   /// What the planners charge for one take-off or landing, s at P_A (PlannerCommonOptions::
   /// switch_time_s; eq. 3-4 price none): 2 s, the mean of the vehicle's take-off (1.2 s) and
   /// landing (2.0 s) measured in Bullet. Chosen: without it BM-MCTS on large_two_story spent a

@@ -19,7 +19,7 @@ baseline="$root/results/baselines/nightly"
 if [ "$refresh" -eq 1 ]; then
   # The baseline keeps each run's summary.csv and completion marker plus the manifest: what
   # `regress` reads. Trajectories, maps and pictures stay out of git.
-  latest="$(ls -d "$root"/results/nightly/*/ 2>/dev/null | sort | tail -n1)"
+  latest="$(ls -td "$root"/results/nightly/*/ 2>/dev/null | head -n1)"  # the newest sweep
   [ -n "$latest" ] || { echo "no nightly sweep to take as baseline; run scripts/nightly.sh first" >&2; exit 2; }
   rm -rf "$baseline"; mkdir -p "$baseline/runs"
   cp "$latest/manifest.json" "$latest/summary.csv" "$baseline/"

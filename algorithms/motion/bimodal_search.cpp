@@ -93,19 +93,27 @@ std::int32_t BimodalSearch::takeoff_cell(std::int32_t ground) const {
 SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_target) const {
   SearchResult result;
   const double res = map_.resolution();
-  const double pt = params_.power_terrestrial, pa = params_.power_aerial;
+  // Costs are energy (power x time) or, for MotionObjective::kTime, time itself (power 1).
+  const bool by_time = options_.objective == MotionObjective::kTime;
+  const double pt = by_time ? 1.0 : params_.power_terrestrial;
+  const double pa = by_time ? 1.0 : params_.power_aerial;
   const double vt = params_.max_speed_terrestrial_mps, va = params_.max_speed_aerial_mps;
-  // Aerial moves toward a terrestrial target are penalised (Supp. 2).
-  const double air_factor = aerial_target ? 1.0 : options_.aerial_penalty;
+  // Aerial moves toward a terrestrial target are penalised (Supp. 2), unless time is the cost.
+  const double air_factor = aerial_target || by_time ? 1.0 : options_.aerial_penalty;
   const double per_m_ground = pt / vt, per_m_air = pa / va * air_factor;
   const double h_per_m = aerial_target ? pa / va : std::min(per_m_ground, per_m_air);
-  const double switch_cost = options_.mode_switch_cost_s * pa * air_factor;
+  // By time, a take-off and a landing cost what the trajectory gives them (their holds), and
+  // the heuristic's "one more switch" is the shorter of the two (admissible).
+  const double switch_cost = by_time ? std::min(options_.takeoff_hold_s, options_.landing_hold_s)
+                                     : options_.mode_switch_cost_s * pa * air_factor;
   // A take-off climbs takeoff_height at the controller's climb speed (vehicle/controller.hpp,
   // TransitionOptions::climb_speed_mps = 0.5 m/s), metered as aerial.
   const double takeoff_cost =
-      switch_cost + options_.takeoff_height_m / kClimbSpeedMps * pa * air_factor;
+      by_time ? options_.takeoff_hold_s
+              : switch_cost + options_.takeoff_height_m / kClimbSpeedMps * pa * air_factor;
   // A landing descends the same height in the air.
-  const double landing_cost = switch_cost + options_.takeoff_height_m * per_m_air;
+  const double landing_cost =
+      by_time ? options_.landing_hold_s : switch_cost + options_.takeoff_height_m * per_m_air;
   // Admissible lower bounds on the cost to go (Euclidean distance at the cheapest rate, plus
   // what a terrestrial goal still forces): ground cells never change segment by rolling
   // (ground_segments.hpp: segments are the components of ground-connected cells, exactly the

@@ -96,8 +96,15 @@ BimodalMotionPlanner::BimodalMotionPlanner(BimodalMotionPlanner&&) noexcept = de
 BimodalMotionPlanner::~BimodalMotionPlanner() = default;
 
 MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal& goal) const {
+  return plan(start, goal, options_.objective);
+}
+
+MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal& goal,
+                                      MotionObjective objective) const {
   MotionPlan plan;
-  const BimodalSearch search(map_, ground_, views_, params_, options_, scratch_.get());
+  MotionPlannerOptions options = options_;
+  options.objective = objective;
+  const BimodalSearch search(map_, ground_, views_, params_, options, scratch_.get());
   const int snap_cells =
       std::max(1, static_cast<int>(std::lround(options_.goal_snap_m / map_.resolution())));
   auto drivable = [&](std::int32_t c) { return search.drivable(c); };
@@ -206,20 +213,38 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
     if (i == 0 && in_start_cell(found.path[0])) points.erase(points.begin());
 
     if (m == Modality::kTerrestrial) {
-      // Nonholonomic: turn in place to the piece's heading, then drive straight along it.
+      // Nonholonomic: turn in place to the piece's heading, then drive straight along it, at
+      // full speed between an acceleration and a braking ramp (a trapezoid, as flights are:
+      // a minimum-jerk drive averages about half the top speed).
       for (const Eigen::Vector3d& p : points) {
         const Eigen::Vector3d d = p - here;
         if (d.head<2>().norm() < 0.02) continue;
         const double heading = std::atan2(d.y(), d.x());
         if (std::abs(wrap_pi(heading - yaw)) > kYawEpsilon) add(here, heading, m, limits);
-        add(p, heading, m, limits);
+        traj->append_run(here, {p}, heading, heading, m, limits);
+        here = traj->end_position();
+        yaw = traj->end_yaw();
+        mode = m;
       }
     } else {
       // Bimodal yaw planning (Sec. VI): in the air the yaw is free of the path, so the turn is
       // spread over the flight in proportion to distance: toward the viewpoint's yaw on the
-      // last flight, none on a flight that lands again (the vehicle turns on its wheels then,
-      // at a seventh of the power).
-      const double target = j + 1 == found.path.size() ? goal.yaw : yaw;
+      // last flight, toward the next drive's heading on a flight that lands again.
+      double target = j + 1 == found.path.size() && !goal.any_yaw ? goal.yaw : yaw;
+      // A flight that lands turns, while it flies, to the heading of the drive after the
+      // landing: the turn is free in the air (spread over the flight, no extra time), while
+      // on the wheels it is a stop and a turn in place (a 180 deg turn ~5 s).
+      if (j + 1 < found.path.size()) {
+        std::size_t k = j + 1;
+        while (k + 1 < found.path.size() && found.path[k + 1].modality == found.path[j + 1].modality) ++k;
+        const Eigen::Vector3d landing = shortcut.position(found.path[j + 1]);
+        for (const std::int32_t v : shortcut.simplify(found.path, j + 1, k)) {
+          const Eigen::Vector3d d = shortcut.position({v, found.path[j + 1].modality}) - landing;
+          if (d.head<2>().norm() < 0.02) continue;
+          target = std::atan2(d.y(), d.x());
+          break;
+        }
+      }
       const double turn = wrap_pi(target - yaw);
       std::vector<Eigen::Vector3d> legs;  // the vertices actually flown to (moves of >= 2 cm)
       for (const Eigen::Vector3d& p : points) {
@@ -244,10 +269,36 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
   }
   // Face the viewpoint (in place; on the wheels a turn in place, in the air a hover turn).
   const PieceLimits& end_limits = mode == Modality::kAerial ? air_limits : ground_limits;
-  if (traj->empty() || std::abs(wrap_pi(goal.yaw - yaw)) > kYawEpsilon)
-    add(here, goal.yaw, mode, end_limits);
+  if (traj->empty() || (!goal.any_yaw && std::abs(wrap_pi(goal.yaw - yaw)) > kYawEpsilon))
+    add(here, goal.any_yaw ? yaw : goal.yaw, mode, end_limits);
   plan.trajectory = std::move(traj);
   return plan;
+}
+
+double trajectory_energy(const BimodalTrajectory& trajectory, const vehicle::VehicleParams& params,
+                         double step_s) {
+  if (!(step_s > 0.0)) throw std::invalid_argument("trajectory_energy: step_s must be positive");
+  // The planner's own trajectories: by piece, exactly, a landing (the piece that commands the
+  // terrestrial modality after an aerial one) metered as aerial, as the vehicle meters it
+  // until touchdown (paper-gaps: "take-off and landing ... are metered as aerial").
+  if (const auto* pw = dynamic_cast<const PiecewiseTrajectory*>(&trajectory)) {
+    double energy = 0.0;
+    Modality before = pw->pieces().empty() ? Modality::kTerrestrial : pw->pieces().front().modality;
+    for (const TrajectoryPiece& piece : pw->pieces()) {
+      const bool air = piece.modality == Modality::kAerial || before == Modality::kAerial;
+      energy += (air ? params.power_aerial : params.power_terrestrial) * piece.duration;
+      before = piece.modality;
+    }
+    return energy;
+  }
+  const double duration = trajectory.duration();
+  double energy = 0.0;
+  for (double t = 0.0; t < duration; t += step_s) {
+    const double dt = std::min(step_s, duration - t);
+    const bool air = trajectory.sample(t + 0.5 * dt).modality == Modality::kAerial;
+    energy += (air ? params.power_aerial : params.power_terrestrial) * dt;
+  }
+  return energy;
 }
 
 }  // namespace tabv::algorithms

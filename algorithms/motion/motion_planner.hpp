@@ -33,6 +33,9 @@ struct MotionGoal {
   Eigen::Vector3d sensor_position = Eigen::Vector3d::Zero();
   double yaw = 0.0;
   vehicle::Modality modality = vehicle::Modality::kAerial;
+  /// The heading at the goal does not matter (the home station; a 360 deg LiDAR): no turn at
+  /// the end, `yaw` is ignored.
+  bool any_yaw = false;
 };
 
 enum class MotionStatus : std::uint8_t {
@@ -51,8 +54,18 @@ struct MotionPlan {
   [[nodiscard]] bool ok() const { return status == MotionStatus::kOk && trajectory != nullptr; }
 };
 
+/// What the search minimises.
+enum class MotionObjective : std::uint8_t {
+  /// Energy, aerial moves toward a terrestrial target penalised (Supp. 2): roll whenever it can.
+  kEnergy,
+  /// Duration, no penalty (flying is twice as fast as rolling): the episode's way home when
+  /// rolling would outlast the time budget (harness/episode.cpp).
+  kTime,
+};
+
 /// Choices the paper leaves open (documented defaults; Supp. 2 gives the structure only).
 struct MotionPlannerOptions {
+  MotionObjective objective = MotionObjective::kEnergy;
   /// Cost factor on aerial moves toward a terrestrial target, on top of their energy
   /// (P_A x time): "penalties on aerial ones to enable switching only when necessary".
   double aerial_penalty = 3.0;
@@ -120,6 +133,9 @@ class BimodalMotionPlanner {
   /// Reuses the planner's search state (allocated at the first call, 12 bytes per map cell and
   /// modality): one planner must not plan on two threads at once.
   [[nodiscard]] MotionPlan plan(const MotionStart& start, const MotionGoal& goal) const;
+  /// The same with another objective than the options' (the same search state is reused).
+  [[nodiscard]] MotionPlan plan(const MotionStart& start, const MotionGoal& goal,
+                                MotionObjective objective) const;
 
   [[nodiscard]] const MotionPlannerOptions& options() const { return options_; }
 
@@ -131,5 +147,11 @@ class BimodalMotionPlanner {
   MotionPlannerOptions options_;
   std::unique_ptr<SearchScratch> scratch_;  ///< search state reused by every plan()
 };
+
+/// The energy following a trajectory meters by eq. (3)-(4)'s power terms: P_T or P_A by the
+/// modality commanded, a landing aerial until it ends (the planner's PiecewiseTrajectory: by
+/// piece; any other trajectory: its setpoints sampled every `step_s`).
+[[nodiscard]] double trajectory_energy(const BimodalTrajectory& trajectory,
+                                       const vehicle::VehicleParams& params, double step_s = 0.05);
 
 }  // namespace tabv::algorithms

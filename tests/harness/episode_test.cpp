@@ -40,15 +40,16 @@ TEST(EpisodeTest, TwoRoomsWithAmpleBudgetIsExploredAndTheVehicleEndsHome) {
   expect_energy_identity(r);
 }
 
-// A tight energy budget: Supp. 4 ii's exit (`budget_return`: E_r no greater than the cost
-// home) brings it home with energy to spare.
+// A tight energy budget: a budget exit brings it home with energy to spare, Supp. 4 ii's
+// (`budget_return`: E_r no greater than the cost home) or, when every cluster is pruned first,
+// Supp. 4 i's (`no_valid_node`; both happen within this range of E).
 class TightEnergy : public ::testing::TestWithParam<double> {};
 
 TEST_P(TightEnergy, VehicleReturnsHomeWithEnergyRemaining) {
   const EpisodeResult e = run("two_rooms.toml", "bm-mcts", GetParam(), 600);
   const SummaryRow& r = e.summary;
   EXPECT_EQ(r.status, "ok") << r.error;
-  EXPECT_EQ(r.exit_reason, "budget_return");
+  EXPECT_TRUE(r.exit_reason == "budget_return" || r.exit_reason == "no_valid_node") << r.exit_reason;
   EXPECT_TRUE(r.returned_home);
   EXPECT_GE(r.energy_remaining, 0.0);
   EXPECT_LT(r.coverage, 0.95);  // the budget really was tight
@@ -72,6 +73,24 @@ TEST(EpisodeTest, TightTimeBudgetReturnsHome) {
   const EpisodeResult e = run("two_rooms.toml", "bm-mcts", 900, 25);
   EXPECT_EQ(e.summary.exit_reason, "budget_return");
   EXPECT_TRUE(e.summary.returned_home);
+  expect_energy_identity(e.summary);
+}
+
+// Time is soft, but the overrun stays moderate (paper-gaps): with energy plenty and time
+// short the way home is the fastest one, and near the end the return waits for no estimate
+// that the planned way home would break. The built-in two-storey house, which the vehicle
+// leaves by flying up: rolling home took 64 s of a 60 s budget before (2026-12-12).
+TEST(EpisodeTest, ShortTimeWithAmpleEnergyEndsHomeWithinTheTimeBudget) {
+  EpisodeOptions o;
+  o.scene = "two_story_house";
+  o.energy_budget = 2000;
+  o.time_budget = 60;
+  const EpisodeResult e = run_episode(o);
+  EXPECT_EQ(e.summary.status, "ok") << e.summary.error;
+  EXPECT_EQ(e.summary.exit_reason, "budget_return");
+  EXPECT_TRUE(e.summary.returned_home);
+  EXPECT_LE(e.summary.time_used, 1.02 * o.time_budget);
+  EXPECT_GT(e.summary.air_time, 0.0);
   expect_energy_identity(e.summary);
 }
 
