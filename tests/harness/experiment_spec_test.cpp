@@ -5,6 +5,7 @@
 #include <fstream>
 #include <set>
 
+#include "harness/sweep.hpp"
 #include "scenarios/input_error.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -94,6 +95,24 @@ TEST(ExperimentSpecTest, BadInputNamesTheKey) {
       EXPECT_NE(std::string(e.what()).find("exp.toml"), std::string::npos);
     }
   }
+}
+
+// Every spec the project ships (harness/experiments/, its reproduce/ and the benchmarks')
+// loads against the real vocabulary: a renamed scene or planner, or a key that went away,
+// fails here rather than in a user's sweep.
+TEST(ExperimentSpecTest, EveryShippedSpecLoads) {
+  const std::filesystem::path root(TABV_SOURCE_DIR);
+  int loaded = 0;
+  for (const auto& folder : {root / "harness/experiments", root / "harness/experiments/reproduce",
+                             root / "tests/bench/sweep"})
+    for (const auto& e : std::filesystem::directory_iterator(folder)) {
+      if (e.path().extension() != ".toml") continue;
+      SCOPED_TRACE(e.path().string());
+      const ExperimentSpec spec = load_experiment_spec(e.path(), default_vocabulary());
+      EXPECT_FALSE(spec.expand().empty());
+      ++loaded;
+    }
+  EXPECT_GE(loaded, 10);
 }
 
 }  // namespace
