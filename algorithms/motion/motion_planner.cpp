@@ -220,7 +220,11 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
         const Eigen::Vector3d d = p - here;
         if (d.head<2>().norm() < 0.02) continue;
         const double heading = std::atan2(d.y(), d.x());
-        if (std::abs(wrap_pi(heading - yaw)) > kYawEpsilon) add(here, heading, m, limits);
+        if (std::abs(wrap_pi(heading - yaw)) > kYawEpsilon) {
+          traj->append_turn(here, yaw, heading, m, limits);
+          yaw = traj->end_yaw();
+          mode = m;
+        }
         traj->append_run(here, {p}, heading, heading, m, limits);
         here = traj->end_position();
         yaw = traj->end_yaw();
@@ -269,8 +273,10 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
   }
   // Face the viewpoint (in place; on the wheels a turn in place, in the air a hover turn).
   const PieceLimits& end_limits = mode == Modality::kAerial ? air_limits : ground_limits;
-  if (traj->empty() || (!goal.any_yaw && std::abs(wrap_pi(goal.yaw - yaw)) > kYawEpsilon))
-    add(here, goal.any_yaw ? yaw : goal.yaw, mode, end_limits);
+  if (!goal.any_yaw && std::abs(wrap_pi(goal.yaw - yaw)) > kYawEpsilon)
+    traj->append_turn(here, yaw, goal.yaw, mode, end_limits);
+  else if (traj->empty())
+    add(here, yaw, mode, end_limits);  // already there: a plan of one still piece
   plan.trajectory = std::move(traj);
   return plan;
 }

@@ -107,6 +107,31 @@ void PiecewiseTrajectory::append_run(const Eigen::Vector3d& from,
   }
 }
 
+void PiecewiseTrajectory::append_turn(const Eigen::Vector3d& at, double yaw0, double yaw1,
+                                      vehicle::Modality modality, const PieceLimits& limits) {
+  TrajectoryPiece p;
+  p.t0 = duration();
+  p.p0 = p.p1 = pieces_.empty() ? at : pieces_.back().p1;
+  p.yaw0 = pieces_.empty() ? yaw0 : pieces_.back().yaw1;
+  p.yaw1 = p.yaw0 + wrap_pi(yaw1 - p.yaw0);
+  p.modality = modality;
+  p.trapezoid = true;
+  const double turn = std::abs(p.yaw1 - p.yaw0);
+  const double w = limits.max_yaw_rate_radps, a = limits.max_yaw_accel_radps2;
+  p.accel = a;
+  if (w * w / a <= turn) {  // reaches full rate: ramp up, cruise, ramp down
+    p.v_peak = w;
+    p.t_accel = w / a;
+    p.t_cruise = (turn - w * w / a) / w;
+  } else {
+    p.v_peak = std::sqrt(turn * a);
+    p.t_accel = p.v_peak / a;
+    p.t_cruise = 0.0;
+  }
+  p.duration = std::max(1e-3, 2 * p.t_accel + p.t_cruise);
+  pieces_.push_back(p);
+}
+
 double PiecewiseTrajectory::duration() const {
   return pieces_.empty() ? 0.0 : pieces_.back().t0 + pieces_.back().duration;
 }
@@ -118,7 +143,31 @@ TrajectorySample PiecewiseTrajectory::sample(double t) const {
   auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
                              [](double time, const TrajectoryPiece& p) { return time < p.t0; });
   const TrajectoryPiece& p = *std::prev(it == pieces_.begin() ? std::next(it) : it);
-  if (p.trapezoid) {
+  if (p.trapezoid && p.p0 == p.p1) {  // a turn in place (append_turn): the profile in yaw
+    const double turn = p.yaw1 - p.yaw0;
+    const double sign = turn < 0 ? -1.0 : 1.0;
+    const double local = std::clamp(t - p.t0, 0.0, p.duration);
+    double angle, rate;
+    if (local < p.t_accel) {
+      angle = 0.5 * p.accel * local * local;
+      rate = p.accel * local;
+    } else if (local < p.t_accel + p.t_cruise) {
+      angle = 0.5 * p.accel * p.t_accel * p.t_accel + p.v_peak * (local - p.t_accel);
+      rate = p.v_peak;
+    } else {
+      const double b = local - p.t_accel - p.t_cruise;
+      angle = 0.5 * p.accel * p.t_accel * p.t_accel + p.v_peak * p.t_cruise + p.v_peak * b -
+              0.5 * p.accel * b * b;
+      rate = std::max(0.0, p.v_peak - p.accel * b);
+    }
+    angle = std::clamp(angle, 0.0, std::abs(turn));
+    s.position = p.p0;
+    s.velocity.setZero();
+    s.acceleration.setZero();
+    s.yaw = wrap_pi(p.yaw0 + sign * angle);
+    s.yaw_rate = sign * rate;
+    s.modality = p.modality;
+  } else if (p.trapezoid) {
     const double local = std::clamp(t - p.t0, 0.0, p.duration);
     const double L = (p.p1 - p.p0).norm();
     const Eigen::Vector3d u = L > 0 ? Eigen::Vector3d((p.p1 - p.p0) / L) : Eigen::Vector3d::Zero();

@@ -27,7 +27,8 @@ struct TrajectoryPiece {
   double yaw0 = 0, yaw1 = 0;  ///< yaw1 - yaw0 is the (shortest) turn of the piece
   vehicle::Modality modality = vehicle::Modality::kTerrestrial;
   /// A segment of a run (append_run): trapezoidal from speed v0 to v1 with acceleration
-  /// `accel`, cruising at `v_peak` (the other fields below); else a minimum-jerk piece.
+  /// `accel`, cruising at `v_peak` (the other fields below); for a turn in place (p0 == p1,
+  /// append_turn) the same profile in yaw (rad, rad/s, rad/s^2). Else a minimum-jerk piece.
   bool trapezoid = false;
   double v0 = 0, v1 = 0, v_peak = 0, accel = 0;
   double t_accel = 0, t_cruise = 0;  ///< phase durations (the braking phase is the rest)
@@ -55,6 +56,12 @@ class PiecewiseTrajectory final : public BimodalTrajectory {
   void append_run(const Eigen::Vector3d& from, const std::vector<Eigen::Vector3d>& points, double yaw0,
                   double yaw1, vehicle::Modality modality, const PieceLimits& limits,
                   double v_start = 0.0);
+
+  /// Appends a turn in place at the current end (or at `at` from `yaw0` for the first piece) to
+  /// `yaw1` (the shortest way), at full yaw rate between two yaw-acceleration ramps (a
+  /// trapezoid in yaw: a minimum-jerk turn takes about twice as long).
+  void append_turn(const Eigen::Vector3d& at, double yaw0, double yaw1, vehicle::Modality modality,
+                   const PieceLimits& limits);
 
   [[nodiscard]] double duration() const override;
   [[nodiscard]] TrajectorySample sample(double t) const override;

@@ -150,3 +150,42 @@ TEST(PiecewiseTrajectoryTest, RunKeepsMovingThroughVerticesWithinTheLimits) {
 
 }  // namespace
 }  // namespace tabv::algorithms
+
+namespace tabv::algorithms {
+namespace {
+
+// A turn in place is a trapezoid in yaw: ramp at the yaw acceleration limit, cruise at the
+// yaw-rate limit, ramp down; the closed-form duration is turn / w + w / a (w^2 / a <= turn),
+// against 1.875 turn / w for a minimum-jerk turn. Short turns never reach full rate.
+TEST(PiecewiseTrajectoryTest, TurnInPlaceIsATrapezoidInYaw) {
+  const PieceLimits l{.max_speed_mps = 0.5, .max_accel_mps2 = 1.0, .max_yaw_rate_radps = 1.0,
+                      .max_yaw_accel_radps2 = 3.0};
+  const Eigen::Vector3d at(1, 2, 0.1);
+  PiecewiseTrajectory t;
+  t.append_turn(at, 0.2, 0.2 - 3.0, Modality::kTerrestrial, l);  // 3 rad clockwise
+  EXPECT_NEAR(t.duration(), 3.0 / 1.0 + 1.0 / 3.0, 1e-12);
+  EXPECT_LT(t.duration(), min_jerk_duration(0.0, 3.0, l));
+  double peak = 0.0;
+  double prev = 0.2;
+  for (double s = 0.0; s <= t.duration(); s += 0.001) {
+    const TrajectorySample x = t.sample(s);
+    EXPECT_EQ(x.position, at);
+    EXPECT_EQ(x.velocity.norm(), 0.0);
+    EXPECT_LE(x.yaw_rate, 1e-12);  // clockwise all the way
+    peak = std::max(peak, std::abs(x.yaw_rate));
+    EXPECT_LE(std::abs(wrap_pi(x.yaw - prev)), 1.0 * 0.001 + 1e-9);  // never faster than w
+    prev = x.yaw;
+  }
+  EXPECT_NEAR(peak, 1.0, 1e-9);
+  EXPECT_NEAR(wrap_pi(t.sample(t.duration()).yaw - (0.2 - 3.0)), 0.0, 1e-12);
+  EXPECT_EQ(t.sample(t.duration()).yaw_rate, 0.0);
+
+  PiecewiseTrajectory short_turn;  // 0.12 rad < w^2 / a: a triangle, peak sqrt(turn a)
+  short_turn.append_turn(at, 0.0, 0.12, Modality::kTerrestrial, l);
+  EXPECT_NEAR(short_turn.duration(), 2.0 * std::sqrt(0.12 / 3.0), 1e-12);
+  EXPECT_NEAR(short_turn.sample(short_turn.duration() / 2).yaw_rate, std::sqrt(0.12 * 3.0), 1e-9);
+  EXPECT_NEAR(short_turn.sample(short_turn.duration()).yaw, 0.12, 1e-12);
+}
+
+}  // namespace
+}  // namespace tabv::algorithms

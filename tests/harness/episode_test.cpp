@@ -58,14 +58,20 @@ TEST_P(TightEnergy, VehicleReturnsHomeWithEnergyRemaining) {
 
 INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(80.0, 120.0, 200.0));
 
-// At E = 150 the other budget exit comes first, Supp. 4 i (`no_valid_node`: every cluster
-// pruned by Sec. V-E, none can be visited with enough left to return): home all the same.
+// The other budget exit, Supp. 4 i (`no_valid_node`: every cluster pruned by Sec. V-E, none
+// can be visited with enough left to return), comes first for some budgets in this range
+// (which ones shifts with the vehicle's behaviour): those runs end home with energy left too.
 TEST(EpisodeTest, NoValidNodeExitAlsoEndsHomeWithEnergyRemaining) {
-  const EpisodeResult e = run("two_rooms.toml", "bm-mcts", 150, 600);
-  EXPECT_EQ(e.summary.exit_reason, "no_valid_node");
-  EXPECT_TRUE(e.summary.returned_home);
-  EXPECT_GE(e.summary.energy_remaining, 0.0);
-  expect_energy_identity(e.summary);
+  int no_valid_node = 0;
+  for (const double energy : {130.0, 150.0, 160.0, 170.0, 200.0}) {
+    const EpisodeResult e = run("two_rooms.toml", "bm-mcts", energy, 600);
+    SCOPED_TRACE("E = " + std::to_string(energy) + ": " + e.summary.exit_reason);
+    no_valid_node += e.summary.exit_reason == "no_valid_node";
+    EXPECT_TRUE(e.summary.returned_home);
+    EXPECT_GE(e.summary.energy_remaining, 0.0);
+    expect_energy_identity(e.summary);
+  }
+  EXPECT_GE(no_valid_node, 1);
 }
 
 // Time is soft (paper-gaps): a tight time budget also returns, with the overrun visible.
