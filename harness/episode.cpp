@@ -316,7 +316,7 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
       // The slack between the budget left and the cost home shrinks by at most 2 s per second
       // (a second spent, and a second more to come back, flying or rolling away at full speed)
       // and 2 P_A energy per second: the return check must run again before it can be gone.
-      budget_check_t = tabv.time_s() + std::max(0.1, std::min(slack_s / 2.0, slack_e / (2.0 * p_air)));
+      budget_check_t = tabv.time_s() + std::max(o.min_budget_check_s, std::min(slack_s / 2.0, slack_e / (2.0 * p_air)));
       DecisionRow row;
       row.plan_ms = decide_ms;
       row.motion_ms = home_check_ms;

@@ -62,6 +62,10 @@ struct EpisodeOptions {
   /// and returns when neither fits what is left with home_plan_margin. Chosen: the estimate
   /// alone let tight-time runs end 2-10% over T (2026-12-12).
   double exact_home_window_s = 20.0;
+  /// The return check reruns before the slack home can be gone, but not more often than this,
+  /// s (each check is a planner decision). The slack shrinks by at most 2 s per second, so this
+  /// may cost up to twice as much slack; home_plan_margin's second covers it.
+  double min_budget_check_s = 0.5;
   /// Margin on a planned way home for tracking (the controllers lag and brake): x factor, plus
   /// this many seconds (and seconds of P_A in energy).
   struct HomePlanMargin {
