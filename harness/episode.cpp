@@ -232,9 +232,8 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
 
   const algorithms::MotionGoal home_goal{home_sensor, 0.0, Modality::kTerrestrial, /*any_yaw=*/true};
   auto plan_home = [&](DecisionRow& row) {
-    const algorithms::MotionGoal& home = home_goal;
     const auto t0 = Clock::now();
-    auto plan = motion.plan(motion_start(), home);
+    auto plan = motion.plan(motion_start(), home_goal);
     row.motion_status = algorithms::to_string(plan.status);
     // Supp. 4 ii brings the vehicle home within both budgets, but the motion planner's cost
     // is energy (Supp. 2): it rolls wherever it can, at half the aerial speed. When rolling
@@ -244,7 +243,7 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
     // at E = 800, T = 100 rolled home for 105 s from 38 s left, 2026-12-12.)
     const algorithms::Budget left = remaining();
     if (!motion.options().terrestrial_only && !(plan.ok() && plan.trajectory->duration() <= left.time_s)) {
-      auto fastest = motion.plan(motion_start(), home, algorithms::MotionObjective::kTime);
+      auto fastest = motion.plan(motion_start(), home_goal, algorithms::MotionObjective::kTime);
       if (fastest.ok() && (!plan.ok() || fastest.trajectory->duration() < plan.trajectory->duration()) &&
           algorithms::trajectory_energy(*fastest.trajectory, params) <= left.energy) {
         plan = std::move(fastest);
@@ -261,6 +260,27 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
       hold = vehicle::Command::hold(tabv.modality(), tabv.state().body.position, yaw_of(tabv.state().body.pose()));
     }
     ++home_attempts;
+  };
+
+  // Near the end of a budget the planner's estimate home is made exact: the (time, energy)
+  // slack of the best real way home from here (the motion planner's least-energy one, else its
+  // fastest) with a margin for tracking, or nullopt when there is no way home yet. Supp. 4 ii's
+  // check on what the vehicle will actually fly.
+  auto planned_home_slack = [&]() -> std::optional<std::pair<double, double>> {
+    const algorithms::Budget left = remaining();
+    const double p_air = planner_options.common.vehicle.power_aerial;
+    std::optional<std::pair<double, double>> best;
+    for (const auto objective : {algorithms::MotionObjective::kEnergy, algorithms::MotionObjective::kTime}) {
+      const auto way = motion.plan(motion_start(), home_goal, objective);
+      if (!way.ok()) continue;
+      const double ws = left.time_s - (o.home_plan_margin.factor * way.trajectory->duration() +
+                                       o.home_plan_margin.seconds);
+      const double we = left.energy - (o.home_plan_margin.factor * algorithms::trajectory_energy(*way.trajectory, params) +
+                                       o.home_plan_margin.seconds * p_air);
+      if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air)) best = {ws, we};
+      if (ws > 0.0 && we > 0.0) break;  // the least-energy way fits: no need for the fastest
+    }
+    return best;
   };
 
   auto decide = [&]() {
@@ -284,31 +304,16 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
       double slack_s = budget.time_s - d.home_cost.time_s;
       double slack_e = budget.energy - d.home_cost.energy;
       const double p_air = planner_options.common.vehicle.power_aerial;
-      // Near the end the estimate is made exact: a real way home from here (the motion
-      // planner's least-energy one, else its fastest) must still fit, with a margin for
-      // tracking; when none does, the vehicle returns now (Supp. 4 ii's check on what it will
-      // actually fly). Its time is motion planning, not the planner's decision.
       const auto t_home = Clock::now();
       if (d.is_goto() && (slack_s < o.exact_home_window_s || slack_e < o.exact_home_window_s * p_air)) {
-        const algorithms::Budget left = remaining();
-        std::optional<std::pair<double, double>> best;  // (time, energy) slack of the best way home
-        for (const auto objective : {algorithms::MotionObjective::kEnergy, algorithms::MotionObjective::kTime}) {
-          const auto way = motion.plan(motion_start(), home_goal, objective);
-          if (!way.ok()) continue;
-          const double ws = left.time_s - (o.home_plan_margin.factor * way.trajectory->duration() +
-                                           o.home_plan_margin.seconds);
-          const double we = left.energy - (o.home_plan_margin.factor * algorithms::trajectory_energy(*way.trajectory, params) +
-                                           o.home_plan_margin.seconds * p_air);
-          if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air)) best = {ws, we};
-          if (ws > 0.0 && we > 0.0) break;  // the least-energy way fits: no need for the fastest
-        }
-        if (best) {
-          slack_s = std::min(slack_s, best->first);
-          slack_e = std::min(slack_e, best->second);
-          if (best->first <= 0.0 || best->second <= 0.0) {
+        if (const auto exact = planned_home_slack()) {
+          slack_s = std::min(slack_s, exact->first);
+          slack_e = std::min(slack_e, exact->second);
+          if (exact->first <= 0.0 || exact->second <= 0.0) {  // no way home fits any more
             d.kind = algorithms::DecisionKind::kReturnHome;
             d.reason = algorithms::DecisionReason::kBudgetReturn;
             d.branch.clear();
+            d.diagnostics.expected_energy_remaining = d.diagnostics.expected_time_remaining_s = std::nan("");
           }
         }
       }
