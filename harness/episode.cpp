@@ -245,7 +245,7 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
     if (!motion.options().terrestrial_only && !(plan.ok() && plan.trajectory->duration() <= left.time_s)) {
       auto fastest = motion.plan(motion_start(), home_goal, algorithms::MotionObjective::kTime);
       if (fastest.ok() && (!plan.ok() || fastest.trajectory->duration() < plan.trajectory->duration()) &&
-          algorithms::trajectory_energy(*fastest.trajectory, params) <= left.energy) {
+          algorithms::trajectory_energy(*fastest.trajectory, params, tabv.modality()) <= left.energy) {
         plan = std::move(fastest);
         row.motion_status = "ok_fastest";
       }
@@ -275,7 +275,7 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
       if (!way.ok()) continue;
       const double ws = left.time_s - (o.home_plan_margin.factor * way.trajectory->duration() +
                                        o.home_plan_margin.seconds);
-      const double we = left.energy - (o.home_plan_margin.factor * algorithms::trajectory_energy(*way.trajectory, params) +
+      const double we = left.energy - (o.home_plan_margin.factor * algorithms::trajectory_energy(*way.trajectory, params, tabv.modality()) +
                                        o.home_plan_margin.seconds * p_air);
       if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air)) best = {ws, we};
       if (ws > 0.0 && we > 0.0) break;  // the least-energy way fits: no need for the fastest

@@ -237,7 +237,7 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
       double target = j + 1 == found.path.size() && !goal.any_yaw ? goal.yaw : yaw;
       // A flight that lands turns, while it flies, to the heading of the drive after the
       // landing: the turn is free in the air (spread over the flight, no extra time), while
-      // on the wheels it is a stop and a turn in place (a 180 deg turn ~5 s).
+      // on the wheels it is a stop and a turn in place (a 180 deg turn 3.5 s).
       if (j + 1 < found.path.size()) {
         std::size_t k = j + 1;
         while (k + 1 < found.path.size() && found.path[k + 1].modality == found.path[j + 1].modality) ++k;
@@ -282,14 +282,14 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
 }
 
 double trajectory_energy(const BimodalTrajectory& trajectory, const vehicle::VehicleParams& params,
-                         double step_s) {
+                         Modality start, double step_s) {
   if (!(step_s > 0.0)) throw std::invalid_argument("trajectory_energy: step_s must be positive");
   // The planner's own trajectories: by piece, exactly, a landing (the piece that commands the
   // terrestrial modality after an aerial one) metered as aerial, as the vehicle meters it
   // until touchdown (paper-gaps: "take-off and landing ... are metered as aerial").
   if (const auto* pw = dynamic_cast<const PiecewiseTrajectory*>(&trajectory)) {
     double energy = 0.0;
-    Modality before = pw->pieces().empty() ? Modality::kTerrestrial : pw->pieces().front().modality;
+    Modality before = start;
     for (const TrajectoryPiece& piece : pw->pieces()) {
       const bool air = piece.modality == Modality::kAerial || before == Modality::kAerial;
       energy += (air ? params.power_aerial : params.power_terrestrial) * piece.duration;
@@ -298,7 +298,7 @@ double trajectory_energy(const BimodalTrajectory& trajectory, const vehicle::Veh
     return energy;
   }
   const double duration = trajectory.duration();
-  double energy = 0.0;
+  double energy = 0.0;  // by the setpoints' modality alone (a landing as it is commanded)
   for (double t = 0.0; t < duration; t += step_s) {
     const double dt = std::min(step_s, duration - t);
     const bool air = trajectory.sample(t + 0.5 * dt).modality == Modality::kAerial;

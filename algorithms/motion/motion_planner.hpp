@@ -149,9 +149,12 @@ class BimodalMotionPlanner {
 };
 
 /// The energy following a trajectory meters by eq. (3)-(4)'s power terms: P_T or P_A by the
-/// modality commanded, a landing aerial until it ends (the planner's PiecewiseTrajectory: by
-/// piece; any other trajectory: its setpoints sampled every `step_s`).
+/// modality commanded, a landing aerial until it ends, `start` the modality the vehicle is in
+/// when it starts (a plan from the air may begin with its landing). The planner's
+/// PiecewiseTrajectory: by piece; any other trajectory: by its setpoints' modality alone,
+/// sampled every `step_s` (`start` unused, a landing counted as commanded).
 [[nodiscard]] double trajectory_energy(const BimodalTrajectory& trajectory,
-                                       const vehicle::VehicleParams& params, double step_s = 0.05);
+                                       const vehicle::VehicleParams& params,
+                                       vehicle::Modality start, double step_s = 0.05);
 
 }  // namespace tabv::algorithms

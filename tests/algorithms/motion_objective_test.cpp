@@ -27,10 +27,12 @@ const PiecewiseTrajectory& pieces_of(const algorithms::MotionPlan& plan) {
   return *pw;
 }
 
-/// Energy from the pieces: P_T or P_A by modality, a landing (terrestrial after aerial) aerial.
-double energy_by_pieces(const PiecewiseTrajectory& traj, const vehicle::VehicleParams& p) {
+/// Energy from the pieces: P_T or P_A by modality, a landing (terrestrial after aerial, or first
+/// from the air) aerial.
+double energy_by_pieces(const PiecewiseTrajectory& traj, const vehicle::VehicleParams& p,
+                        bool start_in_air = false) {
   double e = 0.0;
-  bool was_air = false;
+  bool was_air = start_in_air;
   for (const auto& piece : traj.pieces()) {
     const bool air = piece.modality == Modality::kAerial;
     e += (air || was_air ? p.power_aerial : p.power_terrestrial) * piece.duration;
@@ -64,8 +66,8 @@ TEST(MotionObjectiveTest, FastestFliesOverWhatTheLeastEnergyWayDrivesRound) {
   EXPECT_FALSE(xc.any(Modality::kAerial));
   EXPECT_TRUE(xf.any(Modality::kAerial));
   EXPECT_LT(fast.trajectory->duration(), cheap.trajectory->duration());
-  EXPECT_LT(trajectory_energy(*cheap.trajectory, w->params()),
-            trajectory_energy(*fast.trajectory, w->params()));
+  EXPECT_LT(trajectory_energy(*cheap.trajectory, w->params(), Modality::kTerrestrial),
+            trajectory_energy(*fast.trajectory, w->params(), Modality::kTerrestrial));
   for (const Sampled* x : {&xc, &xf}) {
     EXPECT_TRUE(stays_safe(*x, *w, kMargin));
     EXPECT_TRUE(respects_limits(*x, w->params()));
@@ -83,15 +85,23 @@ TEST(MotionObjectiveTest, TrajectoryEnergyIsPowerTimesTimePerModality) {
   // Rolling only: P_T x duration.
   const auto drive = w->planner().plan(w->rolling({10, 15, 1}, 2.0), w->ground_goal({5, 25, 1}));
   ASSERT_TRUE(drive.ok());
-  EXPECT_NEAR(trajectory_energy(*drive.trajectory, p), p.power_terrestrial * drive.trajectory->duration(),
+  EXPECT_NEAR(trajectory_energy(*drive.trajectory, p, Modality::kTerrestrial), p.power_terrestrial * drive.trajectory->duration(),
               1e-9);
   // Over the wall: take-off, flight and landing at P_A, the drives at P_T.
   const auto over = w->planner().plan(w->rolling({10, 15, 1}), w->ground_goal({30, 15, 1}));
   ASSERT_TRUE(over.ok());
-  const double e = trajectory_energy(*over.trajectory, p);
+  const double e = trajectory_energy(*over.trajectory, p, Modality::kTerrestrial);
   EXPECT_NEAR(e, energy_by_pieces(pieces_of(over), p), 1e-9);
   EXPECT_GT(e, p.power_terrestrial * over.trajectory->duration());
   EXPECT_LT(e, p.power_aerial * over.trajectory->duration());
+  // From the air just above the ground: the plan starts with its landing, metered aerial.
+  const auto down = w->planner().plan(w->flying({1.05, 1.55, 0.65}), w->ground_goal({15, 15, 1}));
+  ASSERT_TRUE(down.ok());
+  ASSERT_EQ(pieces_of(down).pieces().front().modality, Modality::kTerrestrial) << "lands first";
+  const double from_air = trajectory_energy(*down.trajectory, p, Modality::kAerial);
+  EXPECT_NEAR(from_air, energy_by_pieces(pieces_of(down), p, /*start_in_air=*/true), 1e-9);
+  EXPECT_NEAR(from_air - trajectory_energy(*down.trajectory, p, Modality::kTerrestrial),
+              (p.power_aerial - p.power_terrestrial) * pieces_of(down).pieces().front().duration, 1e-9);
 }
 
 // A goal whose heading does not matter ends with the drive: no turn in place at the end.
