@@ -231,10 +231,25 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
   };
 
   const algorithms::MotionGoal home_goal{home_sensor, 0.0, Modality::kTerrestrial, /*any_yaw=*/true};
+  // A way home from here, planned by `objective`, with the time and energy following it takes.
+  struct WayHome {
+    algorithms::MotionPlan plan;
+    double time_s = 0.0, energy = 0.0;
+  };
+  auto way_home = [&](algorithms::MotionObjective objective) {
+    WayHome way{motion.plan(motion_start(), home_goal, objective)};
+    if (way.plan.ok()) {
+      way.time_s = way.plan.trajectory->duration();
+      way.energy = algorithms::trajectory_energy(*way.plan.trajectory, params, tabv.modality());
+    }
+    return way;
+  };
+  const algorithms::MotionObjective least_energy = motion.options().objective;  // Supp. 2's
+
   auto plan_home = [&](DecisionRow& row) {
     const auto t0 = Clock::now();
-    auto plan = motion.plan(motion_start(), home_goal);
-    row.motion_status = algorithms::to_string(plan.status);
+    WayHome way = way_home(least_energy);
+    row.motion_status = algorithms::to_string(way.plan.status);
     // Supp. 4 ii brings the vehicle home within both budgets, but the motion planner's cost
     // is energy (Supp. 2): it rolls wherever it can, at half the aerial speed. When rolling
     // home would outlast the time left, the fastest way is planned too and taken if it is
@@ -242,17 +257,16 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
     // modalities of the way out (ReturnLegs), flights included. (Without it large_two_story
     // at E = 800, T = 100 rolled home for 105 s from 38 s left, 2026-12-12.)
     const algorithms::Budget left = remaining();
-    if (!motion.options().terrestrial_only && !(plan.ok() && plan.trajectory->duration() <= left.time_s)) {
-      auto fastest = motion.plan(motion_start(), home_goal, algorithms::MotionObjective::kTime);
-      if (fastest.ok() && (!plan.ok() || fastest.trajectory->duration() < plan.trajectory->duration()) &&
-          algorithms::trajectory_energy(*fastest.trajectory, params, tabv.modality()) <= left.energy) {
-        plan = std::move(fastest);
+    if (!motion.options().terrestrial_only && !(way.plan.ok() && way.time_s <= left.time_s)) {
+      WayHome fastest = way_home(algorithms::MotionObjective::kTime);
+      if (fastest.plan.ok() && (!way.plan.ok() || fastest.time_s < way.time_s) && fastest.energy <= left.energy) {
+        way = std::move(fastest);
         row.motion_status = "ok_fastest";
       }
     }
     row.motion_ms += ms_since(t0);
-    if (plan.ok()) {
-      trajectory = std::move(plan.trajectory);
+    if (way.plan.ok()) {
+      trajectory = std::move(way.plan.trajectory);
       trajectory_t0 = tabv.time_s();
     } else {
       // No way home from here yet: stop (not carry on towards the last goal) and retry soon.
@@ -269,14 +283,13 @@ EpisodeResult run_episode(const EpisodeOptions& o) {
   auto planned_home_slack = [&]() -> std::optional<std::pair<double, double>> {
     const algorithms::Budget left = remaining();
     const double p_air = planner_options.common.vehicle.power_aerial;
+    const auto& margin = o.home_plan_margin;
     std::optional<std::pair<double, double>> best;
-    for (const auto objective : {algorithms::MotionObjective::kEnergy, algorithms::MotionObjective::kTime}) {
-      const auto way = motion.plan(motion_start(), home_goal, objective);
-      if (!way.ok()) continue;
-      const double ws = left.time_s - (o.home_plan_margin.factor * way.trajectory->duration() +
-                                       o.home_plan_margin.seconds);
-      const double we = left.energy - (o.home_plan_margin.factor * algorithms::trajectory_energy(*way.trajectory, params, tabv.modality()) +
-                                       o.home_plan_margin.seconds * p_air);
+    for (const auto objective : {least_energy, algorithms::MotionObjective::kTime}) {
+      const WayHome way = way_home(objective);
+      if (!way.plan.ok()) continue;
+      const double ws = left.time_s - (margin.factor * way.time_s + margin.seconds);
+      const double we = left.energy - (margin.factor * way.energy + margin.seconds * p_air);
       if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air)) best = {ws, we};
       if (ws > 0.0 && we > 0.0) break;  // the least-energy way fits: no need for the fastest
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -192,31 +193,53 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
     return p.modality == Modality::kAerial ? a == b : a.head<2>() == b.head<2>();
   };
 
-  std::size_t i = 0;
-  while (i < found.path.size()) {
+  // The path as runs of one modality, each with its vertices after shortcutting (what is
+  // driven or flown to); the first run starts from where the vehicle is, not its cell's centre.
+  struct Run {
+    std::size_t first = 0;  // index into found.path
+    Modality modality = Modality::kTerrestrial;
+    std::vector<Eigen::Vector3d> points;
+  };
+  std::vector<Run> runs;
+  for (std::size_t i = 0; i < found.path.size();) {
     std::size_t j = i;
     while (j + 1 < found.path.size() && found.path[j + 1].modality == found.path[i].modality) ++j;
-    const Modality m = found.path[i].modality;
+    Run run{i, found.path[i].modality, {}};
+    for (const std::int32_t v : shortcut.simplify(found.path, i, j))
+      run.points.push_back(shortcut.position({v, run.modality}));
+    if (i == 0 && in_start_cell(found.path[0])) run.points.erase(run.points.begin());
+    runs.push_back(std::move(run));
+    i = j + 1;
+  }
+  // The heading of a drive's first move of 2 cm or more from where it starts (its landing).
+  const auto first_heading = [&](const Run& drive) -> std::optional<double> {
+    const Eigen::Vector3d landing = shortcut.position(found.path[drive.first]);
+    for (const Eigen::Vector3d& p : drive.points) {
+      const Eigen::Vector3d d = p - landing;
+      if (d.head<2>().norm() >= 0.02) return std::atan2(d.y(), d.x());
+    }
+    return std::nullopt;
+  };
+
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const Run& run = runs[r];
+    const Modality m = run.modality;
     const PieceLimits& limits = m == Modality::kAerial ? air_limits : ground_limits;
     if (m != mode) {
       // A take-off rises to the take-off cell; a landing descends onto the ground cell: the
       // controller's transitions (straight up / straight down), given time to happen.
-      const Eigen::Vector3d p = shortcut.position(found.path[i]);
+      const Eigen::Vector3d p = shortcut.position(found.path[run.first]);
       if (m == Modality::kAerial)
         add(p, yaw, Modality::kAerial, air_limits, options_.takeoff_hold_s);
       else
         add(p, yaw, Modality::kTerrestrial, ground_limits, options_.landing_hold_s);
     }
-    std::vector<Eigen::Vector3d> points;
-    for (const std::int32_t v : shortcut.simplify(found.path, i, j))
-      points.push_back(shortcut.position({v, m}));
-    if (i == 0 && in_start_cell(found.path[0])) points.erase(points.begin());
 
     if (m == Modality::kTerrestrial) {
       // Nonholonomic: turn in place to the piece's heading, then drive straight along it, at
       // full speed between an acceleration and a braking ramp (a trapezoid, as flights are:
       // a minimum-jerk drive averages about half the top speed).
-      for (const Eigen::Vector3d& p : points) {
+      for (const Eigen::Vector3d& p : run.points) {
         const Eigen::Vector3d d = p - here;
         if (d.head<2>().norm() < 0.02) continue;
         const double heading = std::atan2(d.y(), d.x());
@@ -233,25 +256,15 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
     } else {
       // Bimodal yaw planning (Sec. VI): in the air the yaw is free of the path, so the turn is
       // spread over the flight in proportion to distance: toward the viewpoint's yaw on the
-      // last flight, toward the next drive's heading on a flight that lands again.
-      double target = j + 1 == found.path.size() && !goal.any_yaw ? goal.yaw : yaw;
-      // A flight that lands turns, while it flies, to the heading of the drive after the
-      // landing: the turn is free in the air (spread over the flight, no extra time), while
-      // on the wheels it is a stop and a turn in place (a 180 deg turn 3.5 s).
-      if (j + 1 < found.path.size()) {
-        std::size_t k = j + 1;
-        while (k + 1 < found.path.size() && found.path[k + 1].modality == found.path[j + 1].modality) ++k;
-        const Eigen::Vector3d landing = shortcut.position(found.path[j + 1]);
-        for (const std::int32_t v : shortcut.simplify(found.path, j + 1, k)) {
-          const Eigen::Vector3d d = shortcut.position({v, found.path[j + 1].modality}) - landing;
-          if (d.head<2>().norm() < 0.02) continue;
-          target = std::atan2(d.y(), d.x());
-          break;
-        }
-      }
+      // last flight; on a flight that lands, toward the heading of the drive after the
+      // landing (free in the air, while on the wheels it is a stop and a turn in place: a
+      // 180 deg turn 3.5 s).
+      double target = r + 1 == runs.size() && !goal.any_yaw ? goal.yaw : yaw;
+      if (r + 1 < runs.size())
+        if (const auto heading = first_heading(runs[r + 1])) target = *heading;
       const double turn = wrap_pi(target - yaw);
       std::vector<Eigen::Vector3d> legs;  // the vertices actually flown to (moves of >= 2 cm)
-      for (const Eigen::Vector3d& p : points) {
+      for (const Eigen::Vector3d& p : run.points) {
         const double len = (p - (legs.empty() ? here : legs.back())).norm();
         if (len < 0.02) continue;
         legs.push_back(p);
@@ -269,7 +282,6 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
         mode = m;
       }
     }
-    i = j + 1;
   }
   // Face the viewpoint (in place; on the wheels a turn in place, in the air a hover turn).
   const PieceLimits& end_limits = mode == Modality::kAerial ? air_limits : ground_limits;
@@ -282,27 +294,19 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
 }
 
 double trajectory_energy(const BimodalTrajectory& trajectory, const vehicle::VehicleParams& params,
-                         Modality start, double step_s) {
-  if (!(step_s > 0.0)) throw std::invalid_argument("trajectory_energy: step_s must be positive");
-  // The planner's own trajectories: by piece, exactly, a landing (the piece that commands the
-  // terrestrial modality after an aerial one) metered as aerial, as the vehicle meters it
-  // until touchdown (paper-gaps: "take-off and landing ... are metered as aerial").
-  if (const auto* pw = dynamic_cast<const PiecewiseTrajectory*>(&trajectory)) {
-    double energy = 0.0;
-    Modality before = start;
-    for (const TrajectoryPiece& piece : pw->pieces()) {
-      const bool air = piece.modality == Modality::kAerial || before == Modality::kAerial;
-      energy += (air ? params.power_aerial : params.power_terrestrial) * piece.duration;
-      before = piece.modality;
-    }
-    return energy;
-  }
-  const double duration = trajectory.duration();
-  double energy = 0.0;  // by the setpoints' modality alone (a landing as it is commanded)
-  for (double t = 0.0; t < duration; t += step_s) {
-    const double dt = std::min(step_s, duration - t);
-    const bool air = trajectory.sample(t + 0.5 * dt).modality == Modality::kAerial;
-    energy += (air ? params.power_aerial : params.power_terrestrial) * dt;
+                         Modality start) {
+  const auto* pw = dynamic_cast<const PiecewiseTrajectory*>(&trajectory);
+  if (pw == nullptr)
+    throw std::invalid_argument("trajectory_energy: not a trajectory of this planner (PiecewiseTrajectory)");
+  // By piece, exactly: a landing (the piece that commands the terrestrial modality after an
+  // aerial one, or first from the air) is metered aerial, as the vehicle meters it until
+  // touchdown (paper-gaps: "take-off and landing ... are metered as aerial").
+  double energy = 0.0;
+  Modality before = start;
+  for (const TrajectoryPiece& piece : pw->pieces()) {
+    const bool air = piece.modality == Modality::kAerial || before == Modality::kAerial;
+    energy += (air ? params.power_aerial : params.power_terrestrial) * piece.duration;
+    before = piece.modality;
   }
   return energy;
 }

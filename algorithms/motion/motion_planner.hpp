@@ -148,13 +148,11 @@ class BimodalMotionPlanner {
   std::unique_ptr<SearchScratch> scratch_;  ///< search state reused by every plan()
 };
 
-/// The energy following a trajectory meters by eq. (3)-(4)'s power terms: P_T or P_A by the
-/// modality commanded, a landing aerial until it ends, `start` the modality the vehicle is in
-/// when it starts (a plan from the air may begin with its landing). The planner's
-/// PiecewiseTrajectory: by piece; any other trajectory: by its setpoints' modality alone,
-/// sampled every `step_s` (`start` unused, a landing counted as commanded).
+/// The energy following one of this planner's trajectories meters by eq. (3)-(4)'s power
+/// terms: P_T or P_A by the modality commanded, a landing aerial until it ends, `start` the
+/// modality the vehicle is in when it starts (a plan from the air may begin with its landing).
+/// Throws std::invalid_argument for a trajectory that is not a PiecewiseTrajectory.
 [[nodiscard]] double trajectory_energy(const BimodalTrajectory& trajectory,
-                                       const vehicle::VehicleParams& params,
-                                       vehicle::Modality start, double step_s = 0.05);
+                                       const vehicle::VehicleParams& params, vehicle::Modality start);
 
 }  // namespace tabv::algorithms

@@ -37,6 +37,15 @@ struct Scene {
     for (int i = 10; i >= 0; --i)
       upper.push_back(graph.add_node({0.55 + i, 3.05, 0.35}, Modality::kTerrestrial));
   }
+  /// Marks a box occupied and updates the ground and the inflated views with it (as the
+  /// exploration stack does after a scan); returns the map update.
+  MapUpdate occupy(const test::CellBox& box) {
+    VoxelPainter p(grid);
+    p.occupied(box);
+    const MapUpdate mu = p.apply(grid);
+    views.update(mu, ground.update(mu));
+    return mu;
+  }
   MapPathEstimator estimator(PathEstimateOptions o = {}) {
     o.home = graph.node(lower.front()).position;
     return MapPathEstimator(views, graph, o);
@@ -124,10 +133,7 @@ TEST(MapPathEstimatorTest, TerrestrialNeedsOneGroundSegment) {
   EXPECT_EQ(e.stage, EstimateStage::kVoxel);
   EXPECT_NEAR(e.length_m, 0.1 * 2.0 * (5.0 * std::sqrt(2.0) + 1.0), 1e-5);
   // A point over a table top (its own small segment): no terrestrial path; aerial is fine.
-  VoxelPainter p(s.grid);
-  p.occupied({{40, 5, 1}, {49, 14, 4}});  // a 1 x 1 m table block, top at z = 4
-  const MapUpdate mu = p.apply(s.grid);
-  s.views.update(mu, s.ground.update(mu));
+  s.occupy({{40, 5, 1}, {49, 14, 4}});  // a 1 x 1 m table block, top at z = 4
   const std::int32_t top = s.grid.cell_to_index({45, 10, 5});
   ASSERT_TRUE(s.ground.is_ground(top));
   ASSERT_NE(s.ground.segment_id(top), s.ground.segment_id(lo));
@@ -151,10 +157,7 @@ TEST(MapPathEstimatorTest, GroupLengthsAreCachedUntilTheirClusterIsInvalidated) 
   EXPECT_EQ(est.cache_size(), 2u);
 
   // The map changes (the gap past the wall closes): the cache still answers...
-  VoxelPainter p(s.grid);
-  p.occupied({{100, 20, 1}, {119, 20, 11}});
-  const MapUpdate mu = p.apply(s.grid);
-  s.views.update(mu, s.ground.update(mu));
+  const MapUpdate mu = s.occupy({{100, 20, 1}, {119, 20, 11}});
   est.note_changed_cells(mu.changed);  // as ExplorationStack does after every update
   EXPECT_DOUBLE_EQ(est.group_length(3, a, 7, b, CostModality::kAerial), first);
   // ...until cluster 7 changes: then the estimate is recomputed (now via the topo-graph, whose
@@ -204,18 +207,12 @@ TEST(MapPathEstimatorTest, RememberedAerialSearchesMatchAFreshEstimatorAcrossMap
   EXPECT_DOUBLE_EQ(est.length(a, b, CostModality::kAerial), before);
   EXPECT_EQ(est.stage_i_hits(), 1);
   // A change far away (more than the search box and the inflation radius): still remembered.
-  VoxelPainter far(s.grid);
-  far.occupied({{5, 5, 1}, {6, 6, 2}});
-  const MapUpdate mf = far.apply(s.grid);
-  s.views.update(mf, s.ground.update(mf));
+  const MapUpdate mf = s.occupy({{5, 5, 1}, {6, 6, 2}});
   est.note_changed_cells(mf.changed);
   EXPECT_DOUBLE_EQ(est.length(a, b, CostModality::kAerial), s.estimator().length(a, b, CostModality::kAerial));
   EXPECT_EQ(est.stage_i_hits(), 2);
   // The gap past the wall closes: searched again, as a fresh estimator would.
-  VoxelPainter p(s.grid);
-  p.occupied({{100, 20, 1}, {119, 20, 11}});
-  const MapUpdate mu = p.apply(s.grid);
-  s.views.update(mu, s.ground.update(mu));
+  const MapUpdate mu = s.occupy({{100, 20, 1}, {119, 20, 11}});
   est.note_changed_cells(mu.changed);
   const double after = est.length(a, b, CostModality::kAerial);
   EXPECT_EQ(est.stage_i_hits(), 2);
