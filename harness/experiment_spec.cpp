@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cstdio>
 #include <fstream>
+#include <charconv>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
@@ -15,22 +17,6 @@ namespace tabv::harness {
 namespace {
 
 using scenarios::InputError;
-
-// FNV-1a, 64 bit: a stable hash that does not change with the standard library.
-std::uint64_t fnv1a(std::string_view s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-std::string slug(std::string_view s) {
-  std::string out;
-  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';
-  return out;
-}
 
 class Reader {
  public:
@@ -84,6 +70,34 @@ class Reader {
   std::string file_;
 };
 
+// A TOML scalar as the text `--set` would give (numbers in their shortest round-trip form).
+std::optional<std::string> option_text(const toml::node& n) {
+  if (n.is_boolean()) return *n.value<bool>() ? "true" : "false";
+  if (n.is_integer()) return std::to_string(*n.value<std::int64_t>());
+  if (n.is_floating_point()) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof(buf), *n.value<double>());
+    return std::string(buf, r.ptr);
+  }
+  if (n.is_string()) return *n.value<std::string>();
+  return std::nullopt;
+}
+
+// [options]: dotted keys, quoted ("bm_mcts.gamma_ig" = 0.8) or as nested tables.
+void flatten_options(const Reader& r, const toml::table& table, const std::string& prefix, OptionOverrides& out) {
+  for (auto&& [k, v] : table) {
+    const std::string key = prefix + std::string(k.str());
+    if (const auto* sub = v.as_table()) {
+      flatten_options(r, *sub, key + ".", out);
+      continue;
+    }
+    if (!is_option(key)) r.fail("options." + key, "unknown option (tabvbench options lists them)");
+    const auto text = option_text(v);
+    if (!text) r.fail("options." + key, "expected a number, a boolean or a string");
+    out.emplace_back(key, *text);
+  }
+}
+
 template <class T>
 void check_unique(const Reader& r, const std::vector<T>& values, const std::string& key) {
   std::set<T> seen(values.begin(), values.end());
@@ -91,34 +105,6 @@ void check_unique(const Reader& r, const std::vector<T>& values, const std::stri
 }
 
 }  // namespace
-
-std::string RunParams::canonical() const {
-  std::ostringstream s;
-  s << "scene=" << scene << ";scene_seed=" << scene_seed << ";planner=" << planner
-    << ";energy=" << csv_number(energy) << ";time=" << csv_number(time)
-    << ";iterations=" << iterations << ";sensor=" << sensor << ";sensor_engine=" << sensor_engine
-    << ";seed=" << seed;
-  return s.str();
-}
-
-std::string RunParams::run_id() const {
-  const std::string stem = std::filesystem::path(scene).stem().string();
-  char hash[17];
-  std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(fnv1a(canonical())));
-  return slug(stem) + "_" + slug(planner) + "_e" + slug(csv_number(energy)) + "_t" +
-         slug(csv_number(time)) + "_s" + std::to_string(seed) + "_" + std::string(hash, 8);
-}
-
-std::vector<std::string> RunParams::run_arguments() const {
-  std::vector<std::string> a = {"run",        "--scene",  scene_path,
-                                "--scene-seed", std::to_string(scene_seed),
-                                "--planner",  planner,    "--energy", csv_number(energy),
-                                "--time",     csv_number(time), "--seed", std::to_string(seed)};
-  if (iterations > 0) a.insert(a.end(), {"--iterations", std::to_string(iterations)});
-  if (!sensor.empty()) a.insert(a.end(), {"--sensor", sensor});
-  if (!sensor_engine.empty()) a.insert(a.end(), {"--sensor-engine", sensor_engine});
-  return a;
-}
 
 std::vector<RunParams> ExperimentSpec::expand() const {
   std::vector<RunParams> runs;
@@ -131,6 +117,7 @@ std::vector<RunParams> ExperimentSpec::expand() const {
             for (int iters : iterations)
               for (const auto& sensor : sensors)
                 for (const auto& engine : sensor_engines)
+                  for (const auto& cell_options : option_cells)
                   for (long long seed : seeds) {
                     RunParams p;
                     p.scene = scene;
@@ -144,6 +131,7 @@ std::vector<RunParams> ExperimentSpec::expand() const {
                     p.sensor = sensor;
                     p.sensor_engine = engine;
                     p.seed = seed;
+                    p.options = cell_options;
                     runs.push_back(std::move(p));
                   }
   return runs;
@@ -164,7 +152,7 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
                          std::to_string(e.source().begin.line));
   }
   Reader r(fname);
-  r.reject_unknown(root, "", {"name", "description", "grid", "limits"});
+  r.reject_unknown(root, "", {"name", "description", "grid", "limits", "options"});
   ExperimentSpec spec;
   spec.file = file;
   spec.text = text;
@@ -175,9 +163,53 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
 
   const auto* grid = root.get_as<toml::table>("grid");
   if (!grid) r.fail("grid", "required: a table of lists");
-  r.reject_unknown(*grid, "grid.",
-                   {"scene", "scene_seed", "planner", "energy", "time", "seeds", "iterations",
-                    "sensor", "sensor_engine"});
+  // Every other [grid] key must be an option: an axis over its values.
+  const std::set<std::string> params = {"scene", "scene_seed", "planner", "energy", "time", "seeds",
+                                        "iterations", "sensor", "sensor_engine"};
+  std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+  for (auto&& [k, v] : *grid) {
+    const std::string key(k.str());
+    if (params.contains(key)) continue;
+    if (!is_option(key)) r.fail("grid." + key, "unknown key (a run parameter or an option: tabvbench options)");
+    std::vector<std::string> values;
+    const auto* arr = v.as_array();
+    if (arr && arr->empty()) r.fail("grid." + key, "empty list: the grid would have no runs");
+    auto take = [&](const toml::node& n, const std::string& where) {
+      const auto text = option_text(n);
+      if (!text) r.fail(where, "expected a number, a boolean or a string");
+      values.push_back(*text);
+    };
+    if (arr) {
+      for (std::size_t i = 0; i < arr->size(); ++i) take(*arr->get(i), "grid." + key + "[" + std::to_string(i) + "]");
+    } else {
+      take(v, "grid." + key);
+    }
+    if (std::set<std::string>(values.begin(), values.end()).size() != values.size())
+      r.fail("grid." + key, "lists a value twice");
+    axes.emplace_back(key, std::move(values));
+    spec.swept_options.push_back(key);
+  }
+  OptionOverrides base;
+  if (const auto* options = root.get_as<toml::table>("options")) {
+    flatten_options(r, *options, "", base);
+  } else if (root.get("options")) {
+    r.fail("options", "expected a table of option = value");
+  }
+  for (const auto& [key, values] : axes)
+    for (const auto& [bkey, bvalue] : base)
+      if (bkey == key) r.fail("options." + key, "is also a [grid] axis");
+  // Every cell of the option axes, applied and validated now: a bad value fails before any
+  // run starts. A cell keeps the options that differ from their defaults (the run id's).
+  std::vector<std::size_t> at(axes.size(), 0);
+  while (true) {
+    OptionOverrides given = base;
+    for (std::size_t a = 0; a < axes.size(); ++a) given.emplace_back(axes[a].first, axes[a].second[at[a]]);
+    RunOptions o;
+    spec.option_cells.push_back(apply_options(o, given, fname));
+    std::size_t a = axes.size();
+    while (a > 0 && ++at[a - 1] == axes[a - 1].second.size()) at[--a] = 0;
+    if (a == 0) break;
+  }
   spec.scenes = r.list<std::string>(*grid, "grid.", "scene", true);
   spec.planners = r.list<std::string>(*grid, "grid.", "planner", true);
   spec.energies = r.list<double>(*grid, "grid.", "energy", true);

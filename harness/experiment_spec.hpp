@@ -8,29 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "harness/run_params.hpp"
+
 namespace tabv::harness {
-
-/// The parameters of one episode: everything `tabvbench run` needs, nothing else.
-struct RunParams {
-  std::string scene;          ///< as written in the spec: a built-in name or a spec path
-  std::string scene_path;     ///< what `run --scene` receives (a path resolved against the spec)
-  long long scene_seed = 1;
-  std::string planner;
-  double energy = 0;
-  double time = 0;
-  int iterations = 0;         ///< 0: the planner's default (the paper's)
-  std::string sensor;         ///< empty: the scene's default sensor
-  std::string sensor_engine;  ///< empty: the sensor's default engine
-  long long seed = 1;
-
-  /// Derived from the parameters alone (not from the grid position or the machine), so a
-  /// re-run of the same spec finds its finished runs: <scene>_<planner>_e<E>_t<T>_s<seed>_<hash>.
-  [[nodiscard]] std::string run_id() const;
-  /// The canonical text the id hashes: every parameter, fixed order and formatting.
-  [[nodiscard]] std::string canonical() const;
-  /// Arguments of `tabvbench run` for this run (without the program and --out).
-  [[nodiscard]] std::vector<std::string> run_arguments() const;
-};
 
 struct ExperimentLimits {
   double run_wall_s = 900;     ///< per-run wall-time limit: SIGTERM, then SIGKILL
@@ -50,10 +30,15 @@ struct ExperimentSpec {
   std::vector<std::string> sensors{""};
   std::vector<std::string> sensor_engines{""};
   std::vector<long long> seeds;
+  /// One entry per cell of the option axes ([options] plus one value of each option axis of
+  /// [grid]), validated: the options that differ from their defaults. One empty cell when
+  /// nothing is set.
+  std::vector<OptionOverrides> option_cells;
+  std::vector<std::string> swept_options;  ///< the [grid] axes that are options, in order
   ExperimentLimits limits;
 
   /// The runs, in a stable order: scene, scene_seed, planner, energy, time, iterations,
-  /// sensor, sensor_engine, seed (the last varies fastest).
+  /// sensor, sensor_engine, option cell, seed (the last varies fastest).
   [[nodiscard]] std::vector<RunParams> expand() const;
 };
 

@@ -38,21 +38,23 @@ void add_scene_command(CLI::App& app, tabv::harness::SceneCommandOptions& o) {
 }
 
 void add_run_command(CLI::App& app, tabv::harness::RunCommandOptions& o) {
-  auto& e = o.episode;
-  CLI::App* cmd = app.add_subcommand("run", "One seeded episode: summary.csv, trajectory.csv, decisions.csv, final.png, map.bt");
-  cmd->add_option("--scene", e.scene, "Built-in scene name or path to a scene spec (.toml)")->required();
-  cmd->add_option("--scene-seed", e.scene_seed, "Seed of the scene's variable parts")->capture_default_str();
-  cmd->add_option("--planner", e.planner, "bm-mcts, nbv, tsp, uav-only, ugv-only, ugv-cross, fuel")
-      ->capture_default_str();
-  cmd->add_option("--energy", e.energy_budget, "Energy budget E_all (energy units)")->required();
-  cmd->add_option("--time", e.time_budget, "Time budget T_all (s)")->required();
-  cmd->add_option("--seed", e.seed, "Seed of the run (planner and everything random)")->capture_default_str();
-  cmd->add_option("--iterations", e.iterations, "BM-MCTS iterations (default: 100; the paper's comparisons use 10)");
-  cmd->add_option("--sensor", e.sensor, "depth, lidar or livox (default: the scene's)");
-  cmd->add_option("--sensor-engine", e.sensor_engine, "bullet or gl (default: gl)");
-  cmd->add_option("--sim-time-limit", e.sim_time_limit_s, "Sim-time limit in s (default 2 x time budget + 300)");
+  CLI::App* cmd = app.add_subcommand("run", "One seeded episode: summary.csv, trajectory.csv, decisions.csv, final.png, map.bt, options.json");
+  // The flags are RunParams' visit list (one source with the run id and a sweep's arguments).
+  o.params.visit([&](const char* name, auto& field, const char* flag, const char* help) {
+    CLI::Option* opt = cmd->add_option(flag, field, help);
+    const std::string_view n(name);
+    if (n == "scene" || n == "energy" || n == "time") opt->required();
+    if (n == "scene_seed" || n == "planner" || n == "seed") opt->capture_default_str();
+  });
+  cmd->add_option("--set", o.sets, "Set an option, KEY=VALUE (repeatable; `tabvbench options` lists them)");
+  cmd->add_option("--run-id", o.params.given_run_id, "The run's id (a sweep gives its folder's; default: derived)");
   cmd->add_option("--out", o.out, "Output folder")->required();
   cmd->add_flag("!--no-render", o.render, "Skip final.png");
+}
+
+void add_options_command(CLI::App& app, bool& as_json) {
+  CLI::App* cmd = app.add_subcommand("options", "List every option: key, type, default and its source in the paper");
+  cmd->add_flag("--json", as_json, "Print the defaults as options.json does");
 }
 
 void add_sweep_command(CLI::App& app, tabv::harness::SweepOptions& o, std::string& shard) {
@@ -136,6 +138,8 @@ int tabvbench_main(int argc, char** argv) {
   add_scene_command(app, scene_options);
   tabv::harness::RunCommandOptions run_options;
   add_run_command(app, run_options);
+  bool options_json = false;
+  add_options_command(app, options_json);
   tabv::harness::SweepOptions sweep_options;
   std::string shard;
   add_sweep_command(app, sweep_options, shard);
@@ -163,6 +167,7 @@ int tabvbench_main(int argc, char** argv) {
   try {
     if (app.got_subcommand("scene")) return tabv::harness::run_scene_command(scene_options);
     if (app.got_subcommand("run")) return tabv::harness::run_run_command(run_options);
+    if (app.got_subcommand("options")) return tabv::harness::print_options(options_json);
     if (app.got_subcommand("sweep")) {
       if (!shard.empty()) std::tie(sweep_options.shard_k, sweep_options.shard_n) = parse_shard(shard);
       sweep_options.executable = std::filesystem::read_symlink("/proc/self/exe");

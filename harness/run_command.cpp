@@ -3,6 +3,8 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 
 #include "algorithms/map/map_export.hpp"
 #include "harness/atomic_file.hpp"
@@ -22,16 +24,27 @@ std::string trajectory_csv(const std::vector<TrajectoryRow>& rows) {
   return s;
 }
 
-std::string decisions_csv(const std::vector<DecisionRow>& rows, const std::string& planner) {
+// kind and reason: what the robot does; decided_by says whether the planner or the explorer's
+// return rule chose it, planner_kind and planner_reason keep the planner's own answer.
+std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows, const std::string& planner) {
   std::string s =
       "t,planner,kind,reason,goal_x,goal_y,goal_z,goal_yaw,goal_modality,iterations,nodes,clusters,"
-      "plan_ms,reward_diff,expected_energy_remaining,expected_time_remaining,motion_status,motion_ms\n";
-  for (const auto& r : rows)
-    s += csv_line({csv_number(r.t), csv_field(planner), r.kind, r.reason, csv_number(r.goal.x()),
-                   csv_number(r.goal.y()), csv_number(r.goal.z()), csv_number(r.goal_yaw), r.goal_modality,
+      "plan_ms,reward_diff,expected_energy_remaining,expected_time_remaining,motion_status,motion_ms,"
+      "trigger,decided_by,planner_kind,planner_reason,goal_cluster\n";
+  const double nan = std::nan("");
+  for (const auto& r : rows) {
+    const Eigen::Vector3d goal = r.goal ? r.goal->position : Eigen::Vector3d::Constant(nan);
+    s += csv_line({csv_number(r.t), csv_field(planner), algorithms::to_string(r.kind), algorithms::to_string(r.reason),
+                   csv_number(goal.x()), csv_number(goal.y()), csv_number(goal.z()),
+                   csv_number(r.goal ? r.goal->yaw_rad : nan), r.goal ? vehicle::to_string(r.goal->modality) : "",
                    std::to_string(r.iterations), std::to_string(r.nodes), std::to_string(r.clusters),
                    csv_number(r.plan_ms), csv_number(r.reward_diff), csv_number(r.expected_energy_remaining),
-                   csv_number(r.expected_time_remaining), r.motion_status, csv_number(r.motion_ms)}) + "\n";
+                   csv_number(r.expected_time_remaining), r.motion_status, csv_number(r.motion_ms),
+                   algorithms::to_string(r.trigger), algorithms::to_string(r.decided_by),
+                   algorithms::to_string(r.planner_kind), algorithms::to_string(r.planner_reason),
+                   std::to_string(r.cluster_id)}) +
+         "\n";
+  }
   return s;
 }
 
@@ -51,18 +64,14 @@ std::string stages_csv(const EpisodeStageTimes& t, double wall_s) {
 
 }  // namespace
 
-std::string run_id_of(const EpisodeOptions& e) {
-  RunParams p;
-  p.scene = e.scene;
-  p.scene_seed = static_cast<long long>(e.scene_seed);
-  p.planner = e.planner;
-  p.energy = e.energy_budget;
-  p.time = e.time_budget;
-  p.iterations = e.iterations;
-  p.sensor = e.sensor;
-  p.sensor_engine = e.sensor_engine;
-  p.seed = static_cast<long long>(e.seed);
-  return p.run_id();
+EpisodeOptions episode_options(const RunCommandOptions& o) {
+  EpisodeOptions e;
+  e.params = o.params;
+  if (e.params.scene_path.empty()) e.params.scene_path = e.params.scene;
+  OptionOverrides given;
+  for (const auto& text : o.sets) given.push_back(parse_assignment(text));
+  e.params.options = apply_options(e.options, given, "command line --set");
+  return e;
 }
 
 void write_episode_files(const EpisodeResult& result, const std::filesystem::path& dir, bool render) {
@@ -77,6 +86,7 @@ void write_episode_files(const EpisodeResult& result, const std::filesystem::pat
   write_file_atomically(dir / "decisions.csv", decisions_csv(result.decisions, result.summary.planner));
   // Not in CONTRACTS.md's list: an extra file, the per-stage wall time of the README's breakdown.
   write_file_atomically(dir / "stages.csv", stages_csv(result.stages, result.summary.wall_s));
+  write_file_atomically(dir / "options.json", options_json(result.options).dump(2) + "\n");
   lap("csv");
   algorithms::write_octomap_bt(result.stack->map(), dir / "map.bt");
   lap("map.bt");
@@ -88,8 +98,9 @@ void write_episode_files(const EpisodeResult& result, const std::filesystem::pat
 
 int run_run_command(const RunCommandOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  EpisodeResult result = run_episode(options.episode);
-  result.summary.run_id = run_id_of(options.episode);
+  const EpisodeOptions episode = episode_options(options);
+  EpisodeResult result = run_episode(episode);
+  result.summary.run_id = episode.params.run_id();
   result.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_episode_files(result, options.out, options.render);
   const auto& s = result.summary;
@@ -100,6 +111,20 @@ int run_run_command(const RunCommandOptions& options) {
     spdlog::error("run {} failed: {}", s.run_id, s.error);
     return 1;
   }
+  return 0;
+}
+
+}  // namespace tabv::harness
+
+namespace tabv::harness {
+
+int print_options(bool as_json) {
+  if (as_json) {
+    std::printf("%s\n", options_json(RunOptions{}).dump(2).c_str());
+    return 0;
+  }
+  std::printf("# every option: key, type, default, source (set with run --set KEY=VALUE or a spec's [options])\n");
+  for (const auto& o : list_options()) std::printf("%s\t%s\t%s\t%s\n", o.key.c_str(), o.type.c_str(), o.value.c_str(), o.source.c_str());
   return 0;
 }
 

@@ -34,7 +34,6 @@ void TransitionOptions::validate() const {
   check("spin_up_s", spin_up_s);
   check("spin_down_s", spin_down_s);
   check("takeoff_climb_m", takeoff_climb_m);
-  check("climb_speed_mps", climb_speed_mps);
   check("takeoff_timeout_s", takeoff_timeout_s);
   check("land_speed_mps", land_speed_mps);
   check("land_slow_height_m", land_slow_height_m);
@@ -114,9 +113,9 @@ Command Controller::aerial_reference(const Command& command, const RigidState& s
     case Phase::kTakingOff: {
       // Hold x, y and yaw; climb straight up once the rotors are at speed.
       const double climbing_s = std::max(0.0, phase_time_s_ - t.spin_up_s);
-      const double climb = std::min(t.takeoff_climb_m, t.climb_speed_mps * climbing_s);
+      const double climb = std::min(t.takeoff_climb_m, params_.climb_speed_mps * climbing_s);
       ref.position = anchor_ + Eigen::Vector3d(0, 0, climb);
-      ref.velocity.z() = climb < t.takeoff_climb_m && climbing_s > 0.0 ? t.climb_speed_mps : 0.0;
+      ref.velocity.z() = climb < t.takeoff_climb_m && climbing_s > 0.0 ? params_.climb_speed_mps : 0.0;
       ref.yaw = anchor_yaw_;
       return ref;
     }

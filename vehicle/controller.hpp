@@ -45,7 +45,7 @@ struct TransitionOptions {
   double spin_up_s = 0.3;             ///< rotors from rest to full thrust available
   double spin_down_s = 0.3;           ///< full thrust to rest, after touchdown
   double takeoff_climb_m = 0.4;       ///< straight climb from the take-off point before tracking
-  double climb_speed_mps = 0.5;       ///< during that climb
+  // The climb's speed is VehicleParams::climb_speed_mps (one source with the motion planner).
   double takeoff_timeout_s = 4.0;     ///< start tracking anyway if the climb is blocked
   double land_speed_mps = 0.4;        ///< descent speed
   double land_slow_height_m = 0.25;   ///< wheels this close to the ground: descend slower

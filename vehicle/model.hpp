@@ -97,13 +97,28 @@ struct VehicleParams {
   /// Wheel-ground friction coefficient mu: traction and side grip per wheel contact are at most
   /// mu x its normal force (chosen: rubber on floor).
   double wheel_friction = 1.0;
+  /// Take-off and landing (all chosen; the paper gives none), the one source the controller,
+  /// the motion planner and the planners' costs read. The controller climbs its take-off climb
+  /// at climb_speed_mps; the trajectory gives a take-off takeoff_time_s and a landing
+  /// landing_time_s (a take-off is 0.3 s spin-up + 0.4 m at 0.5 m/s = 1.1 s before the
+  /// controller tracks again, 1.2 s measured in Bullet; a landing from the take-off height
+  /// descends at 0.4 then 0.15 m/s and spins down for 0.3 s: the wheels had settled 2.0 s after
+  /// it started, measured). The planners charge transition_time_s() per change of modality.
+  double climb_speed_mps = 0.5;
+  double takeoff_time_s = 1.5;
+  double landing_time_s = 2.5;
+
+  /// What one take-off or landing costs the planners, s at P_A (eq. 3-4 price none): the mean of
+  /// the two trajectory times (2 s; without it BM-MCTS on large_two_story spent a third of its
+  /// energy on 18 transitions, 2026-12-12).
+  [[nodiscard]] double transition_time_s() const { return 0.5 * (takeoff_time_s + landing_time_s); }
 
   /// Height of the sensor above the body centre (m): sensor_height_ground - wheel_radius.
   [[nodiscard]] double sensor_mount_z_m() const { return sensor_height_ground_m - wheel_radius_m; }
   /// Body-centre height above the ground surface when resting on the wheels (m).
   [[nodiscard]] double rest_height_m() const { return wheel_radius_m; }
 
-  /// Calls v(name, field) for every field (loading, validation, run records).
+  /// Calls v(name, field, source) for every field (options, validation, options.json).
   template <class Visitor>
   void visit(Visitor&& v) {
     visit_fields(*this, v);
@@ -114,27 +129,30 @@ struct VehicleParams {
   }
   template <class Self, class Visitor>
   static void visit_fields(Self& self, Visitor& v) {
-    v("mass_kg", self.mass_kg);
-    v("wheel_radius_m", self.wheel_radius_m);
-    v("body_half_width_m", self.body_half_width_m);
-    v("sensor_height_ground_m", self.sensor_height_ground_m);
-    v("max_speed_terrestrial_mps", self.max_speed_terrestrial_mps);
-    v("max_speed_aerial_mps", self.max_speed_aerial_mps);
-    v("max_yaw_rate_terrestrial_radps", self.max_yaw_rate_terrestrial_radps);
-    v("max_yaw_rate_aerial_radps", self.max_yaw_rate_aerial_radps);
-    v("max_accel_terrestrial_mps2", self.max_accel_terrestrial_mps2);
-    v("max_accel_aerial_mps2", self.max_accel_aerial_mps2);
-    v("max_yaw_accel_radps2", self.max_yaw_accel_radps2);
-    v("power_terrestrial", self.power_terrestrial);
-    v("power_aerial", self.power_aerial);
-    v("wheel_friction", self.wheel_friction);
+    v("mass_kg", self.mass_kg, "Sec. VII-B (real platform)");
+    v("wheel_radius_m", self.wheel_radius_m, "chosen");
+    v("body_half_width_m", self.body_half_width_m, "chosen");
+    v("sensor_height_ground_m", self.sensor_height_ground_m, "paper-gaps (0.25 m)");
+    v("max_speed_terrestrial_mps", self.max_speed_terrestrial_mps, "v_T,max, Sec. VII-A");
+    v("max_speed_aerial_mps", self.max_speed_aerial_mps, "v_A,max, Sec. VII-A");
+    v("max_yaw_rate_terrestrial_radps", self.max_yaw_rate_terrestrial_radps, "omega_T,max, paper-gaps");
+    v("max_yaw_rate_aerial_radps", self.max_yaw_rate_aerial_radps, "omega_A,max, paper-gaps");
+    v("max_accel_terrestrial_mps2", self.max_accel_terrestrial_mps2, "chosen");
+    v("max_accel_aerial_mps2", self.max_accel_aerial_mps2, "chosen");
+    v("max_yaw_accel_radps2", self.max_yaw_accel_radps2, "chosen");
+    v("power_terrestrial", self.power_terrestrial, "P_T, Sec. VII-A");
+    v("power_aerial", self.power_aerial, "P_A, Sec. VII-A");
+    v("wheel_friction", self.wheel_friction, "chosen");
+    v("climb_speed_mps", self.climb_speed_mps, "chosen: take-off climb speed");
+    v("takeoff_time_s", self.takeoff_time_s, "chosen: a take-off's time (1.2 s measured)");
+    v("landing_time_s", self.landing_time_s, "chosen: a landing's time (2.0 s measured)");
   }
 
   /// Throws std::invalid_argument naming the first field that is not finite and positive,
   /// or a sensor height not above the wheel radius, or a half width below the wheel radius.
   /// (Inline: algorithms/ compiles model.cpp itself and must not need tabv_vehicle.)
   void validate() const {
-    visit([](const char* name, const double& field) {
+    visit([](const char* name, const double& field, const char*) {
       if (!std::isfinite(field) || field <= 0.0)
         throw std::invalid_argument(std::string("VehicleParams.") + name + " = " +
                                     std::to_string(field) + " must be finite and > 0");

@@ -22,7 +22,7 @@ const char* to_string(CostModality m) {
 
 void VehicleCostParams::validate() const {
   VehicleCostParams copy = *this;
-  copy.visit([](const char* name, double value) {
+  copy.visit([](const char* name, double value, const char*) {
     if (!(value > 0.0) || !std::isfinite(value)) {
       throw std::invalid_argument(std::string("vehicle cost parameter ") + name +
                                   " must be positive and finite, got " + std::to_string(value));

@@ -29,12 +29,12 @@ struct VehicleCostParams {
   /// Calls v(name, field) for every field (loading, validation, run records).
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("power_terrestrial", power_terrestrial);
-    v("power_aerial", power_aerial);
-    v("speed_terrestrial_mps", speed_terrestrial_mps);
-    v("speed_aerial_mps", speed_aerial_mps);
-    v("yaw_rate_terrestrial_radps", yaw_rate_terrestrial_radps);
-    v("yaw_rate_aerial_radps", yaw_rate_aerial_radps);
+    v("power_terrestrial", power_terrestrial, "P_T, energy units / s (Sec. VII-A)");
+    v("power_aerial", power_aerial, "P_A, energy units / s (Sec. VII-A)");
+    v("speed_terrestrial_mps", speed_terrestrial_mps, "v_T,max, m/s (Sec. VII-A)");
+    v("speed_aerial_mps", speed_aerial_mps, "v_A,max, m/s (Sec. VII-A)");
+    v("yaw_rate_terrestrial_radps", yaw_rate_terrestrial_radps, "omega_T,max, rad/s (not given; paper-gaps)");
+    v("yaw_rate_aerial_radps", yaw_rate_aerial_radps, "omega_A,max, rad/s (not given; paper-gaps)");
   }
 };
 

@@ -19,8 +19,8 @@ struct NormalizationParams {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("epsilon", epsilon);
-    v("dead_zone", dead_zone);
+    v("epsilon", epsilon, "smallest normalised gain (Sec. V-B, Supp. 9.2)");
+    v("dead_zone", dead_zone, "delta, the normalisation's dead zone in IG units (Supp. 9.2; chosen 0.5)");
   }
 };
 

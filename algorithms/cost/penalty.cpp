@@ -20,7 +20,7 @@ void require_budget(double total, const char* what) {
 
 void PenaltyParams::validate() const {
   PenaltyParams copy = *this;
-  copy.visit([](const char* name, double value) {
+  copy.visit([](const char* name, double value, const char*) {
     if (!std::isfinite(value)) {
       throw std::invalid_argument(std::string("penalty parameter ") + name +
                                   " must be finite, got " + std::to_string(value));

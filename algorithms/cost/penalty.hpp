@@ -20,10 +20,10 @@ struct PenaltyParams {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("a1", a1);
-    v("b1", b1);
-    v("a2", a2);
-    v("b2", b2);
+    v("a1", a1, "kappa_E constant a1 (Supp. 9.1, PARAMETERS.md)");
+    v("b1", b1, "kappa_E constant b1 (Supp. 9.1, PARAMETERS.md)");
+    v("a2", a2, "kappa_T constant a2 (Supp. 9.1, PARAMETERS.md)");
+    v("b2", b2, "kappa_T constant b2 (Supp. 9.1, PARAMETERS.md)");
   }
 };
 

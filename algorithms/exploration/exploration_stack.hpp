@@ -34,6 +34,18 @@ struct ExplorationStackOptions {
   /// (0: the scan as sensed). 0.1 mm: far above float rounding of the endpoints (~2 um at
   /// 20 m), far below a voxel; see integrate().
   double hit_push_m = 1e-4;
+
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("map", map, "the occupancy map (OctoMap semantics)");
+    v("frontier", frontier, "frontier clusters (Sec. IV-A, Supp. 1)");
+    v("ground", ground, "ground segments (Supp. 3)");
+    v("inflation", inflation, "inflated views (Sec. VI)");
+    v("viewpoints", viewpoints, "viewpoint generation (Sec. IV-A, Alg. 1)");
+    v("topo", topo, "the topological graph (Supp. 3.1)");
+    v("paths", paths, "the path-estimate service (Supp. 3.2)");
+    v("hit_push_m", hit_push_m, "chosen: hits moved this far beyond the surface, m");
+  }
 };
 
 /// Wall time spent in each stage since construction, s: for the README's per-stage breakdown

@@ -31,7 +31,7 @@ namespace tabv::algorithms {
 /// FUEL's horizontal split, recursively: while some downsampled cell of a piece lies more than
 /// options.max_cluster_radius_xy_m from the piece's mean in xy, cut the piece in two by the
 /// sign of (cell - mean) . first principal axis of the downsampled cells' xy covariance.
-/// Returns one cluster per piece (id -1, covered_cells 0; cells ascending, mean, bbox,
+/// Returns one cluster per piece (id -1; cells ascending, mean, bbox,
 /// downsampled with options.down_sample, oriented normal), in a deterministic order.
 [[nodiscard]] std::vector<FrontierCluster> split_cluster_xy(const OccupancyGrid& grid,
                                                             std::vector<std::int32_t> cells,

@@ -20,13 +20,20 @@ struct FrontierOptions {
   /// Downsampling block edge in cells (FUEL's down_sample: 3 -> 0.3 m blocks at 0.1 m); one
   /// representative cell per block.
   int down_sample = 3;
+
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("min_cluster_cells", min_cluster_cells, "paper-gaps (FUEL's cluster_min 100)");
+    v("max_cluster_radius_xy_m", max_cluster_radius_xy_m, "paper-gaps (FUEL's cluster_size_xy 2.0 m)");
+    v("down_sample", down_sample, "FUEL's down_sample (3)");
+  }
 };
 
 struct FrontierCluster {
   int id = -1;  ///< stable: assigned once, never reused; a regrown cluster gets a new id
   /// Its frontier cells when it was formed (grid indices, ascending). They stay the cluster's
-  /// "original cells" for covered_fraction(): the cluster itself is dropped (and regrown under
-  /// new ids) as soon as any of them stops being a frontier.
+  /// "original cells" for FrontierFinder::covered_count (Supp. 4's > 50% trigger): the cluster
+  /// itself is dropped (and regrown under new ids) as soon as any of them stops being a frontier.
   std::vector<std::int32_t> cells;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();  ///< centroid of the cell centres, metres
   Eigen::AlignedBox3d bbox;                        ///< box of the cell centres, metres
@@ -36,16 +43,7 @@ struct FrontierCluster {
   /// Unit PCA normal (least-variance axis of the cells) oriented toward known space: the side
   /// where the cells' 6-neighbours are free rather than unknown (Fig. 2 (1)).
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
-  /// How many of `cells` are no longer frontier (refreshed by FrontierFinder::refresh_coverage
-  /// and on removal), for the "> 50% covered" replanning trigger of Supp. 4.
-  std::int32_t covered_cells = 0;
-
   [[nodiscard]] std::int32_t size() const { return static_cast<std::int32_t>(cells.size()); }
-  /// covered_cells / size, in [0, 1].
-  [[nodiscard]] double covered_fraction() const {
-    return cells.empty() ? 0.0
-                         : static_cast<double>(covered_cells) / static_cast<double>(cells.size());
-  }
 };
 
 }  // namespace tabv::algorithms

@@ -164,7 +164,6 @@ void FrontierFinder::dissolve(int slot, std::vector<std::int32_t>* seeds, Fronti
       throw std::logic_error("FrontierFinder: dissolving a cluster without a result");
     release(it->cells);
     FrontierCluster removed = std::move(*it);  // *it keeps its id: clusters_ stays sorted
-    refresh_coverage(removed);
     result->removed.push_back(std::move(removed));
   } else {
     release(region.cells);

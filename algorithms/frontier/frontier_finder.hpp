@@ -24,8 +24,7 @@ namespace tabv::algorithms {
 
 /// What one FrontierFinder::update did to the cluster list.
 struct FrontierUpdate {
-  /// Clusters dropped by this update (ascending id), covered_cells refreshed against the map
-  /// after the update.
+  /// Clusters dropped by this update (ascending id).
   std::vector<FrontierCluster> removed;
   std::vector<int> added_ids;    ///< ids of the clusters this update formed, ascending
   std::int32_t grown_cells = 0;  ///< cells region growing visited (the update's main cost)
@@ -55,13 +54,10 @@ class FrontierFinder {
   /// The small regions (each ascending, fewer than min_cluster_cells cells), for inspection.
   [[nodiscard]] std::vector<std::vector<std::int32_t>> small_regions() const;
 
-  /// How many of `cluster`'s original cells are no longer frontier in the current map.
+  /// How many of `cluster`'s original cells are no longer frontier in the current map: works
+  /// for a copy the explorer keeps of its goal's cluster after the finder has dropped it
+  /// (Supp. 4's > 50% trigger).
   [[nodiscard]] std::int32_t covered_count(const FrontierCluster& cluster) const;
-  /// Sets cluster.covered_cells = covered_count(cluster): works for a copy the planner keeps
-  /// of its goal's cluster after the finder has dropped it (Supp. 4's > 50% trigger).
-  void refresh_coverage(FrontierCluster& cluster) const {
-    cluster.covered_cells = covered_count(cluster);
-  }
 
   [[nodiscard]] const FrontierOptions& options() const { return options_; }
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }

@@ -42,11 +42,11 @@ struct TopoGraphOptions {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("node_spacing_m", node_spacing_m);
-    v("connect_radius_m", connect_radius_m);
-    v("graph_distance_thres_m", graph_distance_thres_m);
-    v("attach_radius_m", attach_radius_m);
-    v("attach_candidates", attach_candidates);
+    v("node_spacing_m", node_spacing_m, "distance along the path between nodes, m");
+    v("connect_radius_m", connect_radius_m, "'predefined Euclidean distance threshold', m");
+    v("graph_distance_thres_m", graph_distance_thres_m, "'the topological distance between them on the existing graph exceeds a threshold', m.");
+    v("attach_radius_m", attach_radius_m, "attach a query point to graph nodes within this distance, m (chosen)");
+    v("attach_candidates", attach_candidates, "attach a query point to at most this many nodes (chosen)");
   }
 };
 

@@ -75,12 +75,12 @@ struct GroundOptions {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("max_step_m", max_step_m);
-    v("headroom_m", headroom_m);
-    v("window_radius_cells", window_radius_cells);
-    v("min_similar_neighbours", min_similar_neighbours);
-    v("min_segment_cells", min_segment_cells);
-    v("sensor_height_m", sensor_height_m);
+    v("max_step_m", max_step_m, "Allowed step height between ground-connected cells, m.");
+    v("headroom_m", headroom_m, "free space needed above a surface cell's bottom face, m (chosen)");
+    v("window_radius_cells", window_radius_cells, "Half-size of the local xy window, cells (1: a 3 x 3 window).");
+    v("min_similar_neighbours", min_similar_neighbours, "surface cells of similar height needed in the window for ground (Supp. 3; chosen)");
+    v("min_segment_cells", min_segment_cells, "Segments with fewer cells are not ground: 0.5 m^2 at 0.1 m (not given).");
+    v("sensor_height_m", sensor_height_m, "Sensor height above the surface while rolling, m (paper-gaps 'Vehicle and sensing').");
   }
 };
 

@@ -35,8 +35,8 @@ struct InflationOptions {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("aerial_radius_m", aerial_radius_m);
-    v("terrestrial_radius_m", terrestrial_radius_m);
+    v("aerial_radius_m", aerial_radius_m, "ball radius around occupied cells, m");
+    v("terrestrial_radius_m", terrestrial_radius_m, "xy radius around non-support occupied cells, m");
   }
 };
 

@@ -36,6 +36,17 @@ struct OccupancyGridOptions {
   /// height (0.05 m / tan(angle): 0.6 m at 5 deg) and clears floor voxels other rays found
   /// solid; the exploration stack traces to the hit point (ExplorationStackOptions).
   bool trace_to_hit_point = false;
+
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("resolution_m", resolution_m, "voxel edge, m (FUEL's and the paper's 0.1 m)");
+    v("prob_hit", prob_hit, "P(occupied | endpoint) (OctoMap default)");
+    v("prob_miss", prob_miss, "P(occupied | ray passed through) (OctoMap default)");
+    v("clamping_thres_min", clamping_thres_min, "lower clamp (OctoMap default)");
+    v("clamping_thres_max", clamping_thres_max, "upper clamp (OctoMap default)");
+    v("occupancy_thres", occupancy_thres, "occupied at or above this (OctoMap default)");
+    v("trace_to_hit_point", trace_to_hit_point, "chosen: free cells traced to the hit point");
+  }
 };
 
 /// A cell's state as the planner sees it.

@@ -104,16 +104,16 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
   const double h_per_m = aerial_target ? pa / va : std::min(per_m_ground, per_m_air);
   // By time, a take-off and a landing cost what the trajectory gives them (their holds), and
   // the heuristic's "one more switch" is the shorter of the two (admissible).
-  const double switch_cost = by_time ? std::min(options_.takeoff_hold_s, options_.landing_hold_s)
+  const double switch_cost = by_time ? std::min(params_.takeoff_time_s, params_.landing_time_s)
                                      : options_.mode_switch_cost_s * pa * air_factor;
-  // A take-off climbs takeoff_height at the controller's climb speed (vehicle/controller.hpp,
-  // TransitionOptions::climb_speed_mps = 0.5 m/s), metered as aerial.
+  // A take-off climbs takeoff_height at the controller's climb speed
+  // (VehicleParams::climb_speed_mps), metered as aerial.
   const double takeoff_cost =
-      by_time ? options_.takeoff_hold_s
-              : switch_cost + options_.takeoff_height_m / kClimbSpeedMps * pa * air_factor;
+      by_time ? params_.takeoff_time_s
+              : switch_cost + options_.takeoff_height_m / params_.climb_speed_mps * pa * air_factor;
   // A landing descends the same height in the air.
   const double landing_cost =
-      by_time ? options_.landing_hold_s : switch_cost + options_.takeoff_height_m * per_m_air;
+      by_time ? params_.landing_time_s : switch_cost + options_.takeoff_height_m * per_m_air;
   // Admissible lower bounds on the cost to go (Euclidean distance at the cheapest rate, plus
   // what a terrestrial goal still forces): ground cells never change segment by rolling
   // (ground_segments.hpp: segments are the components of ground-connected cells, exactly the
@@ -217,7 +217,7 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
             relax(e.id, e.g, ni, Modality::kTerrestrial, len * per_m_ground);
           }
       }
-      if ((!aerial_target || at_start) && !options_.terrestrial_only) {
+      if ((!aerial_target || at_start) && options_.modalities != ModalitySet::kTerrestrialOnly) {
         if (const std::int32_t up = takeoff_cell(cell); up >= 0)
           relax(e.id, e.g, up, Modality::kAerial, takeoff_cost);
       }

@@ -71,10 +71,6 @@ class BimodalSearch {
   /// wheel's step limit; -1 if none.
   [[nodiscard]] std::int32_t ground_neighbour(const Eigen::Vector3i& c, int dx, int dy) const;
 
-  /// Climb speed of a take-off, m/s: the controller's (vehicle/controller.hpp,
-  /// TransitionOptions::climb_speed_mps), for the take-off's cost.
-  static constexpr double kClimbSpeedMps = 0.5;
-
   /// Searches from `start` to `goal`. `aerial_target`: only aerial moves (plus a take-off from
   /// the start cell when rolling), and no landing. At most options.max_expansions nodes are
   /// expanded (kBudgetExhausted beyond).

@@ -72,8 +72,6 @@ void MotionPlannerOptions::validate() const {
   check("mode_switch_cost_s", mode_switch_cost_s, mode_switch_cost_s >= 0.0);
   check("edge_margin_m", edge_margin_m, edge_margin_m >= 0.0);
   check("takeoff_height_m", takeoff_height_m, takeoff_height_m > 0.0);
-  check("takeoff_hold_s", takeoff_hold_s, takeoff_hold_s >= 0.0);
-  check("landing_hold_s", landing_hold_s, landing_hold_s >= 0.0);
   check("goal_snap_m", goal_snap_m, goal_snap_m >= 0.0);
   check("max_expansions", max_expansions, max_expansions >= 0);
   check("heuristic_weight (must be >= 1)", heuristic_weight, heuristic_weight >= 1.0);
@@ -130,16 +128,16 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
     from.cell = snap(map_, under, snap_cells, ground_ok);
     // Rolling where no ground is near (a tread, a patch too small to be ground, a segment
     // the map has since shrunk): the plan starts with a take-off from where the vehicle is.
-    if (from.cell < 0 && under >= 0 && ground_.is_surface(under) && !options_.terrestrial_only)
+    if (from.cell < 0 && under >= 0 && ground_.is_surface(under) && options_.modalities != ModalitySet::kTerrestrialOnly)
       from = {search.takeoff_cell(under), Modality::kAerial};
   } else {
     from.cell = snap(map_, index_of(start.position), snap_cells, flyable);
   }
-  if (from.cell < 0 || (options_.terrestrial_only && from.modality != Modality::kTerrestrial)) {
+  if (from.cell < 0 || (options_.modalities == ModalitySet::kTerrestrialOnly && from.modality != Modality::kTerrestrial)) {
     plan.status = MotionStatus::kStartBlocked;
     return plan;
   }
-  if (options_.terrestrial_only && goal.modality != Modality::kTerrestrial) {
+  if (options_.modalities == ModalitySet::kTerrestrialOnly && goal.modality != Modality::kTerrestrial) {
     plan.status = MotionStatus::kGoalBlocked;
     return plan;
   }
@@ -230,9 +228,9 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
       // controller's transitions (straight up / straight down), given time to happen.
       const Eigen::Vector3d p = shortcut.position(found.path[run.first]);
       if (m == Modality::kAerial)
-        add(p, yaw, Modality::kAerial, air_limits, options_.takeoff_hold_s);
+        add(p, yaw, Modality::kAerial, air_limits, params_.takeoff_time_s);
       else
-        add(p, yaw, Modality::kTerrestrial, ground_limits, options_.landing_hold_s);
+        add(p, yaw, Modality::kTerrestrial, ground_limits, params_.landing_time_s);
     }
 
     if (m == Modality::kTerrestrial) {

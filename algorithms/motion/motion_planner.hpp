@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "algorithms/cost/modality_set.hpp"
 #include "algorithms/motion/trajectory.hpp"
 #include "vehicle/model.hpp"
 
@@ -77,15 +78,10 @@ struct MotionPlannerOptions {
   /// Height above the surface where a take-off hands over to flight, m (above the
   /// controller's own take-off climb; a landing starts from here too).
   double takeoff_height_m = 0.5;
-  /// Time the trajectory gives the controller's take-off and landing transitions (the
-  /// trajectory rises / descends vertically at the take-off cell meanwhile), s. With
-  /// vehicle/controller.hpp's TransitionOptions defaults a take-off is 0.3 s spin-up + 0.4 m at
-  /// 0.5 m/s = 1.1 s before the controller tracks again (1.2 s measured in Bullet); a landing
-  /// from the take-off height (body 0.55 m above the surface) descends at 0.4 then 0.15 m/s
-  /// and spins down for 0.3 s: the wheels had settled 2.0 s after it started (measured). The
-  /// trajectory's next terrestrial piece must not start before the vehicle rolls.
-  double takeoff_hold_s = 1.5;
-  double landing_hold_s = 2.5;
+  // The trajectory's take-off and landing times and the climb speed are the vehicle's
+  // (VehicleParams::takeoff_time_s, landing_time_s, climb_speed_mps): one source with the
+  // controller. The trajectory rises / descends vertically at the take-off cell meanwhile; its
+  // next terrestrial piece must not start before the vehicle rolls.
   /// Goal tolerance: a goal cell that is blocked is replaced by the nearest free cell within this,
   /// m.
   double goal_snap_m = 0.3;
@@ -98,8 +94,10 @@ struct MotionPlannerOptions {
   /// for a trajectory as long. A take-off plus a landing alone cost ~200 (the cost of ~100 m of
   /// driving), so the bound only lets a needless flight replace a drive of over ~65 m.
   double heuristic_weight = 1.5;
-  /// A vehicle that never flies (`ugv-only`): no take-off, aerial goals are blocked.
-  bool terrestrial_only = false;
+  /// The modalities the vehicle may use (the planner's, from the registry): kTerrestrialOnly
+  /// (`ugv-only`) never takes off and aerial goals are blocked. Not an option: the explorer
+  /// sets it from the planner.
+  ModalitySet modalities = ModalitySet::kBimodal;
 
   /// Throws std::invalid_argument naming the first bad field: a negative or non-finite value,
   /// a non-positive aerial_penalty or takeoff_height_m, or heuristic_weight below 1.
@@ -107,15 +105,13 @@ struct MotionPlannerOptions {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("aerial_penalty", aerial_penalty);
-    v("mode_switch_cost_s", mode_switch_cost_s);
-    v("edge_margin_m", edge_margin_m);
-    v("takeoff_height_m", takeoff_height_m);
-    v("takeoff_hold_s", takeoff_hold_s);
-    v("landing_hold_s", landing_hold_s);
-    v("goal_snap_m", goal_snap_m);
-    v("max_expansions", max_expansions);
-    v("heuristic_weight", heuristic_weight);
+    v("aerial_penalty", aerial_penalty, "Supp. 2 (\"penalties on aerial ones\"; chosen 3)");
+    v("mode_switch_cost_s", mode_switch_cost_s, "chosen: search penalty per take-off or landing, s of P_A");
+    v("edge_margin_m", edge_margin_m, "Supp. 2, Fig. 4 (margin chosen)");
+    v("takeoff_height_m", takeoff_height_m, "chosen: take-off hand-over height");
+    v("goal_snap_m", goal_snap_m, "chosen");
+    v("max_expansions", max_expansions, "chosen: search budget (expansions, never wall time)");
+    v("heuristic_weight", heuristic_weight, "chosen: weighted A* (1.5)");
   }
 };
 

@@ -56,6 +56,13 @@ struct PathEstimateOptions {
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
+
+  /// `home` is not an option: the explorer sets p_H.
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("dis_thres_m", dis_thres_m, "Supp. 3.2 dis_thres (not given; chosen 5 m)");
+    v("voxel", voxel, "Supp. 3.2 stage i): the voxel search");
+  }
 };
 
 /// Which stage produced an estimate (for tests, logs and the benchmark).

@@ -36,9 +36,9 @@ struct VoxelSearchOptions {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("max_expansions", max_expansions);
-    v("box_margin_m", box_margin_m);
-    v("terrestrial_max_drop_m", terrestrial_max_drop_m);
+    v("max_expansions", max_expansions, "Node expansions before the search gives up with kBudgetExhausted.");
+    v("box_margin_m", box_margin_m, "search box = bbox(a, b) grown by this, m (not given)");
+    v("terrestrial_max_drop_m", terrestrial_max_drop_m, "terrestrial search: largest drop searched below a cell, m (chosen)");
   }
 };
 

@@ -40,9 +40,10 @@ struct BmMctsOptions {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("iterations", iterations);
-    v("gamma_ig", gamma_ig);
-    v("child_distance_m", child_distance_m);
+    v("iterations", iterations, "iteration budget (Supp. 5, Fig. 8(c); chosen 100; CLI --iterations)");
+    v("gamma_ig", gamma_ig, "gamma_IG (Sec. V-A, Alg. 2)");
+    v("child_distance_m", child_distance_m, "potential-children threshold (paper-gaps), m");
+    v("backpropagation", backpropagation, "Alg. 2 (algorithm2: literal; discounted_leaf)");
   }
 };
 

@@ -7,17 +7,11 @@
 #include <vector>
 
 #include "algorithms/cost/cost_model.hpp"
+#include "algorithms/cost/modality_set.hpp"
 #include "algorithms/planner/planner.hpp"
 #include "algorithms/planner/planner_options.hpp"
 
 namespace tabv::algorithms {
-
-/// Which viewpoints and motions a planner may use (Supp. 8.2 restricts BM-MCTS with these).
-enum class ModalitySet : std::uint8_t {
-  kBimodal,          ///< AS and HS viewpoints, each moved to in its own modality (Sec. V)
-  kAerialOnly,       ///< AS viewpoints, aerial motion only (`uav-only`, `fuel`)
-  kTerrestrialOnly,  ///< the terrestrial viewpoints of HS, terrestrial motion (`ugv-only`)
-};
 
 /// How the conservative cost home is estimated.
 enum class ReturnModel : std::uint8_t {

@@ -19,13 +19,4 @@ Decision return_home_decision(const DecisionContext& ctx, DecisionReason reason)
   return d;
 }
 
-ReplanTrigger replan_trigger(const ReplanInputs& in, const ReplanOptions& options) {
-  if (in.goal_cluster_gone || in.goal_cluster_covered_fraction > options.goal_covered_fraction) {
-    return ReplanTrigger::kGoalCovered;
-  }
-  if (in.trajectory_finished) return ReplanTrigger::kTrajectoryFinished;
-  if (in.time_since_plan_s >= options.interval_s) return ReplanTrigger::kInterval;
-  return ReplanTrigger::kNone;
-}
-
 }  // namespace tabv::algorithms

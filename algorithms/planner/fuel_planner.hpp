@@ -20,8 +20,8 @@ struct FuelOptions {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("refine_count", refine_count);
-    v("refine_radius_m", refine_radius_m);
+    v("refine_count", refine_count, "clusters of the tour's head refined at most");
+    v("refine_radius_m", refine_radius_m, "only clusters within this distance are refined, m");
   }
 };
 

@@ -56,10 +56,10 @@ struct GuidanceOptions {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("exact_max_groups", exact_max_groups);
-    v("neighbours", neighbours);
-    v("max_passes", max_passes);
-    v("kicks", kicks);
+    v("exact_max_groups", exact_max_groups, "guidance TSP solved exactly (Held-Karp) up to this many groups (Sec. V-C; chosen)");
+    v("neighbours", neighbours, "guidance TSP local search: nearest groups tried per move (chosen)");
+    v("max_passes", max_passes, "guidance TSP local search: passes per query (chosen)");
+    v("kicks", kicks, "guidance TSP: perturbation restarts without a warm start (chosen)");
   }
 };
 

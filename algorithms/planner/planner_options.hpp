@@ -47,6 +47,18 @@ struct PlannerCommonOptions {
   /// which prices none; the closed-loop episode sets the vehicle's real transition time.
   double switch_time_s = 0.0;
 
+  /// The options a run may set (`tabvbench options`). Not listed: `vehicle` (from
+  /// vehicle::VehicleParams), `return_safety` (the explorer's ReturnPolicy and the vehicle's
+  /// transition time), `yaw_free` (from the sensor) and `switch_time_s` (the vehicle's): the
+  /// explorer fills them, so each has one source.
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("penalty", penalty, "kappa_E, kappa_T (Supp. 9.1)");
+    v("normalization", normalization, "N() (Supp. 9.2)");
+    v("guidance", guidance, "the guidance TSP (Sec. V-C)");
+    v("ig_source", ig_source, "IG of a viewpoint: visible_frontiers (Sec. V-C) or marginal_gain (Alg. 1)");
+  }
+
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const {
     if (!(switch_time_s >= 0.0)) throw std::invalid_argument("switch_time_s must be >= 0");

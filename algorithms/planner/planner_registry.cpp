@@ -13,39 +13,40 @@ using Factory = std::unique_ptr<Planner> (*)(const PlannerOptions&);
 
 struct Registration {
   const char* name;
+  ModalitySet modalities;  ///< what the planner and its motion may use (Supp. 8.2)
   Factory make;
 };
 
 // One line per planner.
 constexpr Registration kPlanners[] = {
-    {"bm-mcts",
+    {"bm-mcts", ModalitySet::kBimodal,
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<BmMctsPlanner>("bm-mcts", o.common, o.bm_mcts, ModalitySet::kBimodal,
                                               o.seed);
      }},
-    {"nbv",
+    {"nbv", ModalitySet::kBimodal,
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<NbvPlanner>(o.common);
      }},
-    {"tsp",
+    {"tsp", ModalitySet::kBimodal,
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<TspPlanner>(o.common, o.tsp, o.bm_mcts.gamma_ig);
      }},
-    {"uav-only",
+    {"uav-only", ModalitySet::kAerialOnly,
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<BmMctsPlanner>("uav-only", o.common, o.bm_mcts,
                                               ModalitySet::kAerialOnly, o.seed);
      }},
-    {"ugv-only",
+    {"ugv-only", ModalitySet::kTerrestrialOnly,
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<BmMctsPlanner>("ugv-only", o.common, o.bm_mcts,
                                               ModalitySet::kTerrestrialOnly, o.seed);
      }},
-    {"ugv-cross",
+    {"ugv-cross", ModalitySet::kBimodal,
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<UgvCrossPlanner>(o.common, o.bm_mcts, o.seed);
      }},
-    {"fuel",
+    {"fuel", ModalitySet::kAerialOnly,
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<FuelPlanner>(o.common, o.fuel);
      }},
@@ -53,13 +54,21 @@ constexpr Registration kPlanners[] = {
 
 }  // namespace
 
-std::unique_ptr<Planner> make_planner(std::string_view name, const PlannerOptions& options) {
+namespace {
+const Registration& registration(std::string_view name) {
   for (const Registration& r : kPlanners)
-    if (name == r.name) return r.make(options);
+    if (name == r.name) return r;
   std::string known;
   for (const Registration& r : kPlanners) known += std::string(known.empty() ? "" : ", ") + r.name;
   throw std::invalid_argument("unknown planner '" + std::string(name) + "' (known: " + known + ")");
 }
+}  // namespace
+
+std::unique_ptr<Planner> make_planner(std::string_view name, const PlannerOptions& options) {
+  return registration(name).make(options);
+}
+
+ModalitySet planner_modalities(std::string_view name) { return registration(name).modalities; }
 
 std::vector<std::string> planner_names() {
   std::vector<std::string> names;

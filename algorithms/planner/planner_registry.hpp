@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "algorithms/cost/modality_set.hpp"
 #include "algorithms/planner/bm_mcts_tree.hpp"
 #include "algorithms/planner/fuel_planner.hpp"
 #include "algorithms/planner/planner.hpp"
@@ -29,6 +30,11 @@ struct PlannerOptions {
 /// ones) or bad options.
 [[nodiscard]] std::unique_ptr<Planner> make_planner(std::string_view name,
                                                     const PlannerOptions& options = {});
+
+/// The modalities the named planner may use: its viewpoints and, through the explorer, its
+/// motion (`uav-only` and `fuel` fly, `ugv-only` rolls, the others both). Throws
+/// std::invalid_argument for an unknown name.
+[[nodiscard]] ModalitySet planner_modalities(std::string_view name);
 
 /// The registered names, in registration order.
 [[nodiscard]] std::vector<std::string> planner_names();

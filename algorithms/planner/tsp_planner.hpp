@@ -20,7 +20,7 @@ struct TspOptions {
 
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("max_clusters", max_clusters);
+    v("max_clusters", max_clusters, "tsp baseline: nearest clusters whose 2^n assignments are enumerated (Supp. 8.2; chosen 10)");
   }
 };
 

@@ -64,24 +64,24 @@ struct ViewpointOptions {
   /// Calls v(name, field) for every field (loading, validation, run records).
   template <class Visitor>
   void visit(Visitor&& v) {
-    v("aerial_radius_min_m", aerial_radius_min_m);
-    v("aerial_radius_max_m", aerial_radius_max_m);
-    v("aerial_rings", aerial_rings);
-    v("aerial_azimuth_half_range_deg", aerial_azimuth_half_range_deg);
-    v("aerial_azimuth_step_deg", aerial_azimuth_step_deg);
-    v("aerial_height_layers", aerial_height_layers);
-    v("aerial_height_step_m", aerial_height_step_m);
-    v("min_normal_xy", min_normal_xy);
-    v("terrestrial_radius_m", terrestrial_radius_m);
-    v("terrestrial_min_spacing_m", terrestrial_min_spacing_m);
-    v("terrestrial_sensor_height_m", terrestrial_sensor_height_m);
-    v("yaw_step_deg", yaw_step_deg);
-    v("use_downsampled", use_downsampled);
-    v("down_sample", down_sample);
-    v("min_visible_cells", min_visible_cells);
-    v("coverage_target", coverage_target);
-    v("min_gain_fraction", min_gain_fraction);
-    v("hs_excludes_as_viewpoints", hs_excludes_as_viewpoints);
+    v("aerial_radius_min_m", aerial_radius_min_m, "d_min (not given; paper-gaps: 1.0 m)");
+    v("aerial_radius_max_m", aerial_radius_max_m, "d_max (not given; paper-gaps: 3.0 m)");
+    v("aerial_rings", aerial_rings, "radii evenly from d_min to d_max (paper-gaps: 4)");
+    v("aerial_azimuth_half_range_deg", aerial_azimuth_half_range_deg, "phi: azimuths within +- this of the cluster normal's azimuth (paper-gaps: 90 deg).");
+    v("aerial_azimuth_step_deg", aerial_azimuth_step_deg, "azimuth spacing (paper-gaps: 15 deg)");
+    v("aerial_height_layers", aerial_height_layers, "height layers around the cluster mean z (paper-gaps: 3)");
+    v("aerial_height_step_m", aerial_height_step_m, "height layer spacing, m (paper-gaps: 0.5 m)");
+    v("min_normal_xy", min_normal_xy, "a normal with a shorter horizontal part has no azimuth (chosen)");
+    v("terrestrial_radius_m", terrestrial_radius_m, "ground cells within this of the cluster mean, m (paper-gaps: 3.0 m)");
+    v("terrestrial_min_spacing_m", terrestrial_min_spacing_m, "Minimum distance between two terrestrial viewpoints, m (not given; paper-gaps: 0.5 m).");
+    v("terrestrial_sensor_height_m", terrestrial_sensor_height_m, "terrestrial viewpoint height above the ground, m (paper-gaps: 0.25 m)");
+    v("yaw_step_deg", yaw_step_deg, "candidate yaw spacing, deg (Supp. 1, FUEL-like yaw optimisation; chosen)");
+    v("use_downsampled", use_downsampled, "count visibility on the cluster's downsampled cells (FUEL; chosen)");
+    v("down_sample", down_sample, "downsampling block edge, cells (FUEL; chosen 3)");
+    v("min_visible_cells", min_visible_cells, "a viewpoint sees at least this many cluster cells (paper-gaps: 15)");
+    v("coverage_target", coverage_target, "stop once this fraction of C is covered (Alg. 1)");
+    v("min_gain_fraction", min_gain_fraction, "stop when the best Delta IG < this x C.size (Alg. 1)");
+    v("hs_excludes_as_viewpoints", hs_excludes_as_viewpoints, "Alg. 1: HS greedy leaves out the AS viewpoints (chosen: false)");
   }
 };
 

@@ -98,7 +98,7 @@ void expect_consistent(const FrontierFinder& finder, const OccupancyGrid& grid,
     ASSERT_TRUE(c.mean.isApprox(sum / c.cells.size(), 1e-9));
     ASSERT_NEAR(c.normal.norm(), 1.0, 1e-9);
     ASSERT_FALSE(c.downsampled.empty());
-    ASSERT_EQ(c.covered_cells, 0);
+    ASSERT_EQ(finder.covered_count(c), 0);
   }
   // What is left are exactly the small regions: the maximal 26-connected groups of frontier
   // cells outside clusters, each below the minimum size.
@@ -143,7 +143,6 @@ TEST_P(FrontierFinderTest, IncrementalEqualsBruteForceAfterEveryScan) {
     removed_total += fu.removed.size();
     for (const FrontierCluster& r : fu.removed) {
       EXPECT_EQ(live.erase(r.id), 1u) << "removed a cluster that was not live";
-      EXPECT_GT(r.covered_cells + 1, 0);
     }
     for (const int id : fu.added_ids) EXPECT_TRUE(live.insert(id).second);
     std::set<int> now;
@@ -247,25 +246,23 @@ TEST(FrontierClusterTest, CoveredFractionRisesAsCellsAreObserved) {
   ASSERT_EQ(finder.clusters().size(), 1u);
   FrontierCluster goal = finder.clusters().front();  // the planner's copy
   EXPECT_EQ(goal.size(), 900);
-  EXPECT_DOUBLE_EQ(goal.covered_fraction(), 0.0);
+  auto covered_fraction = [&] { return static_cast<double>(finder.covered_count(goal)) / goal.size(); };
+  EXPECT_DOUBLE_EQ(covered_fraction(), 0.0);
 
   // Observe the unknown layer behind a third of the sheet (y < 1.0).
   FrontierUpdate fu = finder.update(
       set_free(grid, [](const Vector3d& p) { return p.x() > 1.5 && p.x() < 1.6 && p.y() < 1.0; }));
   ASSERT_EQ(fu.removed.size(), 1u);
   EXPECT_EQ(fu.removed[0].id, goal.id);
-  EXPECT_NEAR(fu.removed[0].covered_fraction(), 1.0 / 3.0, 1e-12);
-  finder.refresh_coverage(goal);
-  EXPECT_NEAR(goal.covered_fraction(), 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(covered_fraction(), 1.0 / 3.0, 1e-12);
   EXPECT_EQ(finder.find(goal.id), nullptr);
   expect_consistent(finder, grid, "after a third");
 
   // Then two thirds: past Supp. 4's 50 % trigger.
   finder.update(
       set_free(grid, [](const Vector3d& p) { return p.x() > 1.5 && p.x() < 1.6 && p.y() < 2.0; }));
-  finder.refresh_coverage(goal);
-  EXPECT_NEAR(goal.covered_fraction(), 2.0 / 3.0, 1e-12);
-  EXPECT_GT(goal.covered_fraction(), 0.5);
+  EXPECT_NEAR(covered_fraction(), 2.0 / 3.0, 1e-12);
+  EXPECT_GT(covered_fraction(), 0.5);
 }
 
 TEST(FrontierClusterTest, SmallGroupsAreDroppedUntilTheyGrow) {

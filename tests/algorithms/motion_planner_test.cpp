@@ -252,7 +252,7 @@ TEST(MotionHoldTest, TransitionsHoldStillForTheControllersTakeOffAndLanding) {
       EXPECT_LT((piece.p1 - piece.p0).head<2>().norm(), 1e-9);
       const bool up = piece.modality == Modality::kAerial;
       (up ? takeoffs : landings)++;
-      EXPECT_GE(piece.duration, up ? o.takeoff_hold_s : o.landing_hold_s);
+      EXPECT_GE(piece.duration, up ? w->params().takeoff_time_s : w->params().landing_time_s);
       const double rise = up ? piece.p1.z() - piece.p0.z() : piece.p0.z() - piece.p1.z();
       EXPECT_NEAR(rise, o.takeoff_height_m + 0.05 - w->params().rest_height_m(), 1e-6);
       EXPECT_NEAR(angle_diff(piece.yaw1, piece.yaw0), 0.0, 1e-12);  // no turn meanwhile

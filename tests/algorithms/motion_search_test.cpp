@@ -270,7 +270,7 @@ TEST(MotionSearchTest, OptionsAreValidated) {
   bad([](MotionPlannerOptions& o) { o.aerial_penalty = 0.0; }, "aerial_penalty");
   bad([](MotionPlannerOptions& o) { o.edge_margin_m = -0.1; }, "edge_margin_m");
   bad([](MotionPlannerOptions& o) { o.takeoff_height_m = 0.0; }, "takeoff_height_m");
-  bad([](MotionPlannerOptions& o) { o.landing_hold_s = std::nan(""); }, "landing_hold_s");
+  bad([](MotionPlannerOptions& o) { o.goal_snap_m = std::nan(""); }, "goal_snap_m");
   bad([](MotionPlannerOptions& o) { o.max_expansions = -1; }, "max_expansions");
 }
 

@@ -26,9 +26,9 @@ const EpisodeResult& episode(const std::string& scene) {
   auto it = cache.find(scene);
   if (it != cache.end()) return it->second;
   tabv::harness::EpisodeOptions o;
-  o.scene = scene;
-  o.energy_budget = 120;
-  o.time_budget = 60;
+  o.params.scene = scene;
+  o.params.energy = 120;
+  o.params.time = 60;
   return cache.emplace(scene, tabv::harness::run_episode(o)).first->second;
 }
 

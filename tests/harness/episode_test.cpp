@@ -15,10 +15,10 @@ const std::string kScenes = std::string(TABV_SOURCE_DIR) + "/harness/experiments
 
 EpisodeResult run(const std::string& scene, const std::string& planner, double energy, double time) {
   EpisodeOptions o;
-  o.scene = kScenes + scene;
-  o.planner = planner;
-  o.energy_budget = energy;
-  o.time_budget = time;
+  o.params.scene = kScenes + scene;
+  o.params.planner = planner;
+  o.params.energy = energy;
+  o.params.time = time;
   return run_episode(o);
 }
 
@@ -88,14 +88,14 @@ TEST(EpisodeTest, TightTimeBudgetReturnsHome) {
 // leaves by flying up: rolling home took 64 s of a 60 s budget before (2026-12-12).
 TEST(EpisodeTest, ShortTimeWithAmpleEnergyEndsHomeWithinTheTimeBudget) {
   EpisodeOptions o;
-  o.scene = "two_story_house";
-  o.energy_budget = 2000;
-  o.time_budget = 60;
+  o.params.scene = "two_story_house";
+  o.params.energy = 2000;
+  o.params.time = 60;
   const EpisodeResult e = run_episode(o);
   EXPECT_EQ(e.summary.status, "ok") << e.summary.error;
   EXPECT_EQ(e.summary.exit_reason, "budget_return");
   EXPECT_TRUE(e.summary.returned_home);
-  EXPECT_LE(e.summary.time_used, 1.02 * o.time_budget);
+  EXPECT_LE(e.summary.time_used, 1.02 * o.params.time);
   EXPECT_GT(e.summary.air_time, 0.0);
   expect_energy_identity(e.summary);
 }

@@ -1,0 +1,17 @@
+#pragma once
+// Which modalities a planner, and the motion planner that follows it, may use.
+
+#include <cstdint>
+
+namespace tabv::algorithms {
+
+/// Which viewpoints and motions a planner may use (Supp. 8.2 restricts BM-MCTS with these).
+/// The planner registry gives each planner its set; the explorer restricts the motion planner
+/// to it.
+enum class ModalitySet : std::uint8_t {
+  kBimodal,          ///< AS and HS viewpoints, each moved to in its own modality (Sec. V)
+  kAerialOnly,       ///< AS viewpoints, aerial motion only (`uav-only`, `fuel`)
+  kTerrestrialOnly,  ///< the terrestrial viewpoints of HS, terrestrial motion (`ugv-only`)
+};
+
+}  // namespace tabv::algorithms

@@ -1,0 +1,433 @@
+#include "algorithms/exploration/explorer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "algorithms/planner/planner_registry.hpp"
+
+namespace tabv::algorithms {
+namespace {
+
+using vehicle::Modality;
+using Clock = std::chrono::steady_clock;
+
+// Wall time, for the decision records only: nothing decides by it (determinism).
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+// A viewpoint by its cluster, strategy and position (to the millimetre): the planner's index
+// into a filtered set would name another viewpoint once one before it is left out.
+Explorer::ViewpointKey Explorer::blacklist_key(int cluster_id, Strategy strategy, const Viewpoint& v) {
+  return {cluster_id, static_cast<int>(strategy), std::lround(v.position.x() * 1000.0),
+          std::lround(v.position.y() * 1000.0), std::lround(v.position.z() * 1000.0)};
+}
+
+namespace {
+
+// The groups with every blacklisted viewpoint removed (and groups left empty dropped).
+template <class Blacklist>
+std::vector<ViewpointGroup> without_blacklisted(const std::vector<ViewpointGroup>& groups,
+                                                const Blacklist& blacklist) {
+  std::vector<ViewpointGroup> out;
+  out.reserve(groups.size());
+  for (const auto& g : groups) {
+    if (g.empty()) continue;
+    ViewpointGroup f = g;
+    auto filter = [&](std::vector<Viewpoint>& set, Strategy s) {
+      std::vector<Viewpoint> kept;
+      for (std::size_t i = 0; i < set.size(); ++i)
+        if (!blacklist.count(Explorer::blacklist_key(g.cluster_id, s, set[i]))) kept.push_back(set[i]);
+      set = std::move(kept);
+    };
+    filter(f.as, Strategy::kAerial);
+    filter(f.hs, Strategy::kHybrid);
+    if (f.empty()) continue;
+    update_means(f);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+// Throws std::invalid_argument naming `key` when `v` is not finite or not `ok`.
+void check_option(const std::string& key, double v, bool ok) {
+  if (!std::isfinite(v) || !ok) throw std::invalid_argument(key + " = " + std::to_string(v) + " is out of range");
+}
+
+TrajectorySample hold_sample(Modality modality, const Eigen::Vector3d& position, double yaw) {
+  TrajectorySample s;
+  s.modality = modality;
+  s.position = position;
+  s.yaw = yaw;
+  return s;
+}
+
+// Eq. (3)-(4)'s vehicle terms, from the vehicle's own parameters (one source).
+VehicleCostParams cost_params_of(const vehicle::VehicleParams& p) {
+  return {.power_terrestrial = p.power_terrestrial,
+          .power_aerial = p.power_aerial,
+          .speed_terrestrial_mps = p.max_speed_terrestrial_mps,
+          .speed_aerial_mps = p.max_speed_aerial_mps,
+          .yaw_rate_terrestrial_radps = p.max_yaw_rate_terrestrial_radps,
+          .yaw_rate_aerial_radps = p.max_yaw_rate_aerial_radps};
+}
+
+}  // namespace
+
+const char* to_string(DecidedBy d) {
+  switch (d) {
+    case DecidedBy::kPlanner: return "planner";
+    case DecidedBy::kReturnRule: return "return_rule";
+    case DecidedBy::kReturning: return "returning";
+  }
+  return "?";
+}
+
+const char* to_string(ReplanTrigger t) {
+  switch (t) {
+    case ReplanTrigger::kStart: return "start";
+    case ReplanTrigger::kGoalCovered: return "goal_covered";
+    case ReplanTrigger::kTrajectoryFinished: return "trajectory_finished";
+    case ReplanTrigger::kInterval: return "interval";
+    case ReplanTrigger::kBudgetCheck: return "budget_check";
+    case ReplanTrigger::kDiverged: return "diverged";
+  }
+  return "?";
+}
+
+std::optional<ReplanTrigger> replan_trigger(const TriggerInputs& in, const ReplanOptions& o) {
+  if (in.finished && in.has_trajectory) return ReplanTrigger::kTrajectoryFinished;  // ii)
+  if (in.finished && in.since_decision_s >= o.retry_interval_s) return ReplanTrigger::kInterval;
+  if (in.diverged) return ReplanTrigger::kDiverged;
+  if (in.switching) return std::nullopt;
+  if (in.goal_covered_fraction > o.goal_covered_fraction) return ReplanTrigger::kGoalCovered;  // i)
+  if (in.since_decision_s >= o.interval_s) return ReplanTrigger::kInterval;                    // iii)
+  if (in.budget_check_due) return ReplanTrigger::kBudgetCheck;
+  return std::nullopt;
+}
+
+namespace {
+
+// The named planner, configured from the explorer's options and the vehicle (one source for
+// eq. 3-4's vehicle terms, the transition time and the return safety).
+std::unique_ptr<Planner> configured_planner(std::string_view name, std::uint64_t seed, const ExplorerOptions& o,
+                                            const vehicle::VehicleParams& vehicle, bool yaw_free) {
+  PlannerOptions p;
+  p.seed = seed;
+  p.common = o.planner;
+  p.common.vehicle = cost_params_of(vehicle);
+  p.common.yaw_free = yaw_free;
+  p.common.switch_time_s = vehicle.transition_time_s();
+  p.common.return_safety = {.factor = o.ret.factor, .switch_time_s = vehicle.transition_time_s()};
+  p.bm_mcts = o.bm_mcts;
+  p.tsp = o.tsp;
+  p.fuel = o.fuel;
+  return make_planner(name, p);
+}
+
+}  // namespace
+
+Explorer::Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& sensor,
+                   const Eigen::Vector3d& home_floor, const vehicle::VehicleParams& vehicle,
+                   const Budget& total, std::string_view planner, std::uint64_t seed,
+                   const ExplorerOptions& options)
+    : Explorer(box, sensor, home_floor, vehicle, total,
+               configured_planner(planner, seed, options, vehicle, sensor.h_fov_deg >= 360.0),
+               planner_modalities(planner), options) {}
+
+Explorer::Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& sensor,
+                   const Eigen::Vector3d& home_floor, const vehicle::VehicleParams& vehicle,
+                   const Budget& total, std::unique_ptr<Planner> planner, ModalitySet modalities,
+                   const ExplorerOptions& options)
+    : options_(options),
+      vehicle_(vehicle),
+      total_(total),
+      home_floor_(home_floor),
+      // Topo-graph nodes and viewpoints are sensor positions, so paths home end there.
+      home_sensor_(home_floor + Eigen::Vector3d(0, 0, vehicle.sensor_height_ground_m)),
+      // A 360 deg LiDAR sees the same at every yaw: no turns are planned or charged for it.
+      yaw_free_(sensor.h_fov_deg >= 360.0),
+      planner_(std::move(planner)) {
+  options_.validate();
+  vehicle_.validate();
+  if (!planner_) throw std::invalid_argument("Explorer: no planner");
+  stack_ = std::make_unique<ExplorationStack>(box, sensor, home_sensor_, options_.stack);
+  MotionPlannerOptions motion = options_.motion;
+  motion.modalities = modalities;
+  motion_ = std::make_unique<BimodalMotionPlanner>(stack_->map(), stack_->ground(), stack_->views(), vehicle_, motion);
+}
+
+Explorer::~Explorer() = default;
+
+ScanIntegration Explorer::assume_known_pad() {
+  return stack_->assume_known_pad(home_floor_, options_.home_pad_radius_m, options_.home_pad_clearance_m);
+}
+
+const ScanIntegration& Explorer::observe(const vehicle::Scan& scan, Modality modality) {
+  last_integration_ = stack_->integrate(scan);
+  stack_->record_pose(scan.sensor_pose.translation(), modality);
+  return last_integration_;
+}
+
+void Explorer::start(const RobotState& robot) { hold_at(robot); }
+
+TrajectorySample Explorer::setpoint(double t) {
+  if (!trajectory_) return hold_;
+  const TrajectorySample sp = trajectory_->sample(t - trajectory_t0_);
+  hold_ = hold_sample(sp.modality, sp.position, sp.yaw);
+  return sp;
+}
+
+std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
+  std::vector<DecisionRecord> out;
+  const double t = robot.t;
+  // Finished: the trajectory's time is up and the vehicle is in its final modality (a landing
+  // that outlasts the trajectory's landing hold is waited for, up to 3 s more).
+  const bool finished =
+      !trajectory_ || (t - trajectory_t0_ >= trajectory_->duration() &&
+                       (trajectory_->sample(trajectory_->duration()).modality == robot.modality ||
+                        t - trajectory_t0_ >= trajectory_->duration() + 3.0));
+  const std::optional<TrajectorySample> sp =
+      trajectory_ && !finished ? std::optional(trajectory_->sample(t - trajectory_t0_)) : std::nullopt;
+  // Tracking diverged (a collision, a gust of the controller): replan from the real state.
+  const bool diverged = sp && sp->modality == robot.modality &&
+                        (sp->position - robot.body_position).norm() > options_.replan.divergence_m;
+  if (diverged) ++divergences_;
+  const double since = t - last_decision_t_;
+
+  if (returning_) {
+    // Re-plan the way home when it ended short of home, or tracking diverged.
+    const double wait = trajectory_ ? options_.replan.interval_s : options_.replan.retry_interval_s;
+    if (((finished && since >= wait) || diverged) && home_attempts_ < options_.ret.max_home_attempts) {
+      last_decision_t_ = t;
+      DecisionRecord r;
+      r.t = t;
+      r.trigger = diverged ? ReplanTrigger::kDiverged : ReplanTrigger::kInterval;
+      r.decided_by = DecidedBy::kReturning;
+      r.kind = r.planner_kind = DecisionKind::kReturnHome;
+      r.reason = r.planner_reason = reason_;
+      plan_home(robot, r);
+      out.push_back(std::move(r));
+    }
+    return out;
+  }
+
+  TriggerInputs in;
+  in.has_trajectory = trajectory_ != nullptr;
+  in.finished = finished;
+  in.diverged = diverged;
+  // A take-off or landing under way (the vehicle is not yet in the modality commanded).
+  in.switching = sp && sp->modality != robot.modality;
+  in.goal_covered_fraction = goal_covered_fraction();
+  in.since_decision_s = since;
+  in.budget_check_due = t >= budget_check_t_;
+  if (auto trigger = replan_trigger(in, options_.replan)) {
+    if (last_decision_t_ < -1e8) trigger = ReplanTrigger::kStart;
+    decide(robot, *trigger, out);
+  }
+  return out;
+}
+
+double Explorer::goal_covered_fraction() const {
+  if (!goal_cluster_ || goal_cluster_->cells.empty()) return 0.0;
+  return static_cast<double>(stack_->frontiers().covered_count(*goal_cluster_)) / goal_cluster_->cells.size();
+}
+
+MotionStart Explorer::motion_start(const RobotState& robot) const {
+  return {robot.body_position, robot.body_velocity, robot.yaw, robot.modality};
+}
+
+void Explorer::follow(std::unique_ptr<BimodalTrajectory> trajectory, double t) {
+  trajectory_ = std::move(trajectory);
+  trajectory_t0_ = t;
+}
+
+void Explorer::hold_at(const RobotState& robot) {
+  trajectory_.reset();
+  hold_ = hold_sample(robot.modality, robot.body_position, robot.yaw);
+}
+
+Explorer::WayHome Explorer::way_home(const RobotState& robot, MotionObjective objective) const {
+  const MotionGoal home{home_sensor_, 0.0, Modality::kTerrestrial, /*any_yaw=*/true};
+  WayHome way{motion_->plan(motion_start(robot), home, objective)};
+  if (way.plan.ok()) {
+    way.time_s = way.plan.trajectory->duration();
+    way.energy = trajectory_energy(*way.plan.trajectory, vehicle_, robot.modality);
+  }
+  return way;
+}
+
+void Explorer::plan_home(const RobotState& robot, DecisionRecord& record) {
+  const auto t0 = Clock::now();
+  WayHome way = way_home(robot, motion_->options().objective);  // Supp. 2's least energy
+  record.motion_status = to_string(way.plan.status);
+  // Supp. 4 ii brings the vehicle home within both budgets, but the motion planner's cost is
+  // energy (Supp. 2): it rolls wherever it can, at half the aerial speed. When rolling home
+  // would outlast the time left, the fastest way is planned too and taken if it is faster and
+  // its energy fits: the estimate that triggered the return follows the modalities of the way
+  // out (ReturnLegs), flights included. (Without it large_two_story at E = 800, T = 100 rolled
+  // home for 105 s from 38 s left, 2026-12-12.)
+  const Budget& left = robot.remaining;
+  if (motion_->options().modalities != ModalitySet::kTerrestrialOnly &&
+      !(way.plan.ok() && way.time_s <= left.time_s)) {
+    WayHome fastest = way_home(robot, MotionObjective::kTime);
+    if (fastest.plan.ok() && (!way.plan.ok() || fastest.time_s < way.time_s) && fastest.energy <= left.energy) {
+      way = std::move(fastest);
+      record.motion_status = "ok_fastest";
+    }
+  }
+  record.motion_ms += ms_since(t0);
+  if (way.plan.ok()) {
+    follow(std::move(way.plan.trajectory), robot.t);
+  } else {
+    hold_at(robot);  // no way home from here yet: stop (not carry on) and retry soon
+  }
+  ++home_attempts_;
+}
+
+// Near the end of a budget the planner's estimate home is made exact: the (time, energy) slack
+// of the best real way home from here (the least-energy one, else the fastest) with a margin
+// for tracking, or none when there is no way home yet. Supp. 4 ii's check on what the vehicle
+// will actually fly.
+std::optional<std::pair<double, double>> Explorer::planned_home_slack(const RobotState& robot) const {
+  const Budget& left = robot.remaining;
+  const double p_air = vehicle_.power_aerial;
+  const auto& r = options_.ret;
+  std::optional<std::pair<double, double>> best;
+  for (const auto objective : {motion_->options().objective, MotionObjective::kTime}) {
+    const WayHome way = way_home(robot, objective);
+    if (!way.plan.ok()) continue;
+    const double ws = left.time_s - (r.margin_factor * way.time_s + r.margin_s);
+    const double we = left.energy - (r.margin_factor * way.energy + r.margin_s * p_air);
+    if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air)) best = {ws, we};
+    if (ws > 0.0 && we > 0.0) break;  // the least-energy way fits: no need for the fastest
+  }
+  return best;
+}
+
+void Explorer::decide(const RobotState& robot, ReplanTrigger trigger, std::vector<DecisionRecord>& out) {
+  last_decision_t_ = robot.t;
+  const double p_air = vehicle_.power_aerial;
+  // Eq. (3)-(4) price no take-off or landing: the planner decides with one of each held back.
+  const double reserve_s =
+      options_.ret.reserve_transitions ? vehicle_.takeoff_time_s + vehicle_.landing_time_s : 0.0;
+  for (int attempt = 0; attempt < options_.replan.max_motion_failures; ++attempt) {
+    const auto groups = without_blacklisted(stack_->groups(), blacklist_);
+    ExplorationState state;
+    state.groups = groups;
+    state.robot = {robot.sensor_position, robot.yaw};
+    state.robot_modality = robot.modality;
+    state.home = home_sensor_;
+    state.paths = &stack_->paths();
+    state.total = total_;
+    Budget budget = robot.remaining;
+    budget.energy -= reserve_s * p_air;
+    budget.time_s -= reserve_s;
+    const auto t0 = Clock::now();
+    const Decision d = planner_->decide(state, budget);
+    DecisionRecord r;
+    r.plan_ms = ms_since(t0);
+    r.t = robot.t;
+    r.trigger = trigger;  // every try of one decision
+    r.planner_kind = r.kind = d.kind;
+    r.planner_reason = r.reason = d.reason;
+    r.iterations = d.diagnostics.iterations;
+    r.nodes = d.diagnostics.nodes;
+    r.clusters = static_cast<int>(groups.size());
+    r.reward_diff = d.diagnostics.aerial_minus_terrestrial_reward;
+    r.expected_energy_remaining = d.diagnostics.expected_energy_remaining;
+    r.expected_time_remaining = d.diagnostics.expected_time_remaining_s;
+
+    // The return rule (Supp. 4 ii, made exact near the end): when no real way home fits what
+    // is left, the robot returns whatever the planner chose.
+    double slack_s = budget.time_s - d.home_cost.time_s;
+    double slack_e = budget.energy - d.home_cost.energy;
+    const auto t_home = Clock::now();
+    const double window = options_.ret.exact_home_window_s;
+    if (d.is_goto() && (slack_s < window || slack_e < window * p_air)) {
+      if (const auto exact = planned_home_slack(robot)) {
+        slack_s = std::min(slack_s, exact->first);
+        slack_e = std::min(slack_e, exact->second);
+        if (exact->first <= 0.0 || exact->second <= 0.0) {
+          r.decided_by = DecidedBy::kReturnRule;
+          r.kind = DecisionKind::kReturnHome;
+          r.reason = DecisionReason::kBudgetReturn;
+          r.expected_energy_remaining = r.expected_time_remaining = std::nan("");
+        }
+      }
+    }
+    r.motion_ms = ms_since(t_home);
+    // The slack between the budget left and the cost home shrinks by at most 2 s per second
+    // (a second spent, and a second more to come back, flying or rolling away at full speed)
+    // and 2 P_A energy per second: the return check must run again before it can be gone.
+    budget_check_t_ = robot.t + std::max(options_.ret.min_budget_check_s,
+                                         std::min(slack_s / 2.0, slack_e / (2.0 * p_air)));
+    if (r.kind == DecisionKind::kReturnHome) {
+      returning_ = true;
+      exit_reason_ = to_string(r.reason);
+      reason_ = r.reason;
+      plan_home(robot, r);
+      out.push_back(std::move(r));
+      return;
+    }
+    const PlannedStep& goal = d.goal();
+    r.goal = goal.viewpoint;
+    r.cluster_id = goal.cluster_id;
+    const auto t1 = Clock::now();
+    // A 360 deg LiDAR sees the same at any heading: no turn to a viewpoint yaw at the end.
+    MotionPlan plan = motion_->plan(motion_start(robot), {goal.viewpoint.position, goal.viewpoint.yaw_rad,
+                                                          goal.viewpoint.modality, /*any_yaw=*/yaw_free_});
+    r.motion_ms += ms_since(t1);
+    r.motion_status = to_string(plan.status);
+    out.push_back(std::move(r));
+    if (plan.ok()) {
+      follow(std::move(plan.trajectory), robot.t);
+      const auto* cluster = stack_->frontiers().find(goal.cluster_id);
+      goal_cluster_ = cluster ? std::optional(*cluster) : std::nullopt;
+      return;
+    }
+    // Only the goal's own failures rule the goal out; a start the planner cannot leave (e.g.
+    // still unmapped ground under the wheels) is retried after the interval.
+    if (plan.status == MotionStatus::kStartBlocked) break;
+    blacklist_.insert(blacklist_key(goal.cluster_id, goal.strategy, goal.viewpoint));
+  }
+  hold_at(robot);  // every try failed: hold still and let the map grow
+}
+
+void ReplanOptions::validate() const {
+  auto check = [](const char* name, double v, bool ok) { check_option(std::string("replan.") + name, v, ok); };
+  check("goal_covered_fraction", goal_covered_fraction, goal_covered_fraction >= 0.0 && goal_covered_fraction <= 1.0);
+  check("interval_s", interval_s, interval_s > 0.0);
+  check("retry_interval_s", retry_interval_s, retry_interval_s > 0.0);
+  check("divergence_m", divergence_m, divergence_m > 0.0);
+  check("max_motion_failures", max_motion_failures, max_motion_failures >= 1);
+}
+
+void ReturnPolicy::validate() const {
+  auto check = [](const char* name, double v, bool ok) { check_option(std::string("return.") + name, v, ok); };
+  check("factor", factor, factor >= 1.0);
+  check("exact_home_window_s", exact_home_window_s, exact_home_window_s >= 0.0);
+  check("min_budget_check_s", min_budget_check_s, min_budget_check_s > 0.0);
+  check("margin_factor", margin_factor, margin_factor >= 1.0);
+  check("margin_s", margin_s, margin_s >= 0.0);
+  check("max_home_attempts", max_home_attempts, max_home_attempts >= 1);
+}
+
+void ExplorerOptions::validate() const {
+  auto check = [](const char* name, double v, bool ok) { check_option(name, v, ok); };
+  check("home_pad_radius_m", home_pad_radius_m, home_pad_radius_m >= 0.0);
+  check("home_pad_clearance_m", home_pad_clearance_m, home_pad_clearance_m >= 0.0);
+  replan.validate();
+  ret.validate();
+  planner.validate();
+  bm_mcts.validate();
+  tsp.validate();
+  fuel.validate();
+  motion.validate();
+}
+
+}  // namespace tabv::algorithms

@@ -1,0 +1,127 @@
+#pragma once
+// Every option of the robot's executive (issue 11): the exploration stack, the planners, the
+// motion planner, the replanning triggers (Supp. 4 i, iii) and the return policy (Supp. 4 ii).
+// One aggregate, one visit list per struct (the Drake pattern): the lists drive reading
+// (`--set`, an experiment's [options]), writing (options.json) and the listing of
+// `tabvbench options`. A visit list names every field with its source: the paper's section,
+// PARAMETERS.md, ../shared/notes/paper-gaps.md, or "chosen" with the reason at the field.
+
+#include "algorithms/exploration/exploration_stack.hpp"
+#include "algorithms/motion/motion_planner.hpp"
+#include "algorithms/planner/planner_registry.hpp"
+
+namespace tabv::algorithms {
+
+/// When a new decision is made (Supp. 4): i) the goal's cluster is mostly covered, ii) the
+/// trajectory is finished, iii) a predefined interval elapsed; plus a decision from the real
+/// state when tracking diverges (issue 5).
+struct ReplanOptions {
+  /// i) "more than half of the goal cluster is covered": the fraction of the goal cluster's
+  /// cells (at the decision) that are no longer frontier cells.
+  double goal_covered_fraction = 0.5;
+  /// iii) "a predefined time interval" (not given): replan at least this often, sim s
+  /// (chosen: 3 s, a few decisions per room at v_A = 1 m/s).
+  double interval_s = 3.0;
+  /// After a decision that produced no trajectory, wait this long before deciding again, sim s
+  /// (chosen: the map grows by ~10 scans meanwhile).
+  double retry_interval_s = 1.0;
+  /// Replan from the real state when the body is this far from the trajectory's setpoint, m
+  /// (chosen: a metre, far beyond the controllers' tracking error of a few cm,
+  /// tests/vehicle/controller_test.cpp).
+  double divergence_m = 1.0;
+  /// Goals the motion planner could not reach, tried per decision before holding still and
+  /// waiting for the map (chosen). A failed goal's viewpoint is never chosen again.
+  int max_motion_failures = 4;
+
+  void validate() const;
+
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("goal_covered_fraction", goal_covered_fraction, "Supp. 4 i (\"more than half\")");
+    v("interval_s", interval_s, "Supp. 4 iii (interval not given; chosen 3 s)");
+    v("retry_interval_s", retry_interval_s, "chosen: retry after a decision without trajectory");
+    v("divergence_m", divergence_m, "chosen: replan when tracking diverges (issue 5)");
+    v("max_motion_failures", max_motion_failures, "chosen: unreachable goals tried per decision");
+  }
+};
+
+/// The exit mechanism's return home (Supp. 4 ii: "conservative estimates"; the paper gives no
+/// numbers). Take-off and landing times come from vehicle::VehicleParams (one source).
+struct ReturnPolicy {
+  /// Factor on the estimated time and energy of the route home (ReturnSafety::factor; chosen:
+  /// without it large_two_story at E = 900 ran dry 5.6 m short of home, 2026-12-12). A route
+  /// home with a flown stretch also pays one take-off and one landing
+  /// (VehicleParams::transition_time_s() each, at P_A).
+  double factor = 1.25;
+  /// The planner decides with the remaining budgets less one take-off and one landing
+  /// (VehicleParams::takeoff_time_s + landing_time_s, at P_A): eq. (3)-(4) price neither, and a
+  /// flight started with its bare cost in hand cannot land again (chosen: without it two_rooms
+  /// at E = 150 ran dry in the air 1 m from home).
+  bool reserve_transitions = true;
+  /// Near the end (the planner's estimated slack home below this, s, or this many seconds of
+  /// P_A in energy) every decision also plans the real ways home (least energy and fastest) and
+  /// returns when neither fits what is left with the margin below. Chosen: the estimate alone
+  /// let tight-time runs end 2-10% over T (2026-12-12).
+  double exact_home_window_s = 20.0;
+  /// The return check reruns before the slack home can be gone, but not more often than this,
+  /// s (each check is a planner decision). The slack shrinks by at most 2 s per second, so this
+  /// may cost up to twice as much slack; margin_s covers it.
+  double min_budget_check_s = 0.5;
+  /// Margin on a planned way home for tracking (the controllers lag and brake): x factor, plus
+  /// this many seconds (and seconds of P_A in energy). Chosen.
+  double margin_factor = 1.1;
+  double margin_s = 1.0;
+  /// Ways home planned at most this often before the vehicle holds where it is (chosen).
+  int max_home_attempts = 20;
+
+  void validate() const;
+
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("factor", factor, "Supp. 4 ii (\"conservative\"; chosen 1.25)");
+    v("reserve_transitions", reserve_transitions, "chosen: eq. (3)-(4) price no take-off or landing");
+    v("exact_home_window_s", exact_home_window_s, "chosen: plan the real way home near the end");
+    v("min_budget_check_s", min_budget_check_s, "chosen: the return check's shortest interval");
+    v("margin_factor", margin_factor, "chosen: tracking margin on a planned way home");
+    v("margin_s", margin_s, "chosen: tracking margin on a planned way home, s");
+    v("max_home_attempts", max_home_attempts, "chosen");
+  }
+};
+
+/// Everything the explorer is configured with (the vehicle's physics come separately, from
+/// vehicle::VehicleParams, and so do the planner's seed and the budgets: they are the run's).
+struct ExplorerOptions {
+  ExplorationStackOptions stack;
+  PlannerCommonOptions planner;  ///< shared by every planner
+  BmMctsOptions bm_mcts;         ///< also `uav-only`, `ugv-only`, `ugv-cross`
+  TspOptions tsp;
+  FuelOptions fuel;
+  MotionPlannerOptions motion;
+  ReplanOptions replan;
+  ReturnPolicy ret;
+  /// The home station is a known pad of this radius (ExplorationStack::assume_known_pad), m
+  /// (chosen: the terrestrial FoV meets the floor about 1 m ahead).
+  double home_pad_radius_m = 1.0;
+  /// Free space assumed above the pad, m: above the 0.5 m take-off height, so a take-off cell
+  /// is known at home (chosen).
+  double home_pad_clearance_m = 1.0;
+
+  /// Throws std::invalid_argument naming the first bad value.
+  void validate() const;
+
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("stack", stack, "the exploration stack (Sec. IV, Supp. 1-3)");
+    v("planner", planner, "shared by every planner (Sec. V, Supp. 9)");
+    v("bm_mcts", bm_mcts, "BM-MCTS (Sec. V); also uav-only, ugv-only, ugv-cross");
+    v("tsp", tsp, "the tsp baseline (Supp. 8.2)");
+    v("fuel", fuel, "the fuel baseline (Supp. 8.2)");
+    v("motion", motion, "the bimodal motion planner (Sec. VI, Supp. 2)");
+    v("replan", replan, "replanning triggers (Supp. 4)");
+    v("return", ret, "the return home (Supp. 4 ii)");
+    v("home_pad_radius_m", home_pad_radius_m, "chosen: the home station is a known pad");
+    v("home_pad_clearance_m", home_pad_clearance_m, "chosen: free space known above the pad");
+  }
+};
+
+}  // namespace tabv::algorithms
