@@ -39,7 +39,8 @@ void write_file_atomically(const std::filesystem::path& path,
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  write_file_atomically(path, [&](std::ostream& out) { out.write(content.data(), content.size()); });
+  write_file_atomically(path,
+                        [&](std::ostream& out) { out.write(content.data(), content.size()); });
 }
 
 }  // namespace tabv::harness

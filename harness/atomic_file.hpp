@@ -9,7 +9,8 @@
 
 namespace tabv::harness {
 
-/// Writes `content` to `path` via `path.tmp.<pid>` + rename. Throws std::runtime_error on I/O failure.
+/// Writes `content` to `path` via `path.tmp.<pid>` + rename. Throws std::runtime_error on I/O
+/// failure.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
 /// Same, for writers that stream (`write` fills the stream).

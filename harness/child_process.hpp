@@ -17,17 +17,17 @@
 namespace tabv::harness {
 
 struct ChildLimits {
-  double wall_s = 900;            ///< SIGTERM after this long
-  double kill_grace_s = 5;        ///< then SIGKILL if it is still alive
-  long long memory_mb = 2048;     ///< RLIMIT_AS of the child; 0: no limit
+  double wall_s = 900;         ///< SIGTERM after this long
+  double kill_grace_s = 5;     ///< then SIGKILL if it is still alive
+  long long memory_mb = 2048;  ///< RLIMIT_AS of the child; 0: no limit
 };
 
 /// How a child ended.
 struct ChildOutcome {
   enum class Kind { kExited, kSignaled, kTimedOut };
   Kind kind = Kind::kExited;
-  int exit_code = 0;     ///< valid for kExited
-  int signal = 0;        ///< valid for kSignaled (and the signal that ended a kTimedOut child)
+  int exit_code = 0;  ///< valid for kExited
+  int signal = 0;     ///< valid for kSignaled (and the signal that ended a kTimedOut child)
   double wall_s = 0;
 
   [[nodiscard]] bool ok() const { return kind == Kind::kExited && exit_code == 0; }
@@ -75,6 +75,7 @@ class ChildProcess {
 };
 
 /// The last `max_bytes` of a file, trimmed to whole lines (for the `error` column).
-[[nodiscard]] std::string tail_of_file(const std::filesystem::path& file, std::size_t max_bytes = 400);
+[[nodiscard]] std::string tail_of_file(const std::filesystem::path& file,
+                                       std::size_t max_bytes = 400);
 
 }  // namespace tabv::harness

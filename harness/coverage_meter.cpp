@@ -11,12 +11,14 @@ CoverageMeter::CoverageMeter(const scenarios::GroundTruth& truth,
   for (int z = 0; z < truth.dims.z(); ++z)
     for (int y = 0; y < truth.dims.y(); ++y)
       for (int x = 0; x < truth.dims.x(); ++x) {
-        const std::size_t i =
-            x + static_cast<std::size_t>(truth.dims.x()) * (y + static_cast<std::size_t>(truth.dims.y()) * z);
+        const std::size_t i = x + static_cast<std::size_t>(truth.dims.x()) *
+                                      (y + static_cast<std::size_t>(truth.dims.y()) * z);
         if (!truth.explorable[i]) continue;
-        const Eigen::Vector3d centre = truth.origin + r * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+        const Eigen::Vector3d centre =
+            truth.origin + r * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
         // A voxel outside the map's box can never be observed: it stays in the denominator.
-        if (const auto cell = map.coord_to_index(centre)) ++weight_[static_cast<std::size_t>(*cell)];
+        if (const auto cell = map.coord_to_index(centre))
+          ++weight_[static_cast<std::size_t>(*cell)];
       }
 }
 

@@ -41,7 +41,8 @@ class PresetFollower {
  public:
   PresetFollower(std::vector<Eigen::Vector3d> points, Modality mode, double speed)
       : points_(std::move(points)), mode_(mode), speed_(speed) {
-    for (std::size_t i = 1; i < points_.size(); ++i) length_ += (points_[i] - points_[i - 1]).norm();
+    for (std::size_t i = 1; i < points_.size(); ++i)
+      length_ += (points_[i] - points_[i - 1]).norm();
   }
   [[nodiscard]] bool done(double t) const { return t * speed_ >= length_ + 1.0; }
   [[nodiscard]] vehicle::Command command(double t) const {
@@ -53,7 +54,8 @@ class PresetFollower {
         vehicle::Command c;
         c.mode = mode_;
         c.position = points_[i - 1] + d * (len > 0 ? std::min(1.0, s / len) : 0.0);
-        c.velocity = (t * speed_ < length_ && len > 0) ? Eigen::Vector3d(d / len * speed_) : Eigen::Vector3d::Zero();
+        c.velocity = (t * speed_ < length_ && len > 0) ? Eigen::Vector3d(d / len * speed_)
+                                                       : Eigen::Vector3d::Zero();
         c.yaw = std::atan2(d.y(), d.x());
         return c;
       }
@@ -88,7 +90,8 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
   const RunOptions& opt = eo.options;
   if (!(p.energy > 0)) throw scenarios::InputError("command line", "--energy", "must be positive");
   if (!(p.time > 0)) throw scenarios::InputError("command line", "--time", "must be positive");
-  if (p.iterations < 0) throw scenarios::InputError("command line", "--iterations", "must be positive");
+  if (p.iterations < 0)
+    throw scenarios::InputError("command line", "--iterations", "must be positive");
   try {
     (void)algorithms::planner_modalities(p.planner);
   } catch (const std::invalid_argument& e) {
@@ -110,7 +113,8 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
   const double voxel_m = opt.explorer.stack.map.resolution_m;
   const SensorChoice sensor = choose_sensor(sensor_name, p.sensor_engine, voxel_m);
 
-  const scenarios::GroundTruth truth = scenarios::compute_ground_truth(scene, {.resolution_m = voxel_m});
+  const scenarios::GroundTruth truth =
+      scenarios::compute_ground_truth(scene, {.resolution_m = voxel_m});
   scenarios::World world(scene.mesh);
   auto engine = make_sensor_engine(sensor, world, scene.mesh);
   vehicle::TabvOptions tabv_options;
@@ -121,8 +125,9 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
   result.options = opt;
   if (p.iterations > 0) result.options.explorer.bm_mcts.iterations = p.iterations;  // --iterations
   const algorithms::ExplorerOptions& explorer_options = result.options.explorer;
-  algorithms::Explorer explorer(scene.bounds(), sensor.model, scene.home, params, {p.energy, p.time}, p.planner,
-                                static_cast<std::uint64_t>(p.seed), explorer_options);
+  algorithms::Explorer explorer(scene.bounds(), sensor.model, scene.home, params,
+                                {p.energy, p.time}, p.planner, static_cast<std::uint64_t>(p.seed),
+                                explorer_options);
   CoverageMeter coverage(truth, explorer.stack().map());
   coverage.add(explorer.assume_known_pad().map, explorer.stack().map());
   lap(stages.scene_s);
@@ -136,8 +141,10 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
   // Budget accounting starts after the preset path (issue 5).
   std::optional<PresetFollower> preset;
   if (!scene.preset_path.empty())
-    preset.emplace(scene.preset_path, scene.preset_aerial ? Modality::kAerial : Modality::kTerrestrial,
-                   0.8 * (scene.preset_aerial ? params.max_speed_aerial_mps : params.max_speed_terrestrial_mps));
+    preset.emplace(scene.preset_path,
+                   scene.preset_aerial ? Modality::kAerial : Modality::kTerrestrial,
+                   0.8 * (scene.preset_aerial ? params.max_speed_aerial_mps
+                                              : params.max_speed_terrestrial_mps));
   vehicle::MeterReading at_start = tabv.meter();
   double budget_t0 = 0;
   bool budget_running = !preset;
@@ -149,14 +156,20 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
   };
   auto robot = [&]() {
     const auto s = tabv.state();
-    return algorithms::RobotState{tabv.time_s(),  s.body.position, s.body.linear_velocity, yaw_of(s.body.pose()),
-                                  tabv.sensor_pose().translation(), s.modality, remaining()};
+    return algorithms::RobotState{tabv.time_s(),
+                                  s.body.position,
+                                  s.body.linear_velocity,
+                                  yaw_of(s.body.pose()),
+                                  tabv.sensor_pose().translation(),
+                                  s.modality,
+                                  remaining()};
   };
   auto at_home = [&]() {
     const auto s = tabv.state();
     const Eigen::Vector3d ground = s.body.position - Eigen::Vector3d(0, 0, params.rest_height_m());
-    return (ground - scene.home).head<2>().norm() < es.home_tolerance_m && std::abs(ground.z() - scene.home.z()) < 0.3 &&
-           s.modality == Modality::kTerrestrial && s.body.linear_velocity.norm() < 0.1;
+    return (ground - scene.home).head<2>().norm() < es.home_tolerance_m &&
+           std::abs(ground.z() - scene.home.z()) < 0.3 && s.modality == Modality::kTerrestrial &&
+           s.body.linear_velocity.norm() < 0.1;
   };
 
   Eigen::Isometry3d last_scan_pose = Eigen::Isometry3d::Identity();
@@ -167,8 +180,10 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     const Eigen::Isometry3d pose = tabv.sensor_pose();
     const double moved = (pose.translation() - last_scan_pose.translation()).norm();
     const double turned =
-        yaw_free ? std::acos(std::clamp(last_scan_pose.rotation().col(2).dot(pose.rotation().col(2)), -1.0, 1.0))
-                 : Eigen::AngleAxisd(last_scan_pose.rotation().transpose() * pose.rotation()).angle();
+        yaw_free
+            ? std::acos(std::clamp(last_scan_pose.rotation().col(2).dot(pose.rotation().col(2)),
+                                   -1.0, 1.0))
+            : Eigen::AngleAxisd(last_scan_pose.rotation().transpose() * pose.rotation()).angle();
     if (scanned && moved < es.min_scan_translation_m && turned < es.min_scan_rotation_rad) return;
     scanned = true;
     last_scan_pose = pose;
@@ -220,9 +235,10 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     const auto rem = remaining();
     if (step % traj_every == 0) {
       const auto s = tabv.state();
-      result.trajectory.push_back({tabv.time_s(), s.body.position.x(), s.body.position.y(), s.body.position.z(),
-                                   yaw_of(s.body.pose()), s.modality, rem.energy, rem.time_s, coverage.coverage(),
-                                   static_cast<int>(explorer.stack().frontiers().clusters().size())});
+      result.trajectory.push_back(
+          {tabv.time_s(), s.body.position.x(), s.body.position.y(), s.body.position.z(),
+           yaw_of(s.body.pose()), s.modality, rem.energy, rem.time_s, coverage.coverage(),
+           static_cast<int>(explorer.stack().frontiers().clusters().size())});
     }
     if (budget_running && rem.energy <= 0) {
       end_reason = "budget_exhausted";  // energy is hard: it stops where it is (paper-gaps)
@@ -234,7 +250,8 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     }
   }
 
-  if (explorer.divergences() > 0) spdlog::debug("episode: {} replans after tracking diverged", explorer.divergences());
+  if (explorer.divergences() > 0)
+    spdlog::debug("episode: {} replans after tracking diverged", explorer.divergences());
   stages.stack = explorer.stack().stage_times();
   std::vector<double> plan_ms;  // the planner's decisions (not the re-plans of the way home)
   for (const auto& d : result.decisions) {

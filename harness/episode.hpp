@@ -34,16 +34,15 @@ struct TrajectoryRow {
   int clusters = 0;
 };
 
-
 /// Wall time per stage of one episode, s (the README's per-stage breakdown; measurement only).
 struct EpisodeStageTimes {
-  double scene_s = 0;    ///< scene build, ground truth, Bullet world, sensor engine
-  double sensing_s = 0;  ///< range-sensor scans
+  double scene_s = 0;                 ///< scene build, ground truth, Bullet world, sensor engine
+  double sensing_s = 0;               ///< range-sensor scans
   algorithms::StackStageTimes stack;  ///< map, frontiers, ground, inflation, viewpoints
-  double coverage_s = 0;  ///< coverage against the ground truth
-  double planner_s = 0;   ///< the planner's decide()
-  double motion_s = 0;    ///< bimodal motion planning
-  double physics_s = 0;   ///< vehicle control and Bullet steps
+  double coverage_s = 0;              ///< coverage against the ground truth
+  double planner_s = 0;               ///< the planner's decide()
+  double motion_s = 0;                ///< bimodal motion planning
+  double physics_s = 0;               ///< vehicle control and Bullet steps
 };
 
 struct EpisodeResult {

@@ -1,14 +1,15 @@
 #include "harness/experiment_spec.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cstdio>
 #include <fstream>
-#include <charconv>
 #include <optional>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "harness/csv.hpp"
 #include "scenarios/input_error.hpp"
@@ -84,7 +85,8 @@ std::optional<std::string> option_text(const toml::node& n) {
 }
 
 // [options]: dotted keys, quoted ("bm_mcts.gamma_ig" = 0.8) or as nested tables.
-void flatten_options(const Reader& r, const toml::table& table, const std::string& prefix, OptionOverrides& out) {
+void flatten_options(const Reader& r, const toml::table& table, const std::string& prefix,
+                     OptionOverrides& out) {
   for (auto&& [k, v] : table) {
     const std::string key = prefix + std::string(k.str());
     if (const auto* sub = v.as_table()) {
@@ -118,22 +120,22 @@ std::vector<RunParams> ExperimentSpec::expand() const {
               for (const auto& sensor : sensors)
                 for (const auto& engine : sensor_engines)
                   for (const auto& cell_options : option_cells)
-                  for (long long seed : seeds) {
-                    RunParams p;
-                    p.scene = scene;
-                    const bool is_path = scene.ends_with(".toml") || scene.ends_with(".obj");
-                    p.scene_path = is_path ? (dir / scene).lexically_normal().string() : scene;
-                    p.scene_seed = scene_seed;
-                    p.planner = planner;
-                    p.energy = energy;
-                    p.time = time;
-                    p.iterations = iters;
-                    p.sensor = sensor;
-                    p.sensor_engine = engine;
-                    p.seed = seed;
-                    p.options = cell_options;
-                    runs.push_back(std::move(p));
-                  }
+                    for (long long seed : seeds) {
+                      RunParams p;
+                      p.scene = scene;
+                      const bool is_path = scene.ends_with(".toml") || scene.ends_with(".obj");
+                      p.scene_path = is_path ? (dir / scene).lexically_normal().string() : scene;
+                      p.scene_seed = scene_seed;
+                      p.planner = planner;
+                      p.energy = energy;
+                      p.time = time;
+                      p.iterations = iters;
+                      p.sensor = sensor;
+                      p.sensor_engine = engine;
+                      p.seed = seed;
+                      p.options = cell_options;
+                      runs.push_back(std::move(p));
+                    }
   return runs;
 }
 
@@ -147,9 +149,9 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
   try {
     root = toml::parse(text, fname);
   } catch (const toml::parse_error& e) {
-    throw InputError(fname, "(syntax)",
-                     std::string(e.description()) + " at line " +
-                         std::to_string(e.source().begin.line));
+    throw InputError(
+        fname, "(syntax)",
+        std::string(e.description()) + " at line " + std::to_string(e.source().begin.line));
   }
   Reader r(fname);
   r.reject_unknown(root, "", {"name", "description", "grid", "limits", "options"});
@@ -164,13 +166,14 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
   const auto* grid = root.get_as<toml::table>("grid");
   if (!grid) r.fail("grid", "required: a table of lists");
   // Every other [grid] key must be an option: an axis over its values.
-  const std::set<std::string> params = {"scene", "scene_seed", "planner", "energy", "time", "seeds",
-                                        "iterations", "sensor", "sensor_engine"};
+  const std::set<std::string> params = {"scene", "scene_seed", "planner", "energy",       "time",
+                                        "seeds", "iterations", "sensor",  "sensor_engine"};
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;
   for (auto&& [k, v] : *grid) {
     const std::string key(k.str());
     if (params.contains(key)) continue;
-    if (!is_option(key)) r.fail("grid." + key, "unknown key (a run parameter or an option: tabvbench options)");
+    if (!is_option(key))
+      r.fail("grid." + key, "unknown key (a run parameter or an option: tabvbench options)");
     std::vector<std::string> values;
     const auto* arr = v.as_array();
     if (arr && arr->empty()) r.fail("grid." + key, "empty list: the grid would have no runs");
@@ -180,7 +183,8 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
       values.push_back(*text);
     };
     if (arr) {
-      for (std::size_t i = 0; i < arr->size(); ++i) take(*arr->get(i), "grid." + key + "[" + std::to_string(i) + "]");
+      for (std::size_t i = 0; i < arr->size(); ++i)
+        take(*arr->get(i), "grid." + key + "[" + std::to_string(i) + "]");
     } else {
       take(v, "grid." + key);
     }
@@ -203,7 +207,8 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
   std::vector<std::size_t> at(axes.size(), 0);
   while (true) {
     OptionOverrides given = base;
-    for (std::size_t a = 0; a < axes.size(); ++a) given.emplace_back(axes[a].first, axes[a].second[at[a]]);
+    for (std::size_t a = 0; a < axes.size(); ++a)
+      given.emplace_back(axes[a].first, axes[a].second[at[a]]);
     RunOptions o;
     spec.option_cells.push_back(apply_options(o, given, fname));
     std::size_t a = axes.size();
@@ -214,7 +219,8 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
   spec.planners = r.list<std::string>(*grid, "grid.", "planner", true);
   spec.energies = r.list<double>(*grid, "grid.", "energy", true);
   spec.times = r.list<double>(*grid, "grid.", "time", true);
-  if (auto v = r.list<long long>(*grid, "grid.", "scene_seed", false); !v.empty()) spec.scene_seeds = v;
+  if (auto v = r.list<long long>(*grid, "grid.", "scene_seed", false); !v.empty())
+    spec.scene_seeds = v;
   if (auto v = r.list<int>(*grid, "grid.", "iterations", false); !v.empty()) spec.iterations = v;
   if (auto v = r.list<std::string>(*grid, "grid.", "sensor", false); !v.empty()) spec.sensors = v;
   if (auto v = r.list<std::string>(*grid, "grid.", "sensor_engine", false); !v.empty())
@@ -245,12 +251,14 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
   }
   for (std::size_t i = 0; i < spec.planners.size(); ++i)
     if (!in_vocab(vocabulary.planners, spec.planners[i]))
-      r.fail("grid.planner[" + std::to_string(i) + "]", "unknown planner '" + spec.planners[i] + "'");
+      r.fail("grid.planner[" + std::to_string(i) + "]",
+             "unknown planner '" + spec.planners[i] + "'");
   for (std::size_t i = 0; i < spec.energies.size(); ++i)
     if (!(spec.energies[i] > 0))
       r.fail("grid.energy[" + std::to_string(i) + "]", "budget must be positive");
   for (std::size_t i = 0; i < spec.times.size(); ++i)
-    if (!(spec.times[i] > 0)) r.fail("grid.time[" + std::to_string(i) + "]", "budget must be positive");
+    if (!(spec.times[i] > 0))
+      r.fail("grid.time[" + std::to_string(i) + "]", "budget must be positive");
   for (std::size_t i = 0; i < spec.iterations.size(); ++i)
     if (spec.iterations[i] < 1 && !(spec.iterations.size() == 1 && spec.iterations[0] == 0))
       r.fail("grid.iterations[" + std::to_string(i) + "]", "must be at least 1");
@@ -258,7 +266,8 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
     if (!spec.sensors[i].empty() && !in_vocab(vocabulary.sensors, spec.sensors[i]))
       r.fail("grid.sensor[" + std::to_string(i) + "]", "unknown sensor '" + spec.sensors[i] + "'");
   for (std::size_t i = 0; i < spec.sensor_engines.size(); ++i)
-    if (!spec.sensor_engines[i].empty() && !in_vocab(vocabulary.sensor_engines, spec.sensor_engines[i]))
+    if (!spec.sensor_engines[i].empty() &&
+        !in_vocab(vocabulary.sensor_engines, spec.sensor_engines[i]))
       r.fail("grid.sensor_engine[" + std::to_string(i) + "]",
              "unknown engine '" + spec.sensor_engines[i] + "'");
   for (std::size_t i = 0; i < spec.seeds.size(); ++i)
@@ -272,7 +281,8 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
   if (const auto* limits = root.get_as<toml::table>("limits")) {
     r.reject_unknown(*limits, "limits.", {"run_wall_s", "run_memory_mb"});
     if (const auto* w = limits->get("run_wall_s")) {
-      if (!w->is_number() || !(*w->value<double>() > 0)) r.fail("limits.run_wall_s", "must be a positive number");
+      if (!w->is_number() || !(*w->value<double>() > 0))
+        r.fail("limits.run_wall_s", "must be a positive number");
       spec.limits.run_wall_s = *w->value<double>();
     }
     if (const auto* m = limits->get("run_memory_mb")) {
@@ -288,9 +298,9 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
 
 std::vector<RunParams> shard(const std::vector<RunParams>& runs, int k, int n) {
   if (n < 1 || k < 1 || k > n)
-    throw scenarios::InputError("command line", "--shard",
-                                "expected K/N with 1 <= K <= N, got " + std::to_string(k) + "/" +
-                                    std::to_string(n));
+    throw scenarios::InputError(
+        "command line", "--shard",
+        "expected K/N with 1 <= K <= N, got " + std::to_string(k) + "/" + std::to_string(n));
   std::vector<RunParams> out;
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (static_cast<int>(i % n) == k - 1) out.push_back(runs[i]);

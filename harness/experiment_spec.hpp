@@ -13,14 +13,14 @@
 namespace tabv::harness {
 
 struct ExperimentLimits {
-  double run_wall_s = 900;     ///< per-run wall-time limit: SIGTERM, then SIGKILL
+  double run_wall_s = 900;         ///< per-run wall-time limit: SIGTERM, then SIGKILL
   long long run_memory_mb = 2048;  ///< per-run address-space limit (RLIMIT_AS)
 };
 
 struct ExperimentSpec {
   std::string name;
   std::filesystem::path file;
-  std::string text;            ///< the spec as read (recorded in the manifest)
+  std::string text;  ///< the spec as read (recorded in the manifest)
   std::vector<std::string> scenes;
   std::vector<long long> scene_seeds{1};
   std::vector<std::string> planners;

@@ -1,10 +1,10 @@
 #include "harness/final_picture.hpp"
 
-#include "harness/cutaway.hpp"
-#include "harness/render.hpp"
-
 #include <algorithm>
 #include <limits>
+
+#include "harness/cutaway.hpp"
+#include "harness/render.hpp"
 
 namespace tabv::harness {
 
@@ -42,8 +42,8 @@ void write_final_picture(const EpisodeResult& result, const std::filesystem::pat
   std::vector<Rgba> path_colours;
   for (auto m : result.path_modes) path_colours.push_back(modality_colour(m));
   if (result.path.size() >= 2) picture.add_polyline(result.path, path_colours, 3.0f);
-  picture.add_markers({result.scene.home + Eigen::Vector3d(0, 0, 0.05)}, {0.90f, 0.12f, 0.15f, 1.0f},
-                      14.0f, /*on_top=*/true);
+  picture.add_markers({result.scene.home + Eigen::Vector3d(0, 0, 0.05)},
+                      {0.90f, 0.12f, 0.15f, 1.0f}, 14.0f, /*on_top=*/true);
   picture.write_png(png);
 }
 

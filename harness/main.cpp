@@ -38,7 +38,9 @@ void add_scene_command(CLI::App& app, tabv::harness::SceneCommandOptions& o) {
 }
 
 void add_run_command(CLI::App& app, tabv::harness::RunCommandOptions& o) {
-  CLI::App* cmd = app.add_subcommand("run", "One seeded episode: summary.csv, trajectory.csv, decisions.csv, final.png, map.bt, options.json");
+  CLI::App* cmd = app.add_subcommand("run",
+                                     "One seeded episode: summary.csv, trajectory.csv, "
+                                     "decisions.csv, final.png, map.bt, options.json");
   // The flags are RunParams' visit list (one source with the run id and a sweep's arguments).
   o.params.visit([&](const char* name, auto& field, const char* flag, const char* help) {
     CLI::Option* opt = cmd->add_option(flag, field, help);
@@ -46,48 +48,59 @@ void add_run_command(CLI::App& app, tabv::harness::RunCommandOptions& o) {
     if (n == "scene" || n == "energy" || n == "time") opt->required();
     if (n == "scene_seed" || n == "planner" || n == "seed") opt->capture_default_str();
   });
-  cmd->add_option("--set", o.sets, "Set an option, KEY=VALUE (repeatable; `tabvbench options` lists them)");
-  cmd->add_option("--run-id", o.params.given_run_id, "The run's id (a sweep gives its folder's; default: derived)");
+  cmd->add_option("--set", o.sets,
+                  "Set an option, KEY=VALUE (repeatable; `tabvbench options` lists them)");
+  cmd->add_option("--run-id", o.params.given_run_id,
+                  "The run's id (a sweep gives its folder's; default: derived)");
   cmd->add_option("--out", o.out, "Output folder")->required();
   cmd->add_flag("!--no-render", o.render, "Skip final.png");
 }
 
 void add_options_command(CLI::App& app, bool& as_json) {
-  CLI::App* cmd = app.add_subcommand("options", "List every option: key, type, default and its source in the paper");
+  CLI::App* cmd = app.add_subcommand(
+      "options", "List every option: key, type, default and its source in the paper");
   cmd->add_flag("--json", as_json, "Print the defaults as options.json does");
 }
 
 void add_sweep_command(CLI::App& app, tabv::harness::SweepOptions& o, std::string& shard) {
-  CLI::App* cmd = app.add_subcommand("sweep", "Run an experiment grid in parallel; resumes by default");
+  CLI::App* cmd =
+      app.add_subcommand("sweep", "Run an experiment grid in parallel; resumes by default");
   cmd->add_option("spec", o.spec, "Experiment spec (.toml)")->required();
   cmd->add_option("--jobs", o.jobs, "Parallel runs (default: the number of cores)");
   cmd->add_option("--shard", shard, "Run only shard K of N (K/N, 1-based)");
   cmd->add_option("--out", o.out, "Output folder")->required();
   cmd->add_flag("--dry-run", o.dry_run, "List the runs and their commands; run nothing");
-  cmd->add_flag("--allow-mixed-builds", o.allow_mixed_builds, "Resume into a folder made by another build");
+  cmd->add_flag("--allow-mixed-builds", o.allow_mixed_builds,
+                "Resume into a folder made by another build");
 }
 
 void add_report_command(CLI::App& app, tabv::harness::ReportOptions& o) {
-  CLI::App* cmd = app.add_subcommand("report", "Aggregate sweep folders (shards merged) into tables and plots");
+  CLI::App* cmd =
+      app.add_subcommand("report", "Aggregate sweep folders (shards merged) into tables and plots");
   cmd->add_option("dirs", o.folders, "Sweep folder(s)")->required();
   cmd->add_option("--out", o.out, "Report folder (default: <first DIR>/report)");
 }
 
 void add_reproduce_command(CLI::App& app, tabv::harness::ReproduceOptions& o) {
   CLI::App* cmd = app.add_subcommand(
-      "reproduce", "Run one experiment of the paper (or all): sweep, report and paper.md side by side");
-  cmd->add_option("target", o.target,
-                  "fig7-house, fig8-budgets, fig8-iterations, s6-extreme, s7-large-house, table1-2, "
-                  "s8.3-decision, s8.3-compute or all")
+      "reproduce",
+      "Run one experiment of the paper (or all): sweep, report and paper.md side by side");
+  cmd->add_option(
+         "target", o.target,
+         "fig7-house, fig8-budgets, fig8-iterations, s6-extreme, s7-large-house, table1-2, "
+         "s8.3-decision, s8.3-compute or all")
       ->required();
-  cmd->add_flag("--quick", o.quick, "The small variants (<id>.quick.toml): all of them in ~10 min on 2 cores");
+  cmd->add_flag("--quick", o.quick,
+                "The small variants (<id>.quick.toml): all of them in ~10 min on 2 cores");
   cmd->add_option("--jobs", o.jobs, "Parallel runs per sweep (default: the number of cores)");
   cmd->add_option("--out", o.out, "Output folder: DIR/<id>/ per experiment")->required();
-  cmd->add_flag("--allow-mixed-builds", o.allow_mixed_builds, "Resume into folders made by another build");
+  cmd->add_flag("--allow-mixed-builds", o.allow_mixed_builds,
+                "Resume into folders made by another build");
 }
 
 void add_regress_command(CLI::App& app, tabv::harness::RegressOptions& o) {
-  CLI::App* cmd = app.add_subcommand("regress", "Compare two sweeps; exit 1 when a metric regressed");
+  CLI::App* cmd =
+      app.add_subcommand("regress", "Compare two sweeps; exit 1 when a metric regressed");
   cmd->add_option("--baseline", o.baseline, "Baseline sweep folder")->required();
   cmd->add_option("--current", o.current, "Current sweep folder")->required();
   cmd->add_option("--out", o.out, "Markdown report (default: <current>/regress.md)");
@@ -127,7 +140,9 @@ int tabvbench_main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("tabvbench"));
   spdlog::set_pattern("[%l] %v");
 
-  CLI::App app{"tabvbench: benchmark harness for terrestrial-aerial bimodal exploration (Gao et al., RA-L 2025)"};
+  CLI::App app{
+      "tabvbench: benchmark harness for terrestrial-aerial bimodal exploration (Gao et al., RA-L "
+      "2025)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("tabvbench ") + TABV_GIT_COMMIT);
   std::string log_level = "info";
@@ -169,7 +184,8 @@ int tabvbench_main(int argc, char** argv) {
     if (app.got_subcommand("run")) return tabv::harness::run_run_command(run_options);
     if (app.got_subcommand("options")) return tabv::harness::print_options(options_json);
     if (app.got_subcommand("sweep")) {
-      if (!shard.empty()) std::tie(sweep_options.shard_k, sweep_options.shard_n) = parse_shard(shard);
+      if (!shard.empty())
+        std::tie(sweep_options.shard_k, sweep_options.shard_n) = parse_shard(shard);
       sweep_options.executable = std::filesystem::read_symlink("/proc/self/exe");
       sweep_options.run_in_fork = run_forked;
       return tabv::harness::run_sweep(sweep_options);

@@ -2,9 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <algorithm>
 #include <fstream>
 #include <thread>
 
@@ -48,6 +48,8 @@ std::string manifest_file_name(int shard_k, int shard_n) {
   return "manifest.shard-" + std::to_string(shard_k) + "-of-" + std::to_string(shard_n) + ".json";
 }
 
+BuildInfo this_build() { return {TABV_GIT_COMMIT, TABV_BUILD_TYPE}; }
+
 Manifest make_manifest(const ExperimentSpec& spec, const BuildInfo& build,
                        const std::vector<RunParams>& runs, int shard_k, int shard_n) {
   Manifest m;
@@ -60,7 +62,8 @@ Manifest make_manifest(const ExperimentSpec& spec, const BuildInfo& build,
   j["build"] = {{"commit", build.commit}, {"build_type", build.build_type}};
   j["host"] = {{"name", host_name()}, {"cpus", std::thread::hardware_concurrency()}};
   j["shard"] = {{"k", shard_k}, {"n", shard_n}};
-  j["limits"] = {{"run_wall_s", spec.limits.run_wall_s}, {"run_memory_mb", spec.limits.run_memory_mb}};
+  j["limits"] = {{"run_wall_s", spec.limits.run_wall_s},
+                 {"run_memory_mb", spec.limits.run_memory_mb}};
   nlohmann::json list = nlohmann::json::array();
   for (const auto& r : runs) list.push_back({{"run_id", r.run_id()}, {"params", r.canonical()}});
   j["runs"] = list;

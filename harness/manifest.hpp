@@ -4,16 +4,20 @@
 // shard folders against.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "harness/experiment_spec.hpp"
 
 namespace tabv::harness {
 
-struct BuildInfo;
+/// The identity of this build, recorded in manifests (git commit, build type).
+struct BuildInfo {
+  std::string commit;
+  std::string build_type;
+};
+[[nodiscard]] BuildInfo this_build();
 
 struct Manifest {
   nlohmann::json json;

@@ -56,27 +56,36 @@ struct CellView {
 };
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::vector<CellView> read_cells(const fs::path& file) {
   const auto table = parse_csv(slurp(file));
-  static const std::set<std::string> kParams = {"scene", "scene_seed", "planner", "energy", "time",
-                                                "iterations", "sensor", "sensor_engine"};
+  static const std::set<std::string> kParams = {"scene", "scene_seed", "planner", "energy",
+                                                "time",  "iterations", "sensor",  "sensor_engine"};
   std::vector<CellView> cells;
   for (const auto& row : table.rows) {
     CellView c;
     for (std::size_t i = 0; i < table.header.size() && i < row.size(); ++i) {
       const std::string& h = table.header[i];
       const std::string& v = row[i];
-      if (kParams.contains(h)) c.params[h] = v;
-      else if (h == "expected") c.expected = std::stoi(v);
-      else if (h == "ok") c.ok = std::stoi(v);
-      else if (h == "failed") c.failed = std::stoi(v);
-      else if (h == "timeout") c.timeout = std::stoi(v);
-      else if (h == "missing") c.missing = std::stoi(v);
-      else if (ends_with(h, "_mean")) c.mean[h.substr(0, h.size() - 5)] = v.empty() ? kNaN : std::stod(v);
-      else if (ends_with(h, "_n")) c.n[h.substr(0, h.size() - 2)] = v.empty() ? 0 : std::stoi(v);
+      if (kParams.contains(h))
+        c.params[h] = v;
+      else if (h == "expected")
+        c.expected = std::stoi(v);
+      else if (h == "ok")
+        c.ok = std::stoi(v);
+      else if (h == "failed")
+        c.failed = std::stoi(v);
+      else if (h == "timeout")
+        c.timeout = std::stoi(v);
+      else if (h == "missing")
+        c.missing = std::stoi(v);
+      else if (ends_with(h, "_mean"))
+        c.mean[h.substr(0, h.size() - 5)] = v.empty() ? kNaN : std::stod(v);
+      else if (ends_with(h, "_n"))
+        c.n[h.substr(0, h.size() - 2)] = v.empty() ? 0 : std::stoi(v);
     }
     cells.push_back(std::move(c));
   }
@@ -110,7 +119,9 @@ bool same(double a, double b) { return std::abs(a - b) < 1e-9; }
 
 struct Checks {
   std::ostringstream md;
-  Checks() { md << "\n## Checks\n\n| claim (paper) | evaluated on our runs | verdict |\n|---|---|---|\n"; }
+  Checks() {
+    md << "\n## Checks\n\n| claim (paper) | evaluated on our runs | verdict |\n|---|---|---|\n";
+  }
   void add(const std::string& claim, const std::string& how, int holds, int total) {
     md << "| " << claim << " | " << how << " | " << verdict(holds, total) << " |\n";
   }
@@ -139,9 +150,9 @@ void run_table(std::ostringstream& md, const std::vector<const SummaryRow*>& row
         "switches | returned home | exit |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto* r : rows)
     md << "| " << r->run_id << " | " << r->scene << " | " << f(100 * r->coverage) << " | "
-       << f(r->time_used) << " | " << f(r->energy_remaining) << " | " << f(r->time_remaining) << " | "
-       << f(r->ground_time) << " | " << f(r->air_time) << " | " << r->mode_switches << " | "
-       << (r->returned_home ? "yes" : "no") << " | " << r->exit_reason << " |\n";
+       << f(r->time_used) << " | " << f(r->energy_remaining) << " | " << f(r->time_remaining)
+       << " | " << f(r->ground_time) << " | " << f(r->air_time) << " | " << r->mode_switches
+       << " | " << (r->returned_home ? "yes" : "no") << " | " << r->exit_reason << " |\n";
   if (rows.empty()) md << "| (no ok runs) |||||||||||\n";
 }
 
@@ -154,20 +165,24 @@ std::pair<int, int> rising_pairs(std::vector<std::pair<double, double>> xv, bool
     const double a = xv[i - 1].second, b = xv[i].second;
     if (std::isnan(a) || std::isnan(b)) continue;
     ++total;
-    if (std::isinf(a) && std::isinf(b)) ++holds;
-    else if (falling ? b < a : b > a) ++holds;
+    if (std::isinf(a) && std::isinf(b))
+      ++holds;
+    else if (falling ? b < a : b > a)
+      ++holds;
   }
   return {holds, total};
 }
 
 void table12(std::ostringstream& md, const std::vector<CellView>& cells) {
   md << "\n## Tables 1-2: coverage, energy used, time taken\n\n"
-        "| case | planner | coverage % (paper) | coverage % (ours) | energy used (paper) | energy used "
+        "| case | planner | coverage % (paper) | coverage % (ours) | energy used (paper) | energy "
+        "used "
         "(ours) | time taken s (paper) | time taken s (ours) | runs ok / expected |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
   auto find = [&](const std::string& planner, double e, double t) -> const CellView* {
     for (const auto& c : cells)
-      if (c.p("planner") == planner && same(c.num("energy"), e) && same(c.num("time"), t)) return &c;
+      if (c.p("planner") == planner && same(c.num("energy"), e) && same(c.num("time"), t))
+        return &c;
     return nullptr;
   };
   for (const auto& pe : paper_tables_1_2()) {
@@ -183,8 +198,9 @@ void table12(std::ostringstream& md, const std::vector<CellView>& cells) {
     md << "| E" << f(pe.energy_budget, 0) << ", T" << f(pe.time_budget, 0) << " | " << pe.planner
        << " | " << f(pe.coverage_pct) << (pe.note.empty() ? "" : " (" + pe.note + ")") << " | "
        << (c ? f(100 * c->m("coverage")) : "not run") << " | "
-       << paper_val(pe.energy_used, pe.energy_used_up) << " | " << ours_val("energy_used", pe.energy_budget)
-       << " | " << paper_val(pe.time_taken_s, pe.time_used_up) << " | "
+       << paper_val(pe.energy_used, pe.energy_used_up) << " | "
+       << ours_val("energy_used", pe.energy_budget) << " | "
+       << paper_val(pe.time_taken_s, pe.time_used_up) << " | "
        << ours_val("time_used", pe.time_budget) << " | "
        << (c ? std::to_string(c->ok) + " / " + std::to_string(c->expected) : "–") << " |\n";
   }
@@ -192,11 +208,19 @@ void table12(std::ostringstream& md, const std::vector<CellView>& cells) {
         "marks a resource used up).\n";
 
   Checks checks;
-  struct Case { double e, t; std::vector<std::string> rivals; std::string claim; };
+  struct Case {
+    double e, t;
+    std::vector<std::string> rivals;
+    std::string claim;
+  };
   const std::vector<Case> cases = {
-      {300, 400, {"fuel", "uav-only", "ugv-only", "ugv-cross"},
+      {300,
+       400,
+       {"fuel", "uav-only", "ugv-only", "ugv-cross"},
        "case E300, T400: BM-MCTS covers the most (93.2 % vs at most 92.1 %)"},
-      {800, 100, {"ugv-only", "ugv-cross"},
+      {800,
+       100,
+       {"ugv-only", "ugv-cross"},
        "case E800, T100: BM-MCTS covers more than the ground-bound UGV-only and UGV-cross"}};
   for (const auto& k : cases) {
     const CellView* bm = find("bm-mcts", k.e, k.t);
@@ -227,7 +251,8 @@ void fig8_budgets(std::ostringstream& md, const std::vector<CellView>& all) {
       if (same(c.num("energy"), e) && same(c.num("time"), t)) return &c;
     return nullptr;
   };
-  auto matrix = [&](const std::string& title, const std::function<double(const CellView&)>& v, int dec) {
+  auto matrix = [&](const std::string& title, const std::function<double(const CellView&)>& v,
+                    int dec) {
     md << "\n### " << title << " (rows E, columns T)\n\n| E \\ T |";
     for (double t : ts) md << " " << f(t, 0) << " |";
     md << "\n|---|";
@@ -244,9 +269,13 @@ void fig8_budgets(std::ostringstream& md, const std::vector<CellView>& all) {
   };
   md << "\n## Fig. 8(a)-(b): BM-MCTS over the budget grid\n\nThe paper gives these as heatmaps, "
         "not numbers; its trends are checked below. Means over each cell's ok runs.\n";
-  matrix("(a) modality ratio = ground time / air time", [](const CellView& c) { return c.ratio(); }, 2);
-  matrix("(b) energy remaining", [](const CellView& c) { return c.m("energy_remaining"); }, 0);
-  matrix("(b) time remaining, s", [](const CellView& c) { return c.m("time_remaining"); }, 0);
+  matrix(
+      "(a) modality ratio = ground time / air time", [](const CellView& c) { return c.ratio(); },
+      2);
+  matrix(
+      "(b) energy remaining", [](const CellView& c) { return c.m("energy_remaining"); }, 0);
+  matrix(
+      "(b) time remaining, s", [](const CellView& c) { return c.m("time_remaining"); }, 0);
 
   // Each trend: over the varying budget, with the other one fixed, count adjacent pairs.
   auto trend = [&](bool vary_time, const std::function<double(const CellView&)>& v, bool falling) {
@@ -265,29 +294,38 @@ void fig8_budgets(std::ostringstream& md, const std::vector<CellView>& all) {
   };
   Checks checks;
   auto add = [&](const std::string& claim, const std::string& how, std::pair<int, int> r) {
-    checks.add(claim, how + " (" + std::to_string(r.first) + " of " + std::to_string(r.second) +
-                          " neighbouring cell pairs)", r.first, r.second);
+    checks.add(claim,
+               how + " (" + std::to_string(r.first) + " of " + std::to_string(r.second) +
+                   " neighbouring cell pairs)",
+               r.first, r.second);
   };
   add("modality ratio rises as T grows", "same E, next larger T: higher ratio",
-      trend(true, [](const CellView& c) { return c.ratio(); }, false));
+      trend(
+          true, [](const CellView& c) { return c.ratio(); }, false));
   add("modality ratio rises as E shrinks", "same T, next smaller E: higher ratio",
-      trend(false, [](const CellView& c) { return c.ratio(); }, true));
+      trend(
+          false, [](const CellView& c) { return c.ratio(); }, true));
   add("same E: larger T -> more E left", "same E, next larger T: more energy remaining",
-      trend(true, [](const CellView& c) { return c.m("energy_remaining"); }, false));
+      trend(
+          true, [](const CellView& c) { return c.m("energy_remaining"); }, false));
   add("same T: larger E -> more T left", "same T, next larger E: more time remaining",
-      trend(false, [](const CellView& c) { return c.m("time_remaining"); }, false));
+      trend(
+          false, [](const CellView& c) { return c.m("time_remaining"); }, false));
   md << checks.md.str()
-     << "\nA cell whose runs never flew has ratio ∞; two such neighbours count as rising (saturated).\n";
+     << "\nA cell whose runs never flew has ratio ∞; two such neighbours count as rising "
+        "(saturated).\n";
 }
 
 void fig8_iterations(std::ostringstream& md, const std::vector<CellView>& all) {
   std::vector<const CellView*> cells;
   for (const auto& c : all)
     if (c.p("planner") == "bm-mcts") cells.push_back(&c);
-  std::sort(cells.begin(), cells.end(),
-            [](const CellView* a, const CellView* b) { return a->num("iterations") < b->num("iterations"); });
+  std::sort(cells.begin(), cells.end(), [](const CellView* a, const CellView* b) {
+    return a->num("iterations") < b->num("iterations");
+  });
   auto imbalance = [](const CellView& c) {
-    return std::abs(c.m("energy_remaining") / c.num("energy") - c.m("time_remaining") / c.num("time"));
+    return std::abs(c.m("energy_remaining") / c.num("energy") -
+                    c.m("time_remaining") / c.num("time"));
   };
   md << "\n## Fig. 8(c): remaining E/T and compute against iterations\n\nThe paper plots these; "
         "its trends are checked below. Imbalance = |E_r / E_all − T_r / T_all|.\n\n"
@@ -307,7 +345,8 @@ void fig8_iterations(std::ostringstream& md, const std::vector<CellView>& all) {
   }
   Checks checks;
   const auto [ch, cn] = rising_pairs(compute);
-  checks.add("more iterations -> more compute", "next larger iteration count: higher mean decision ms", ch, cn);
+  checks.add("more iterations -> more compute",
+             "next larger iteration count: higher mean decision ms", ch, cn);
   const auto [bh, bn] = rising_pairs(balance, true);
   checks.add("more iterations -> E_r and T_r more balanced",
              "next larger iteration count: smaller imbalance", bh, bn);
@@ -317,15 +356,17 @@ void fig8_iterations(std::ostringstream& md, const std::vector<CellView>& all) {
 void s6_extreme(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
   const auto paper = paper_s6_extreme();
   const auto ok = ok_rows(rows, [](const SummaryRow&) { return true; });
-  md << "\n## Supp. 6: extreme budgets\n\n| | E | T | E remaining | T remaining s | returned home | "
+  md << "\n## Supp. 6: extreme budgets\n\n| | E | T | E remaining | T remaining s | returned home "
+        "| "
         "coverage % |\n|---|---|---|---|---|---|---|\n| paper | "
      << f(paper.energy_budget, 0) << " | " << f(paper.time_budget, 0) << " | "
-     << f(paper.energy_remaining, 0) << " | " << f(paper.time_remaining_s, 0) << " | yes | not given |\n";
+     << f(paper.energy_remaining, 0) << " | " << f(paper.time_remaining_s, 0)
+     << " | yes | not given |\n";
   for (const auto* r : ok)
-    md << "| ours: " << r->run_id << " | " << f(r->energy_budget, 0) << " | " << f(r->time_budget, 0)
-       << " | " << f(r->energy_remaining) << " | " << f(r->time_remaining) << " | "
-       << (r->returned_home ? "yes" : "no") << " (" << r->exit_reason << ") | " << f(100 * r->coverage, 2)
-       << " |\n";
+    md << "| ours: " << r->run_id << " | " << f(r->energy_budget, 0) << " | "
+       << f(r->time_budget, 0) << " | " << f(r->energy_remaining) << " | " << f(r->time_remaining)
+       << " | " << (r->returned_home ? "yes" : "no") << " (" << r->exit_reason << ") | "
+       << f(100 * r->coverage, 2) << " |\n";
   Checks checks;
   int home = 0, left = 0;
   for (const auto* r : ok) {
@@ -340,8 +381,8 @@ void s6_extreme(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
 
 void s7_large_house(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
   const auto ok = ok_rows(rows, [](const SummaryRow&) { return true; });
-  md << "\n## Supp. 7: the large two-story house\n\nPaper: completed in " << f(kPaperS7CompletionS, 0)
-     << " s (E = T = 900). Ours, per run:\n\n";
+  md << "\n## Supp. 7: the large two-story house\n\nPaper: completed in "
+     << f(kPaperS7CompletionS, 0) << " s (E = T = 900). Ours, per run:\n\n";
   run_table(md, ok);
   Checks checks;
   int done = 0, fast = 0;
@@ -350,9 +391,10 @@ void s7_large_house(std::ostringstream& md, const std::vector<SummaryRow>& rows)
     done += complete;
     fast += complete && r->time_used <= kPaperS7CompletionS;
   }
-  checks.add("completes the exploration and returns home",
-             "ok runs with exit no_clusters and home", done, static_cast<int>(ok.size()));
-  checks.add("completed in 243 s", "ok runs complete within 243 s", fast, static_cast<int>(ok.size()));
+  checks.add("completes the exploration and returns home", "ok runs with exit no_clusters and home",
+             done, static_cast<int>(ok.size()));
+  checks.add("completed in 243 s", "ok runs complete within 243 s", fast,
+             static_cast<int>(ok.size()));
   md << checks.md.str();
 }
 
@@ -371,13 +413,15 @@ void fig7_house(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
   }
   const int n = static_cast<int>(ok.size());
   checks.add("both modalities are used", "ok runs with ground and air time", both, n);
-  checks.add("phases fly, roll, fly, roll, fly", "ok runs with at least 4 modality switches", phases, n);
+  checks.add("phases fly, roll, fly, roll, fly", "ok runs with at least 4 modality switches",
+             phases, n);
   checks.add("returns home", "ok runs that ended at home", home, n);
   md << checks.md.str();
 }
 
 void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
-  md << "\n## Supp. 8.3: NBV vs TSP-2^n vs BM-MCTS\n\n| planner | runs ok | returned home | exits | "
+  md << "\n## Supp. 8.3: NBV vs TSP-2^n vs BM-MCTS\n\n| planner | runs ok | returned home | exits "
+        "| "
         "coverage % | E remaining | T remaining s |\n|---|---|---|---|---|---|---|\n";
   auto of = [&](const std::string& planner) {
     return ok_rows(rows, [&](const SummaryRow& r) { return r.planner == planner; });
@@ -393,8 +437,9 @@ void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) 
     int home = 0;
     for (const auto* r : v) home += r->returned_home;
     md << "| " << planner << " | " << v.size() << " | " << home << " | " << exit_reasons(v) << " | "
-       << f(100 * mean(v, &SummaryRow::coverage)) << " | " << f(mean(v, &SummaryRow::energy_remaining))
-       << " | " << f(mean(v, &SummaryRow::time_remaining)) << " |\n";
+       << f(100 * mean(v, &SummaryRow::coverage)) << " | "
+       << f(mean(v, &SummaryRow::energy_remaining)) << " | "
+       << f(mean(v, &SummaryRow::time_remaining)) << " |\n";
   }
   Checks checks;
   // Out of energy: the budget ended the exploration (exhausted, or a forced return) and energy,
@@ -402,11 +447,13 @@ void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) 
   const auto nbv = of("nbv");
   int short_of_energy = 0;
   for (const auto* r : nbv)
-    short_of_energy += (r->exit_reason == "budget_exhausted" || r->exit_reason == "budget_return") &&
-                       r->energy_remaining / r->energy_budget <= r->time_remaining / r->time_budget;
-  checks.add("NBV runs out of energy",
-             "NBV runs ended by the budget (exhausted or forced return) with energy the scarcer share",
-             short_of_energy, static_cast<int>(nbv.size()));
+    short_of_energy +=
+        (r->exit_reason == "budget_exhausted" || r->exit_reason == "budget_return") &&
+        r->energy_remaining / r->energy_budget <= r->time_remaining / r->time_budget;
+  checks.add(
+      "NBV runs out of energy",
+      "NBV runs ended by the budget (exhausted or forced return) with energy the scarcer share",
+      short_of_energy, static_cast<int>(nbv.size()));
   for (const char* planner : {"tsp", "bm-mcts"}) {
     const auto v = of(planner);
     int finished = 0;
@@ -419,7 +466,8 @@ void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) 
 
 }  // namespace
 
-std::string paper_markdown(const std::string& id, const fs::path& report_dir, const std::string& spec_label) {
+std::string paper_markdown(const std::string& id, const fs::path& report_dir,
+                           const std::string& spec_label) {
   const auto cells = read_cells(report_dir / "cells.csv");
   const auto rows = read_rows(report_dir / "summary.csv");
   int expected = 0, ok = 0, failed = 0, timeout = 0, missing = 0;
@@ -432,18 +480,27 @@ std::string paper_markdown(const std::string& id, const fs::path& report_dir, co
   }
   std::ostringstream md;
   md << "# " << id << ": the paper's figures next to ours\n\n"
-     << "Spec: `" << spec_label << "`. Runs: " << expected << " expected, " << ok << " ok, " << failed
-     << " failed, " << timeout << " timed out, " << missing << " missing. Full tables and plots: "
+     << "Spec: `" << spec_label << "`. Runs: " << expected << " expected, " << ok << " ok, "
+     << failed << " failed, " << timeout << " timed out, " << missing
+     << " missing. Full tables and plots: "
      << "[report/report.md](report/report.md).\n\n"
      << "**Paper** (PARAMETERS.md): " << paper_claim(id) << "\n";
-  if (id == "table1-2") table12(md, cells);
-  else if (id == "fig8-budgets") fig8_budgets(md, cells);
-  else if (id == "fig8-iterations") fig8_iterations(md, cells);
-  else if (id == "s6-extreme") s6_extreme(md, rows);
-  else if (id == "s7-large-house") s7_large_house(md, rows);
-  else if (id == "fig7-house") fig7_house(md, rows);
-  else if (id == "s8.3-decision") s8_3_decision(md, rows);
-  else throw std::invalid_argument("paper_markdown: no comparison for experiment '" + id + "'");
+  if (id == "table1-2")
+    table12(md, cells);
+  else if (id == "fig8-budgets")
+    fig8_budgets(md, cells);
+  else if (id == "fig8-iterations")
+    fig8_iterations(md, cells);
+  else if (id == "s6-extreme")
+    s6_extreme(md, rows);
+  else if (id == "s7-large-house")
+    s7_large_house(md, rows);
+  else if (id == "fig7-house")
+    fig7_house(md, rows);
+  else if (id == "s8.3-decision")
+    s8_3_decision(md, rows);
+  else
+    throw std::invalid_argument("paper_markdown: no comparison for experiment '" + id + "'");
   if (failed + timeout + missing > 0)
     md << "\nFailed, timed-out and missing runs are left out of every figure and check above; "
           "report.md lists them per cell.\n";
@@ -468,8 +525,12 @@ std::string compute_markdown(const fs::path& bench_json) {
     clusters.insert(n);
   }
   static const std::vector<std::pair<std::string, std::string>> kFamilies = {
-      {"BM_BmMcts10", "bm-mcts 10 it"}, {"BM_BmMcts100", "bm-mcts 100 it"},
-      {"BM_BmMcts1000", "bm-mcts 1000 it"}, {"BM_Nbv", "nbv"}, {"BM_Fuel", "fuel"}, {"BM_Tsp", "tsp (2^n)"}};
+      {"BM_BmMcts10", "bm-mcts 10 it"},
+      {"BM_BmMcts100", "bm-mcts 100 it"},
+      {"BM_BmMcts1000", "bm-mcts 1000 it"},
+      {"BM_Nbv", "nbv"},
+      {"BM_Fuel", "fuel"},
+      {"BM_Tsp", "tsp (2^n)"}};
   std::ostringstream md;
   md << "# s8.3-compute: the paper's figures next to ours\n\n"
      << "**Paper** (PARAMETERS.md): " << paper_claim("s8.3-compute") << "\n\n"
@@ -498,9 +559,11 @@ std::string compute_markdown(const fs::path& bench_json) {
       ++total;
       const double g = nx->second / it->second;
       holds += g >= 4.0;
-      how += " " + std::to_string(it->first) + "→" + std::to_string(nx->first) + " ×" + f(g, 1) + ";";
+      how +=
+          " " + std::to_string(it->first) + "→" + std::to_string(nx->first) + " ×" + f(g, 1) + ";";
     }
-    checks.add("TSP-2^n explodes", "each +2 clusters (from 6) multiplies the time by ≥ 4; " + how, holds, total);
+    checks.add("TSP-2^n explodes", "each +2 clusters (from 6) multiplies the time by ≥ 4; " + how,
+               holds, total);
   }
   double tsp_max = 0;
   for (const auto& [n, ms] : t["BM_Tsp"]) tsp_max = std::max(tsp_max, ms);
@@ -513,7 +576,8 @@ std::string compute_markdown(const fs::path& bench_json) {
       holds += ms < 10.0;
     }
     checks.add(label + " stays flat",
-               "below 10 ms at every cluster count (TSP's largest: " + f(tsp_max, 1) + " ms)", holds, total);
+               "below 10 ms at every cluster count (TSP's largest: " + f(tsp_max, 1) + " ms)",
+               holds, total);
   }
   md << checks.md.str();
   return md.str();

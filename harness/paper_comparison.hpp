@@ -12,7 +12,8 @@ namespace tabv::harness {
 /// a report folder written by run_report: its cells.csv and summary.csv are all it reads, so a
 /// hand-made folder works too. `spec_label` names the spec that ran (shown in the header).
 /// Throws std::runtime_error when cells.csv is missing or malformed.
-[[nodiscard]] std::string paper_markdown(const std::string& id, const std::filesystem::path& report_dir,
+[[nodiscard]] std::string paper_markdown(const std::string& id,
+                                         const std::filesystem::path& report_dir,
                                          const std::string& spec_label);
 
 /// The Markdown comparison for s8.3-compute from bench_planner's Google Benchmark JSON

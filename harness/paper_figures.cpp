@@ -10,7 +10,8 @@ namespace tabv::harness {
 const std::vector<PaperTableEntry>& paper_tables_1_2() {
   static const std::vector<PaperTableEntry> kEntries = {
       // case 1: E = 300, T = 400
-      {"fuel", 300, 400, 58.4, std::nullopt, std::nullopt, false, false, "Table 1: energy shortage"},
+      {"fuel", 300, 400, 58.4, std::nullopt, std::nullopt, false, false,
+       "Table 1: energy shortage"},
       {"uav-only", 300, 400, 65.1, 300, 43, true, false, ""},
       {"ugv-only", 300, 400, 61.5, 90, 90, false, false, ""},
       {"ugv-cross", 300, 400, 92.1, 236, 67, true, false, ""},

@@ -26,7 +26,8 @@ bool run_gnuplot(const fs::path& script, const fs::path& png) {
   ChildProcess p({"/usr/bin/gnuplot", script.string()}, log, {.wall_s = 60, .memory_mb = 0});
   const auto outcome = p.wait();
   if (!outcome.ok() || !fs::exists(png)) {
-    spdlog::warn("gnuplot failed for {} ({}): {}", png.string(), outcome.describe(), tail_of_file(log));
+    spdlog::warn("gnuplot failed for {} ({}): {}", png.string(), outcome.describe(),
+                 tail_of_file(log));
     return false;
   }
   fs::remove(log);
@@ -95,8 +96,8 @@ bool plot_heatmap(const Heatmap& map, const fs::path& png) {
   gp << ")\nset ytics (";
   for (std::size_t r = 0; r < map.ys.size(); ++r)
     gp << (r ? ", " : "") << quoted(csv_number(map.ys[r])) << " " << r;
-  gp << ")\nset xrange [-0.5:" << map.xs.size() - 0.5 << "]\nset yrange [-0.5:"
-     << map.ys.size() - 0.5 << "]\n"
+  gp << ")\nset xrange [-0.5:" << map.xs.size() - 0.5
+     << "]\nset yrange [-0.5:" << map.ys.size() - 0.5 << "]\n"
      << "plot " << quoted(dat.string()) << " using 1:2:3 with image, \\\n"
      << "     '' using 1:2:(sprintf('%.2f', $3)) with labels font 'sans,12'\n";
   write_file_atomically(gpf, gp.str());

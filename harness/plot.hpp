@@ -24,8 +24,8 @@ struct LinePlot {
 /// A grid of values over two parameters (Fig. 8(a)-(b)); NaN cells are drawn empty.
 struct Heatmap {
   std::string title, xlabel, ylabel, value_label;
-  std::vector<double> xs, ys;                 ///< column and row coordinates
-  std::vector<std::vector<double>> values;    ///< values[row][column]
+  std::vector<double> xs, ys;               ///< column and row coordinates
+  std::vector<std::vector<double>> values;  ///< values[row][column]
 };
 
 /// Writes `png` (and .dat/.gp beside it). Returns false, with a warning logged, if gnuplot

@@ -52,7 +52,8 @@ RegressResult compare_sweeps(const RegressOptions& o) {
   for (const auto& e : cur_expected) cur_by_id[e.run_id] = &e;
   std::set<std::string> base_ids;
   // cell -> metric -> paired values
-  std::map<std::string, std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>> pairs;
+  std::map<std::string, std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>>
+      pairs;
   for (const auto& e : base_expected) {
     base_ids.insert(e.run_id);
     if (!cur_by_id.count(e.run_id)) {
@@ -116,22 +117,28 @@ int run_regress(const RegressOptions& options) {
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   std::ostringstream md;
   md << "# Regression report\n\nBaseline `" << options.baseline.string() << "`, current `"
-     << options.current.string() << "`.\n\n**Verdict: " << (r.regressed() ? "REGRESSION" : "no regression")
+     << options.current.string()
+     << "`.\n\n**Verdict: " << (r.regressed() ? "REGRESSION" : "no regression")
      << "** (paired Wilcoxon signed-rank, Holm-corrected over cells at alpha = " << options.alpha
      << ", and an effect-size threshold; both must agree).\n\n";
   md << "## New failures (" << r.new_failures.size() << ")\n\n";
   for (const auto& id : r.new_failures) md << "- `" << id << "`\n";
-  md << "\n## Cells that changed\n\n| cell | metric | pairs | baseline | current | p | p (Holm) | verdict |\n"
+  md << "\n## Cells that changed\n\n| cell | metric | pairs | baseline | current | p | p (Holm) | "
+        "verdict |\n"
         "|---|---|---|---|---|---|---|---|\n";
   std::vector<const CellChange*> shown;
   for (const auto& c : r.changes)
     if (c.baseline_mean != c.current_mean) shown.push_back(&c);
   for (const auto* c : shown)
-    md << "| " << c->cell << " | " << c->metric << " | " << c->pairs << " | " << csv_number(c->baseline_mean)
-       << " | " << csv_number(c->current_mean) << " | " << csv_number(c->p_value) << " | "
-       << csv_number(c->p_holm) << " | "
-       << (c->regression ? "regression" : c->improvement ? "improvement" : "within noise") << " |\n";
-  md << "\n## Zero-noise tripwire: runs whose results changed at all (" << r.changed_runs.size() << ")\n\n"
+    md << "| " << c->cell << " | " << c->metric << " | " << c->pairs << " | "
+       << csv_number(c->baseline_mean) << " | " << csv_number(c->current_mean) << " | "
+       << csv_number(c->p_value) << " | " << csv_number(c->p_holm) << " | "
+       << (c->regression    ? "regression"
+           : c->improvement ? "improvement"
+                            : "within noise")
+       << " |\n";
+  md << "\n## Zero-noise tripwire: runs whose results changed at all (" << r.changed_runs.size()
+     << ")\n\n"
      << "Runs are deterministic, so any difference here is a real change of behaviour, "
         "whatever the statistical verdict says.\n\n";
   for (const auto& id : r.changed_runs) md << "- `" << id << "`\n";
@@ -153,8 +160,11 @@ int run_regress(const RegressOptions& options) {
       }
     if (before.x.empty()) continue;
     const auto png = fs::path(out).replace_filename(out.stem().string() + "_" + m.name + ".png");
-    if (plot_lines({.title = m.name + ": baseline vs current per changed cell", .xlabel = "changed cell #",
-                    .ylabel = m.name, .series = {before, after}}, png))
+    if (plot_lines({.title = m.name + ": baseline vs current per changed cell",
+                    .xlabel = "changed cell #",
+                    .ylabel = m.name,
+                    .series = {before, after}},
+                   png))
       md << "\n![" << m.name << "](" << png.filename().string() << ")\n";
   }
   write_file_atomically(out, md.str());

@@ -22,8 +22,8 @@ struct VerdictMetric {
 struct RegressOptions {
   std::filesystem::path baseline;
   std::filesystem::path current;
-  std::filesystem::path out;        ///< Markdown report; default <current>/regress.md
-  double alpha = 0.05;              ///< family-wise level after Holm's correction
+  std::filesystem::path out;  ///< Markdown report; default <current>/regress.md
+  double alpha = 0.05;        ///< family-wise level after Holm's correction
   std::vector<VerdictMetric> metrics = {
       {"coverage", true, 0.02}, {"returned_home", true, 0.1}, {"collisions", false, 1.0}};
 };
@@ -39,11 +39,11 @@ struct CellChange {
 };
 
 struct RegressResult {
-  std::vector<CellChange> changes;           ///< every cell x metric with >= 1 pair
-  std::vector<std::string> new_failures;     ///< ok in baseline, failed/timeout/missing now
-  std::vector<std::string> fixed_failures;   ///< failed in baseline, ok now
-  std::vector<std::string> changed_runs;     ///< tripwire: any deterministic column differs
-  std::vector<std::string> unpaired;         ///< run ids present in only one sweep
+  std::vector<CellChange> changes;          ///< every cell x metric with >= 1 pair
+  std::vector<std::string> new_failures;    ///< ok in baseline, failed/timeout/missing now
+  std::vector<std::string> fixed_failures;  ///< failed in baseline, ok now
+  std::vector<std::string> changed_runs;    ///< tripwire: any deterministic column differs
+  std::vector<std::string> unpaired;        ///< run ids present in only one sweep
   [[nodiscard]] bool regressed() const;
 };
 

@@ -159,7 +159,8 @@ class ContextPool {
 }  // namespace
 
 struct Picture::Layers {
-  explicit Layers(int width, int height) : context(ContextPool::instance().acquire(width, height)) {}
+  explicit Layers(int width, int height)
+      : context(ContextPool::instance().acquire(width, height)) {}
   ~Layers() {
     layers.clear();  // the GlScenes' buffers go before their context returns to the pool
     ContextPool::instance().release(std::move(context));
@@ -415,7 +416,8 @@ void write_rgb_png(const std::filesystem::path& path, int width, int height,
   if (encoded.size() < bytes) encoded.resize(bytes);  // never shrunk: no zeroing next time
   if (!png_image_write_to_memory(&image, encoded.data(), &bytes, 0, rgb.data(), 0, nullptr))
     throw std::runtime_error("write_rgb_png: " + std::string(image.message));
-  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(encoded.data()), bytes));
+  write_file_atomically(path,
+                        std::string_view(reinterpret_cast<const char*>(encoded.data()), bytes));
 }
 
 void render_scene_png(const scenarios::Scene& scene, const std::filesystem::path& path) {

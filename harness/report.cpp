@@ -52,7 +52,8 @@ std::vector<ExpectedRun> expected_runs(const std::vector<fs::path>& folders) {
   for (const auto& folder : folders) {
     const auto manifests = read_manifests(folder);
     if (manifests.empty())
-      throw scenarios::InputError(folder.string(), "manifest.json", "not a sweep folder (no manifest)");
+      throw scenarios::InputError(folder.string(), "manifest.json",
+                                  "not a sweep folder (no manifest)");
     for (const auto& m : manifests) {
       const std::string name = m.value("experiment", "");
       if (experiment.empty()) experiment = name;
@@ -78,8 +79,8 @@ std::vector<ExpectedRun> expected_runs(const std::vector<fs::path>& folders) {
 
 const std::vector<std::string>& report_metrics() {
   static const std::vector<std::string> kMetrics = {
-      "coverage",    "energy_used",    "time_used", "energy_remaining", "time_remaining",
-      "modality_ratio", "plan_ms_mean", "wall_s"};
+      "coverage",       "energy_used",    "time_used",    "energy_remaining",
+      "time_remaining", "modality_ratio", "plan_ms_mean", "wall_s"};
   return kMetrics;
 }
 
@@ -139,13 +140,15 @@ std::vector<Cell> build_cells(const std::vector<ExpectedRun>& expected,
     Cell& cell = cells[it->second];
     ++cell.expected;
     const auto row = rows.find(e.run_id);
-    if (row == rows.end()) ++cell.missing;
+    if (row == rows.end())
+      ++cell.missing;
     else if (row->second.status == "ok") {
       cell.ok_rows.push_back(row->second);
       cell.ok_folders.push_back(e.folder / "runs" / e.run_id);
-    }
-    else if (row->second.status == "timeout") ++cell.timeout;
-    else ++cell.failed;
+    } else if (row->second.status == "timeout")
+      ++cell.timeout;
+    else
+      ++cell.failed;
   }
   for (auto& cell : cells)
     for (const auto& m : report_metrics()) {
@@ -166,23 +169,33 @@ int run_report(const ReportOptions& options) {
   const fs::path out = options.out.empty() ? options.folders.front() / "report" : options.out;
   fs::create_directories(out);
 
-  const std::vector<std::string> param_cols = {"scene", "scene_seed", "planner", "energy", "time",
-                                               "iterations", "sensor", "sensor_engine"};
+  std::vector<std::string> param_cols = {"scene", "scene_seed", "planner", "energy",
+                                         "time",  "iterations", "sensor",  "sensor_engine"};
+  // Any other parameter of a cell (a sim-time limit, an option set or swept) is a column too.
+  std::set<std::string> extra;
+  for (const auto& cell : cells)
+    for (const auto& [k, v] : cell.params)
+      if (std::find(param_cols.begin(), param_cols.end(), k) == param_cols.end()) extra.insert(k);
+  param_cols.insert(param_cols.end(), extra.begin(), extra.end());
   // cells.csv: one row per cell, every metric's n/mean/std/CI.
   std::vector<std::string> header = param_cols;
   for (const char* c : {"expected", "ok", "failed", "timeout", "missing"}) header.emplace_back(c);
   for (const auto& m : report_metrics())
-    for (const char* s : {"_n", "_mean", "_std", "_ci95_low", "_ci95_high"}) header.push_back(m + s);
+    for (const char* s : {"_n", "_mean", "_std", "_ci95_low", "_ci95_high"})
+      header.push_back(m + s);
   std::string csv = csv_line(header) + "\n";
   for (const auto& cell : cells) {
     std::vector<std::string> f;
-    for (const auto& p : param_cols) f.push_back(csv_field(cell.params.count(p) ? cell.params.at(p) : ""));
-    for (int n : {cell.expected, static_cast<int>(cell.ok_rows.size()), cell.failed, cell.timeout, cell.missing})
+    for (const auto& p : param_cols)
+      f.push_back(csv_field(cell.params.count(p) ? cell.params.at(p) : ""));
+    for (int n : {cell.expected, static_cast<int>(cell.ok_rows.size()), cell.failed, cell.timeout,
+                  cell.missing})
       f.push_back(std::to_string(n));
     for (const auto& m : report_metrics()) {
       const auto& s = cell.metrics.at(m);
       f.push_back(std::to_string(s.n));
-      for (double v : {s.mean, s.std, s.ci95_low, s.ci95_high}) f.push_back(s.n ? csv_number(v) : "");
+      for (double v : {s.mean, s.std, s.ci95_low, s.ci95_high})
+        f.push_back(s.n ? csv_number(v) : "");
     }
     csv += csv_line(f) + "\n";
   }
@@ -198,22 +211,30 @@ int run_report(const ReportOptions& options) {
   md << "# Report\n\nFolders: ";
   for (const auto& f : options.folders) md << "`" << f.string() << "` ";
   md << "\n\n" << expected.size() << " expected runs, " << rows.size() << " finished.\n\n";
-  md << "| scene | planner | E | T | iter | sensor | n ok | failed | timeout | missing |";
+  md << "| scene | planner | E | T | iter | sensor |";
+  for (const auto& k : extra) md << " " << k << " |";
+  md << " n ok | failed | timeout | missing |";
   for (const auto& m : report_metrics()) md << " " << m << " |";
   md << "\n|---|---|---|---|---|---|---|---|---|---|";
+  for (std::size_t i = 0; i < extra.size(); ++i) md << "---|";
   for (std::size_t i = 0; i < report_metrics().size(); ++i) md << "---|";
   md << "\n";
   bool incomplete = false;
   for (const auto& cell : cells) {
-    auto p = [&](const char* k) { return cell.params.count(k) ? cell.params.at(k) : std::string(); };
+    auto p = [&](const char* k) {
+      return cell.params.count(k) ? cell.params.at(k) : std::string();
+    };
     md << "| " << p("scene") << " | " << p("planner") << " | " << p("energy") << " | " << p("time")
        << " | " << (p("iterations") == "0" ? "default" : p("iterations")) << " | "
-       << (p("sensor").empty() ? "default" : p("sensor")) << " | " << cell.ok_rows.size() << " | "
-       << cell.failed << " | " << cell.timeout << " | " << cell.missing << " |";
+       << (p("sensor").empty() ? "default" : p("sensor")) << " | ";
+    for (const auto& k : extra) md << p(k.c_str()) << " | ";
+    md << cell.ok_rows.size() << " | " << cell.failed << " | " << cell.timeout << " | "
+       << cell.missing << " |";
     incomplete |= cell.failed || cell.timeout || cell.missing;
     for (const auto& m : report_metrics()) {
       const auto& s = cell.metrics.at(m);
-      md << " " << (s.n ? fmt(s.mean) + (s.n > 1 ? " ± " + fmt(s.ci95_high - s.mean) : "") : "–") << " |";
+      md << " " << (s.n ? fmt(s.mean) + (s.n > 1 ? " ± " + fmt(s.ci95_high - s.mean) : "") : "–")
+         << " |";
     }
     md << "\n";
   }
@@ -222,7 +243,8 @@ int run_report(const ReportOptions& options) {
   const auto plots = write_report_plots(cells, out);
   if (!plots.empty()) {
     md << "\n## Plots\n\n";
-    for (const auto& p : plots) md << "![" << p.stem().string() << "](" << p.filename().string() << ")\n\n";
+    for (const auto& p : plots)
+      md << "![" << p.stem().string() << "](" << p.filename().string() << ")\n\n";
   }
   write_file_atomically(out / "report.md", md.str());
   spdlog::info("report: {} cells, {} plots in {}", cells.size(), plots.size(), out.string());

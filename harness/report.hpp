@@ -19,13 +19,14 @@ namespace tabv::harness {
 struct ExpectedRun {
   std::string run_id;
   std::map<std::string, std::string> params;
-  std::filesystem::path folder;   ///< the sweep folder it belongs to
+  std::filesystem::path folder;                ///< the sweep folder it belongs to
   std::vector<std::filesystem::path> also_in;  ///< other folders whose manifests list it
 };
 
 /// The expected runs of one sweep, from every manifest in `folders` (all shards). Throws
 /// scenarios::InputError if a folder has no manifest or the manifests name different experiments.
-[[nodiscard]] std::vector<ExpectedRun> expected_runs(const std::vector<std::filesystem::path>& folders);
+[[nodiscard]] std::vector<ExpectedRun> expected_runs(
+    const std::vector<std::filesystem::path>& folders);
 
 /// The metrics summarised per cell, in report order.
 [[nodiscard]] const std::vector<std::string>& report_metrics();
@@ -37,7 +38,7 @@ struct Cell {
   std::vector<SummaryRow> ok_rows;
   std::vector<std::filesystem::path> ok_folders;  ///< run folders of ok_rows (trajectories)
   int expected = 0, failed = 0, timeout = 0, missing = 0;
-  std::map<std::string, Summary> metrics;     ///< over ok runs
+  std::map<std::string, Summary> metrics;  ///< over ok runs
 };
 
 /// The cell key of a run: its parameters without the seed.

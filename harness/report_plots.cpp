@@ -37,7 +37,8 @@ CsvTable read_table(const fs::path& p) {
   return parse_csv(std::string((std::istreambuf_iterator<char>(in)), {}));
 }
 
-void budget_heatmaps(const std::vector<Cell>& cells, const fs::path& out, std::vector<fs::path>& pngs) {
+void budget_heatmaps(const std::vector<Cell>& cells, const fs::path& out,
+                     std::vector<fs::path>& pngs) {
   std::map<std::string, std::vector<const Cell*>> groups;
   for (const auto& c : cells) groups[key_without(c.params, {"energy", "time"})].push_back(&c);
   for (const auto& [key, group] : groups) {
@@ -49,8 +50,12 @@ void budget_heatmaps(const std::vector<Cell>& cells, const fs::path& out, std::v
     if (es.size() < 2 || ts.size() < 2) continue;
     const std::vector<double> ev(es.begin(), es.end()), tv(ts.begin(), ts.end());
     for (const char* metric : {"modality_ratio", "energy_remaining", "time_remaining"}) {
-      Heatmap h{.title = std::string(metric) + " — " + key, .xlabel = "time budget",
-                .ylabel = "energy budget", .value_label = metric, .xs = tv, .ys = ev};
+      Heatmap h{.title = std::string(metric) + " — " + key,
+                .xlabel = "time budget",
+                .ylabel = "energy budget",
+                .value_label = metric,
+                .xs = tv,
+                .ys = ev};
       h.values.assign(ev.size(), std::vector<double>(tv.size(), std::nan("")));
       for (const Cell* c : group) {
         const auto r = std::find(ev.begin(), ev.end(), num(c->params.at("energy"))) - ev.begin();
@@ -64,13 +69,18 @@ void budget_heatmaps(const std::vector<Cell>& cells, const fs::path& out, std::v
   }
 }
 
-void iteration_plots(const std::vector<Cell>& cells, const fs::path& out, std::vector<fs::path>& pngs) {
+void iteration_plots(const std::vector<Cell>& cells, const fs::path& out,
+                     std::vector<fs::path>& pngs) {
   std::map<std::string, std::vector<const Cell*>> groups;
   for (const auto& c : cells) groups[key_without(c.params, {"iterations"})].push_back(&c);
-  LinePlot compute{.title = "decision compute time vs iterations (Fig. 8(c))", .xlabel = "max iterations",
-                   .ylabel = "plan ms (mean per decision)", .log_x = true};
+  LinePlot compute{.title = "decision compute time vs iterations (Fig. 8(c))",
+                   .xlabel = "max iterations",
+                   .ylabel = "plan ms (mean per decision)",
+                   .log_x = true};
   LinePlot remaining{.title = "remaining energy / time vs iterations (Fig. 8(c))",
-                     .xlabel = "max iterations", .ylabel = "remaining", .log_x = true};
+                     .xlabel = "max iterations",
+                     .ylabel = "remaining",
+                     .log_x = true};
   for (const auto& [key, group] : groups) {
     if (group.size() < 2) continue;
     std::vector<const Cell*> sorted = group;
@@ -96,8 +106,10 @@ void iteration_plots(const std::vector<Cell>& cells, const fs::path& out, std::v
     remaining.series.push_back(tr);
   }
   if (compute.series.empty()) return;
-  if (plot_lines(compute, out / "iterations_compute.png")) pngs.push_back(out / "iterations_compute.png");
-  if (plot_lines(remaining, out / "iterations_remaining.png")) pngs.push_back(out / "iterations_remaining.png");
+  if (plot_lines(compute, out / "iterations_compute.png"))
+    pngs.push_back(out / "iterations_compute.png");
+  if (plot_lines(remaining, out / "iterations_remaining.png"))
+    pngs.push_back(out / "iterations_remaining.png");
 }
 
 // Mean of a trajectory column over the ok runs of a cell, on a common time grid.
@@ -124,27 +136,35 @@ Series mean_over_time(const Cell& cell, const std::string& column, const std::st
   return s;
 }
 
-void over_time_plots(const std::vector<Cell>& cells, const fs::path& out, std::vector<fs::path>& pngs) {
+void over_time_plots(const std::vector<Cell>& cells, const fs::path& out,
+                     std::vector<fs::path>& pngs) {
   std::map<std::string, std::vector<const Cell*>> groups;
   for (const auto& c : cells) groups[key_without(c.params, {"planner"})].push_back(&c);
   for (const auto& [key, group] : groups) {
     LinePlot cov{.title = "coverage over time — " + key, .xlabel = "t (s)", .ylabel = "coverage"};
-    LinePlot rem{.title = "remaining energy and time — " + key, .xlabel = "t (s)", .ylabel = "remaining"};
+    LinePlot rem{
+        .title = "remaining energy and time — " + key, .xlabel = "t (s)", .ylabel = "remaining"};
     for (const Cell* c : group) {
       const auto& planner = c->params.at("planner");
       if (auto s = mean_over_time(*c, "coverage", planner); !s.x.empty()) cov.series.push_back(s);
-      if (auto s = mean_over_time(*c, "energy_remaining", "E " + planner); !s.x.empty()) rem.series.push_back(s);
-      if (auto s = mean_over_time(*c, "time_remaining", "T " + planner); !s.x.empty()) rem.series.push_back(s);
+      if (auto s = mean_over_time(*c, "energy_remaining", "E " + planner); !s.x.empty())
+        rem.series.push_back(s);
+      if (auto s = mean_over_time(*c, "time_remaining", "T " + planner); !s.x.empty())
+        rem.series.push_back(s);
     }
     if (cov.series.empty()) continue;
     const auto slug = file_slug(key);
-    if (plot_lines(cov, out / ("coverage_" + slug + ".png"))) pngs.push_back(out / ("coverage_" + slug + ".png"));
-    if (plot_lines(rem, out / ("remaining_" + slug + ".png"))) pngs.push_back(out / ("remaining_" + slug + ".png"));
+    if (plot_lines(cov, out / ("coverage_" + slug + ".png")))
+      pngs.push_back(out / ("coverage_" + slug + ".png"));
+    if (plot_lines(rem, out / ("remaining_" + slug + ".png")))
+      pngs.push_back(out / ("remaining_" + slug + ".png"));
   }
 }
 
-void decision_time_plot(const std::vector<Cell>& cells, const fs::path& out, std::vector<fs::path>& pngs) {
-  std::map<std::string, std::map<int, std::pair<double, int>>> by_planner;  // planner -> clusters -> (sum ms, n)
+void decision_time_plot(const std::vector<Cell>& cells, const fs::path& out,
+                        std::vector<fs::path>& pngs) {
+  std::map<std::string, std::map<int, std::pair<double, int>>>
+      by_planner;  // planner -> clusters -> (sum ms, n)
   for (const auto& c : cells)
     for (const auto& folder : c.ok_folders) {
       const auto t = read_table(folder / "decisions.csv");
@@ -156,7 +176,8 @@ void decision_time_plot(const std::vector<Cell>& cells, const fs::path& out, std
         acc.second += 1;
       }
     }
-  LinePlot p{.title = "decision time vs number of clusters (Supp. Fig. 14)", .xlabel = "frontier clusters",
+  LinePlot p{.title = "decision time vs number of clusters (Supp. Fig. 14)",
+             .xlabel = "frontier clusters",
              .ylabel = "plan ms (mean)"};
   for (const auto& [planner, bins] : by_planner) {
     Series s{.title = planner};

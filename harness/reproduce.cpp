@@ -34,7 +34,7 @@ struct Outcome {
   std::string id;
   bool could_run = true;
   bool skipped = false;
-  std::string detail;   ///< "3 of 3 runs ok" or why it could not run
+  std::string detail;  ///< "3 of 3 runs ok" or why it could not run
 };
 
 std::string count_runs(const fs::path& dir) {
@@ -47,13 +47,15 @@ std::string count_runs(const fs::path& dir) {
   return s;
 }
 
-fs::path bench_binary(const fs::path& executable) { return executable.parent_path() / "bench_planner"; }
+fs::path bench_binary(const fs::path& executable) {
+  return executable.parent_path() / "bench_planner";
+}
 
 Outcome run_compute(const ReproduceOptions& o) {
   Outcome r{.id = kCompute};
   const fs::path bench = bench_binary(o.executable);
-  std::fprintf(stderr, "reproduce: %s runs no episodes: it is the decision-time benchmark %s\n", kCompute,
-               bench.string().c_str());
+  std::fprintf(stderr, "reproduce: %s runs no episodes: it is the decision-time benchmark %s\n",
+               kCompute, bench.string().c_str());
   const fs::path dir = o.out / kCompute;
   fs::create_directories(dir);
   const fs::path json = dir / "bench_planner.json";
@@ -64,7 +66,8 @@ Outcome run_compute(const ReproduceOptions& o) {
   const auto outcome = child.wait();
   if (!outcome.ok() || !fs::exists(json)) {
     r.could_run = false;
-    r.detail = "bench_planner " + outcome.describe() + ": " + tail_of_file(dir / "bench_planner.log");
+    r.detail =
+        "bench_planner " + outcome.describe() + ": " + tail_of_file(dir / "bench_planner.log");
     return r;
   }
   write_file_atomically(dir / "paper.md", compute_markdown(json));
@@ -75,7 +78,8 @@ Outcome run_compute(const ReproduceOptions& o) {
 Outcome run_experiment(const ReproduceOptions& o, const fs::path& spec, const std::string& id) {
   Outcome r{.id = id};
   const fs::path dir = o.out / id;
-  std::fprintf(stderr, "reproduce: %s: %s -> %s\n", id.c_str(), spec.string().c_str(), dir.string().c_str());
+  std::fprintf(stderr, "reproduce: %s: %s -> %s\n", id.c_str(), spec.string().c_str(),
+               dir.string().c_str());
   SweepOptions sweep;
   sweep.spec = spec;
   sweep.out = dir;
@@ -98,13 +102,18 @@ std::string index_markdown(const std::vector<Outcome>& outcomes, bool quick) {
   md << "# Reproduced experiments" << (quick ? " (quick variants)" : "") << "\n\n"
      << "Gao et al., RA-L 2025; experiment ids of PARAMETERS.md. Each folder holds the sweep "
         "(`runs/`, `summary.csv`, `manifest.json`), its report and `paper.md`.\n\n"
-     << "| experiment | what the paper reports | result | paper vs. ours | report |\n|---|---|---|---|---|\n";
+     << "| experiment | what the paper reports | result | paper vs. ours | report "
+        "|\n|---|---|---|---|---|\n";
   for (const auto& r : outcomes) {
     const bool has_report = r.could_run && !r.skipped && r.id != kCompute;
     md << "| " << r.id << " | " << paper_claim(r.id) << " | "
-       << (r.skipped ? "skipped: " : r.could_run ? "" : "could not run: ") << r.detail << " | "
-       << (r.could_run && !r.skipped ? "[paper.md](" + r.id + "/paper.md)" : std::string("–")) << " | "
-       << (has_report ? "[report.md](" + r.id + "/report/report.md)" : std::string("–")) << " |\n";
+       << (r.skipped     ? "skipped: "
+           : r.could_run ? ""
+                         : "could not run: ")
+       << r.detail << " | "
+       << (r.could_run && !r.skipped ? "[paper.md](" + r.id + "/paper.md)" : std::string("–"))
+       << " | " << (has_report ? "[report.md](" + r.id + "/report/report.md)" : std::string("–"))
+       << " |\n";
   }
   return md.str();
 }
@@ -112,14 +121,15 @@ std::string index_markdown(const std::vector<Outcome>& outcomes, bool quick) {
 }  // namespace
 
 const std::vector<std::string>& reproduce_ids() {
-  static const std::vector<std::string> kIds = {"fig7-house", "fig8-budgets",   "fig8-iterations",
-                                                "s6-extreme", "s7-large-house", "table1-2",
-                                                "s8.3-decision", kCompute};
+  static const std::vector<std::string> kIds = {
+      "fig7-house",     "fig8-budgets", "fig8-iterations", "s6-extreme",
+      "s7-large-house", "table1-2",     "s8.3-decision",   kCompute};
   return kIds;
 }
 
 fs::path experiments_dir_for(const fs::path& executable) {
-  if (const char* env = std::getenv("TABV_EXPERIMENTS_DIR"); env != nullptr && *env != '\0') return env;
+  if (const char* env = std::getenv("TABV_EXPERIMENTS_DIR"); env != nullptr && *env != '\0')
+    return env;
   const std::vector<fs::path> candidates = {
       executable.parent_path() / ".." / "harness" / "experiments",
       scenarios::builtin_spec_dir() / ".." / ".." / "harness" / "experiments"};
@@ -141,12 +151,14 @@ int run_reproduce(const ReproduceOptions& o) {
   // Everything that can be checked is checked before anything is written.
   const auto& ids = reproduce_ids();
   if (o.target != "all" && std::find(ids.begin(), ids.end(), o.target) == ids.end())
-    throw scenarios::InputError("command line", "TARGET",
-                                "unknown experiment '" + o.target + "' (known: " + known_ids() + ")");
+    throw scenarios::InputError(
+        "command line", "TARGET",
+        "unknown experiment '" + o.target + "' (known: " + known_ids() + ")");
   if (o.jobs < 0) throw scenarios::InputError("command line", "--jobs", "must be positive");
   const std::vector<std::string> targets =
       o.target == "all" ? ids : std::vector<std::string>{o.target};
-  const fs::path dir = o.experiments_dir.empty() ? experiments_dir_for(o.executable) : o.experiments_dir;
+  const fs::path dir =
+      o.experiments_dir.empty() ? experiments_dir_for(o.executable) : o.experiments_dir;
   std::vector<std::pair<std::string, fs::path>> specs;
   for (const auto& id : targets) {
     if (id == kCompute) continue;
@@ -158,10 +170,11 @@ int run_reproduce(const ReproduceOptions& o) {
   const bool want_compute = std::find(targets.begin(), targets.end(), kCompute) != targets.end();
   const bool have_bench = fs::exists(bench_binary(o.executable));
   if (want_compute && !have_bench && o.target == kCompute) {
-    std::fprintf(stderr,
-                 "reproduce: %s is a compute-time experiment without episodes, mapped to the benchmark "
-                 "%s, which is not built (cmake --build BUILD --target bench_planner)\n",
-                 kCompute, bench_binary(o.executable).string().c_str());
+    std::fprintf(
+        stderr,
+        "reproduce: %s is a compute-time experiment without episodes, mapped to the benchmark "
+        "%s, which is not built (cmake --build BUILD --target bench_planner)\n",
+        kCompute, bench_binary(o.executable).string().c_str());
     return 1;
   }
 
@@ -199,9 +212,13 @@ int run_reproduce(const ReproduceOptions& o) {
   bool all_ran = true;
   for (const auto& r : outcomes) {
     all_ran &= r.could_run;
-    if (r.skipped) std::printf("%s: skipped (%s)\n", r.id.c_str(), r.detail.c_str());
-    else if (!r.could_run) std::printf("%s: could not run (%s)\n", r.id.c_str(), r.detail.c_str());
-    else std::printf("%s: %s: %s\n", r.id.c_str(), r.detail.c_str(), (o.out / r.id / "paper.md").c_str());
+    if (r.skipped)
+      std::printf("%s: skipped (%s)\n", r.id.c_str(), r.detail.c_str());
+    else if (!r.could_run)
+      std::printf("%s: could not run (%s)\n", r.id.c_str(), r.detail.c_str());
+    else
+      std::printf("%s: %s: %s\n", r.id.c_str(), r.detail.c_str(),
+                  (o.out / r.id / "paper.md").c_str());
   }
   if (o.target == "all") std::printf("index: %s\n", (o.out / "index.md").c_str());
   return all_ran ? 0 : 1;

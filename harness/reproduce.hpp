@@ -19,12 +19,12 @@
 namespace tabv::harness {
 
 struct ReproduceOptions {
-  std::string target;                 ///< an id of reproduce_ids() or "all"
-  bool quick = false;                 ///< the <id>.quick.toml specs
-  bool allow_mixed_builds = false;    ///< as SweepOptions: resume into folders of another build
-  int jobs = 0;                       ///< parallel runs per sweep; 0: the number of cores
+  std::string target;               ///< an id of reproduce_ids() or "all"
+  bool quick = false;               ///< the <id>.quick.toml specs
+  bool allow_mixed_builds = false;  ///< as SweepOptions: resume into folders of another build
+  int jobs = 0;                     ///< parallel runs per sweep; 0: the number of cores
   std::filesystem::path out;
-  std::filesystem::path executable;   ///< tabvbench: runs' children, and where specs are looked for
+  std::filesystem::path executable;  ///< tabvbench: runs' children, and where specs are looked for
   /// As SweepOptions::run_in_fork.
   std::function<int(const std::vector<std::string>&)> run_in_fork;
   std::filesystem::path experiments_dir;  ///< empty: experiments_dir_for(executable)

@@ -18,30 +18,48 @@ namespace {
 std::string trajectory_csv(const std::vector<TrajectoryRow>& rows) {
   std::string s = "t,x,y,z,yaw,mode,energy_remaining,time_remaining,coverage,clusters\n";
   for (const auto& r : rows)
-    s += csv_line({csv_number(r.t), csv_number(r.x), csv_number(r.y), csv_number(r.z), csv_number(r.yaw),
-                   vehicle::to_string(r.mode), csv_number(r.energy_remaining), csv_number(r.time_remaining),
-                   csv_number(r.coverage), std::to_string(r.clusters)}) + "\n";
+    s += csv_line({csv_number(r.t), csv_number(r.x), csv_number(r.y), csv_number(r.z),
+                   csv_number(r.yaw), vehicle::to_string(r.mode), csv_number(r.energy_remaining),
+                   csv_number(r.time_remaining), csv_number(r.coverage),
+                   std::to_string(r.clusters)}) +
+         "\n";
   return s;
 }
 
 // kind and reason: what the robot does; decided_by says whether the planner or the explorer's
 // return rule chose it, planner_kind and planner_reason keep the planner's own answer.
-std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows, const std::string& planner) {
+std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
+                          const std::string& planner) {
   std::string s =
       "t,planner,kind,reason,goal_x,goal_y,goal_z,goal_yaw,goal_modality,iterations,nodes,clusters,"
-      "plan_ms,reward_diff,expected_energy_remaining,expected_time_remaining,motion_status,motion_ms,"
+      "plan_ms,reward_diff,expected_energy_remaining,expected_time_remaining,motion_status,motion_"
+      "ms,"
       "trigger,decided_by,planner_kind,planner_reason,goal_cluster\n";
   const double nan = std::nan("");
   for (const auto& r : rows) {
     const Eigen::Vector3d goal = r.goal ? r.goal->position : Eigen::Vector3d::Constant(nan);
-    s += csv_line({csv_number(r.t), csv_field(planner), algorithms::to_string(r.kind), algorithms::to_string(r.reason),
-                   csv_number(goal.x()), csv_number(goal.y()), csv_number(goal.z()),
-                   csv_number(r.goal ? r.goal->yaw_rad : nan), r.goal ? vehicle::to_string(r.goal->modality) : "",
-                   std::to_string(r.iterations), std::to_string(r.nodes), std::to_string(r.clusters),
-                   csv_number(r.plan_ms), csv_number(r.reward_diff), csv_number(r.expected_energy_remaining),
-                   csv_number(r.expected_time_remaining), r.motion_status, csv_number(r.motion_ms),
-                   algorithms::to_string(r.trigger), algorithms::to_string(r.decided_by),
-                   algorithms::to_string(r.planner_kind), algorithms::to_string(r.planner_reason),
+    s += csv_line({csv_number(r.t),
+                   csv_field(planner),
+                   algorithms::to_string(r.kind),
+                   algorithms::to_string(r.reason),
+                   csv_number(goal.x()),
+                   csv_number(goal.y()),
+                   csv_number(goal.z()),
+                   csv_number(r.goal ? r.goal->yaw_rad : nan),
+                   r.goal ? vehicle::to_string(r.goal->modality) : "",
+                   std::to_string(r.iterations),
+                   std::to_string(r.nodes),
+                   std::to_string(r.clusters),
+                   csv_number(r.plan_ms),
+                   csv_number(r.reward_diff),
+                   csv_number(r.expected_energy_remaining),
+                   csv_number(r.expected_time_remaining),
+                   r.motion_status,
+                   csv_number(r.motion_ms),
+                   algorithms::to_string(r.trigger),
+                   algorithms::to_string(r.decided_by),
+                   algorithms::to_string(r.planner_kind),
+                   algorithms::to_string(r.planner_reason),
                    std::to_string(r.cluster_id)}) +
          "\n";
   }
@@ -49,13 +67,17 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows, c
 }
 
 std::string stages_csv(const EpisodeStageTimes& t, double wall_s) {
-  const std::vector<std::pair<const char*, double>> rows = {
-      {"scene", t.scene_s},           {"sensing", t.sensing_s},
-      {"map", t.stack.map_s},         {"frontiers", t.stack.frontiers_s},
-      {"ground", t.stack.ground_s},   {"inflation", t.stack.inflation_s},
-      {"viewpoints", t.stack.viewpoints_s}, {"coverage", t.coverage_s},
-      {"planner", t.planner_s},       {"motion", t.motion_s},
-      {"physics", t.physics_s}};
+  const std::vector<std::pair<const char*, double>> rows = {{"scene", t.scene_s},
+                                                            {"sensing", t.sensing_s},
+                                                            {"map", t.stack.map_s},
+                                                            {"frontiers", t.stack.frontiers_s},
+                                                            {"ground", t.stack.ground_s},
+                                                            {"inflation", t.stack.inflation_s},
+                                                            {"viewpoints", t.stack.viewpoints_s},
+                                                            {"coverage", t.coverage_s},
+                                                            {"planner", t.planner_s},
+                                                            {"motion", t.motion_s},
+                                                            {"physics", t.physics_s}};
   std::string s = "stage,wall_s,share\n";
   for (const auto& [name, v] : rows)
     s += csv_line({name, csv_number(v), csv_number(wall_s > 0 ? v / wall_s : 0.0)}) + "\n";
@@ -74,21 +96,26 @@ EpisodeOptions episode_options(const RunCommandOptions& o) {
   return e;
 }
 
-void write_episode_files(const EpisodeResult& result, const std::filesystem::path& dir, bool render) {
+void write_episode_files(const EpisodeResult& result, const std::filesystem::path& dir,
+                         bool render) {
   auto t0 = std::chrono::steady_clock::now();
   auto lap = [&t0](const char* what) {
     const auto now = std::chrono::steady_clock::now();
-    spdlog::debug("files: {} {:.1f} ms", what, std::chrono::duration<double, std::milli>(now - t0).count());
+    spdlog::debug("files: {} {:.1f} ms", what,
+                  std::chrono::duration<double, std::milli>(now - t0).count());
     t0 = now;
   };
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / "trajectory.csv", trajectory_csv(result.trajectory));
-  write_file_atomically(dir / "decisions.csv", decisions_csv(result.decisions, result.summary.planner));
+  write_file_atomically(dir / "decisions.csv",
+                        decisions_csv(result.decisions, result.summary.planner));
   // Not in CONTRACTS.md's list: an extra file, the per-stage wall time of the README's breakdown.
   write_file_atomically(dir / "stages.csv", stages_csv(result.stages, result.summary.wall_s));
   write_file_atomically(dir / "options.json", options_json(result.options).dump(2) + "\n");
   lap("csv");
-  algorithms::write_octomap_bt(result.stack->map(), dir / "map.bt");
+  write_file_atomically(dir / "map.bt", [&](std::ostream& out) {
+    algorithms::write_octomap_bt(result.stack->map(), out);
+  });
   lap("map.bt");
   if (render) write_final_picture(result, dir / "final.png");
   lap("final.png");
@@ -101,12 +128,15 @@ int run_run_command(const RunCommandOptions& options) {
   const EpisodeOptions episode = episode_options(options);
   EpisodeResult result = run_episode(episode);
   result.summary.run_id = episode.params.run_id();
-  result.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_episode_files(result, options.out, options.render);
   const auto& s = result.summary;
-  spdlog::info("run {}: coverage {:.3f}, E used {:.1f}, T used {:.1f}, {} ({}), sim {:.1f} s in {:.2f} s wall",
-               s.run_id, s.coverage, s.energy_used, s.time_used, s.exit_reason,
-               s.returned_home ? "home" : "not home", s.sim_time, s.wall_s);
+  spdlog::info(
+      "run {}: coverage {:.3f}, E used {:.1f}, T used {:.1f}, {} ({}), sim {:.1f} s in {:.2f} s "
+      "wall",
+      s.run_id, s.coverage, s.energy_used, s.time_used, s.exit_reason,
+      s.returned_home ? "home" : "not home", s.sim_time, s.wall_s);
   if (s.status != "ok") {
     spdlog::error("run {} failed: {}", s.run_id, s.error);
     return 1;
@@ -123,8 +153,12 @@ int print_options(bool as_json) {
     std::printf("%s\n", options_json(RunOptions{}).dump(2).c_str());
     return 0;
   }
-  std::printf("# every option: key, type, default, source (set with run --set KEY=VALUE or a spec's [options])\n");
-  for (const auto& o : list_options()) std::printf("%s\t%s\t%s\t%s\n", o.key.c_str(), o.type.c_str(), o.value.c_str(), o.source.c_str());
+  std::printf(
+      "# every option: key, type, default, source (set with run --set KEY=VALUE or a spec's "
+      "[options])\n");
+  for (const auto& o : list_options())
+    std::printf("%s\t%s\t%s\t%s\n", o.key.c_str(), o.type.c_str(), o.value.c_str(),
+                o.source.c_str());
   return 0;
 }
 

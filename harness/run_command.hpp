@@ -20,7 +20,8 @@ struct RunCommandOptions {
 [[nodiscard]] EpisodeOptions episode_options(const RunCommandOptions& options);
 
 /// Writes the episode's files atomically into `dir` (created if needed).
-void write_episode_files(const EpisodeResult& result, const std::filesystem::path& dir, bool render);
+void write_episode_files(const EpisodeResult& result, const std::filesystem::path& dir,
+                         bool render);
 
 /// Runs and writes. Returns 0, or 1 when the episode failed (status "failed").
 int run_run_command(const RunCommandOptions& options);

@@ -79,7 +79,8 @@ std::string type_of() {
     return "bool";
   } else if constexpr (std::is_enum_v<T>) {
     std::string s = "one of";
-    for (const auto& [name, e] : EnumNames<T>::kEntries) s += std::string(s.size() > 6 ? ", " : " ") + name;
+    for (const auto& [name, e] : EnumNames<T>::kEntries)
+      s += std::string(s.size() > 6 ? ", " : " ") + name;
     return s;
   } else if constexpr (std::is_floating_point_v<T>) {
     return "number";
@@ -94,9 +95,12 @@ void parse_into(T& field, std::string_view text, const std::string& key) {
     throw std::invalid_argument("option " + key + " = '" + std::string(text) + "': " + why);
   };
   if constexpr (std::is_same_v<T, bool>) {
-    if (text == "true") field = true;
-    else if (text == "false") field = false;
-    else bad("must be true or false");
+    if (text == "true")
+      field = true;
+    else if (text == "false")
+      field = false;
+    else
+      bad("must be true or false");
   } else if constexpr (std::is_enum_v<T>) {
     for (const auto& [name, e] : EnumNames<T>::kEntries)
       if (text == name) {
@@ -108,7 +112,8 @@ void parse_into(T& field, std::string_view text, const std::string& key) {
     T v{};
     const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
     if (r.ec != std::errc() || r.ptr != text.data() + text.size())
-      bad(std::string("must be ") + (std::is_floating_point_v<T> ? "a number" : "an integer in range"));
+      bad(std::string("must be ") +
+          (std::is_floating_point_v<T> ? "a number" : "an integer in range"));
     if constexpr (std::is_floating_point_v<T>) {
       if (!std::isfinite(v)) bad("must be finite");
     }
@@ -118,8 +123,10 @@ void parse_into(T& field, std::string_view text, const std::string& key) {
 
 template <class T>
 nlohmann::ordered_json json_of(const T& v) {
-  if constexpr (std::is_enum_v<T>) return text_of(v);
-  else return v;
+  if constexpr (std::is_enum_v<T>)
+    return text_of(v);
+  else
+    return v;
 }
 
 }  // namespace
@@ -127,7 +134,8 @@ nlohmann::ordered_json json_of(const T& v) {
 void EpisodeSettings::validate() const {
   auto check = [](const char* name, double v) {
     if (!std::isfinite(v) || v <= 0.0)
-      throw std::invalid_argument(std::string("episode.") + name + " = " + number_text(v) + " must be > 0");
+      throw std::invalid_argument(std::string("episode.") + name + " = " + number_text(v) +
+                                  " must be > 0");
   };
   check("sense_hz", sense_hz);
   check("min_scan_translation_m", min_scan_translation_m);
@@ -153,7 +161,9 @@ void set_option(RunOptions& options, std::string_view key, std::string_view valu
     found = true;
     parse_into(field, value, k);
   });
-  if (!found) throw std::invalid_argument("unknown option '" + std::string(key) + "' (tabvbench options lists them)");
+  if (!found)
+    throw std::invalid_argument("unknown option '" + std::string(key) +
+                                "' (tabvbench options lists them)");
 }
 
 bool is_option(std::string_view key) {
@@ -163,7 +173,8 @@ bool is_option(std::string_view key) {
   return found;
 }
 
-OptionOverrides apply_options(RunOptions& options, const OptionOverrides& overrides, const std::string& file) {
+OptionOverrides apply_options(RunOptions& options, const OptionOverrides& overrides,
+                              const std::string& file) {
   for (const auto& [key, value] : overrides) {
     try {
       set_option(options, key, value);

@@ -19,8 +19,9 @@ namespace tabv::harness {
 
 /// The episode's own settings: sensing and logging (the world's side of the loop).
 struct EpisodeSettings {
-  double sense_hz = 10;                  ///< sensing rate (issue 5 default)
-  double min_scan_translation_m = 0.1;   ///< skip a scan unless the sensor moved this much (a voxel) ...
+  double sense_hz = 10;  ///< sensing rate (issue 5 default)
+  double min_scan_translation_m =
+      0.1;  ///< skip a scan unless the sensor moved this much (a voxel) ...
   double min_scan_rotation_rad = 0.035;  ///< ... or turned this much (2 deg)
   double trajectory_interval_s = 1.0;    ///< trajectory.csv row spacing, sim s
   double home_tolerance_m = 0.35;        ///< "home" = within this of p_H, rolling and still
@@ -30,7 +31,8 @@ struct EpisodeSettings {
   template <class Visitor>
   void visit(Visitor&& v) {
     v("sense_hz", sense_hz, "issue 5: sensing rate, Hz");
-    v("min_scan_translation_m", min_scan_translation_m, "chosen: a scan needs a voxel of motion ...");
+    v("min_scan_translation_m", min_scan_translation_m,
+      "chosen: a scan needs a voxel of motion ...");
     v("min_scan_rotation_rad", min_scan_rotation_rad, "chosen: ... or 2 deg of turn");
     v("trajectory_interval_s", trajectory_interval_s, "trajectory.csv row spacing, sim s");
     v("home_tolerance_m", home_tolerance_m, "chosen: home = within this of p_H, rolling and still");
@@ -55,9 +57,9 @@ struct RunOptions {
 /// One option as `tabvbench options` lists it.
 struct OptionInfo {
   std::string key;
-  std::string type;   ///< "number", "integer", "bool", or "one of a, b"
-  std::string value;  ///< the value, as text (the canonical form `--set` reads back)
-  std::string source; ///< where the default comes from
+  std::string type;    ///< "number", "integer", "bool", or "one of a, b"
+  std::string value;   ///< the value, as text (the canonical form `--set` reads back)
+  std::string source;  ///< where the default comes from
 };
 
 /// Every option of `options`, in visit order.

@@ -29,9 +29,12 @@ std::string slug(std::string_view s) {
 
 template <class T>
 std::string text_of(const T& v) {
-  if constexpr (std::is_same_v<T, std::string>) return v;
-  else if constexpr (std::is_floating_point_v<T>) return csv_number(v);
-  else return std::to_string(v);
+  if constexpr (std::is_same_v<T, std::string>)
+    return v;
+  else if constexpr (std::is_floating_point_v<T>)
+    return csv_number(v);
+  else
+    return std::to_string(v);
 }
 
 }  // namespace
@@ -69,7 +72,8 @@ std::vector<std::string> RunParams::run_arguments() const {
     if constexpr (std::is_same_v<T, std::string>) {
       if (field.empty()) return;
     }
-    if ((n == "iterations" && iterations <= 0) || (n == "sim_time_limit" && sim_time_limit_s <= 0)) return;
+    if ((n == "iterations" && iterations <= 0) || (n == "sim_time_limit" && sim_time_limit_s <= 0))
+      return;
     a.push_back(flag);
     a.push_back(n == "scene" ? scene_path : text_of(field));
   });

@@ -11,8 +11,8 @@
 namespace tabv::harness {
 
 struct RunParams {
-  std::string scene;          ///< as written in the spec (or on the command line)
-  std::string scene_path;     ///< what `run --scene` receives (a path resolved against the spec)
+  std::string scene;       ///< as written in the spec (or on the command line)
+  std::string scene_path;  ///< what `run --scene` receives (a path resolved against the spec)
   long long scene_seed = 1;
   std::string planner = "bm-mcts";
   double energy = 0;
@@ -38,11 +38,13 @@ struct RunParams {
     v("planner", planner, "--planner", "bm-mcts, nbv, tsp, uav-only, ugv-only, ugv-cross, fuel");
     v("energy", energy, "--energy", "Energy budget E_all (energy units)");
     v("time", time, "--time", "Time budget T_all (s)");
-    v("iterations", iterations, "--iterations", "BM-MCTS iterations (default: 100; the paper's comparisons use 10)");
+    v("iterations", iterations, "--iterations",
+      "BM-MCTS iterations (default: 100; the paper's comparisons use 10)");
     v("sensor", sensor, "--sensor", "depth, lidar or livox (default: the scene's)");
     v("sensor_engine", sensor_engine, "--sensor-engine", "bullet or gl (default: gl)");
     v("seed", seed, "--seed", "Seed of the run (planner and everything random)");
-    v("sim_time_limit", sim_time_limit_s, "--sim-time-limit", "Sim-time limit in s (default 2 x time budget + 300)");
+    v("sim_time_limit", sim_time_limit_s, "--sim-time-limit",
+      "Sim-time limit in s (default 2 x time budget + 300)");
   }
 
   /// The run's id: the given one, else derived from the parameters alone (not from the grid

@@ -40,7 +40,9 @@ bool read_all(int fd, void* data, std::size_t size) {
 // A request: u32 count, then count strings as u32 length + bytes: the log file, then argv.
 std::string encode(const std::vector<std::string>& strings) {
   std::string out;
-  const auto put = [&out](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  const auto put = [&out](std::uint32_t v) {
+    out.append(reinterpret_cast<const char*>(&v), sizeof v);
+  };
   put(static_cast<std::uint32_t>(strings.size()));
   for (const auto& s : strings) {
     put(static_cast<std::uint32_t>(s.size()));
@@ -154,7 +156,8 @@ std::optional<ChildOutcome> RunWorker::poll() {
     dead_ = true;
     if (o->kind == ChildOutcome::Kind::kExited && o->exit_code == 0) o->exit_code = 1;  // no answer
     if (o->kind != ChildOutcome::Kind::kTimedOut)
-      o->wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start_).count();
+      o->wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start_).count();
     return o;
   }
   return std::nullopt;

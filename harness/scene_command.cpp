@@ -61,9 +61,10 @@ int run_scene_command(const SceneCommandOptions& options) {
   auto summary = scene_summary_json(scene, truth);
   write_file_atomically(options.out / "scene.json", summary.dump(2) + "\n");
   if (options.render) render_scene_png(scene, options.out / "scene.png");
-  spdlog::info("scene {} seed {}: {} triangles, explorable {:.1f} m^3 (build {:.3f} s, truth {:.3f} s)",
-               scene.name, scene.seed, scene.mesh.triangles.size(), truth.explorable_volume_m3(),
-               build_s, truth_s);
+  spdlog::info(
+      "scene {} seed {}: {} triangles, explorable {:.1f} m^3 (build {:.3f} s, truth {:.3f} s)",
+      scene.name, scene.seed, scene.mesh.triangles.size(), truth.explorable_volume_m3(), build_s,
+      truth_s);
   return 0;
 }
 

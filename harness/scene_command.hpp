@@ -3,9 +3,8 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 #include "scenarios/scene.hpp"
 #include "scenarios/truth.hpp"
@@ -13,11 +12,11 @@
 namespace tabv::harness {
 
 struct SceneCommandOptions {
-  std::string scene;                 ///< built-in name or path to a .toml spec
+  std::string scene;  ///< built-in name or path to a .toml spec
   std::uint64_t seed = 1;
   std::filesystem::path out;
-  double resolution_m = 0.1;         ///< ground-truth voxel edge (issue 2 default)
-  bool render = true;                ///< write scene.png
+  double resolution_m = 0.1;  ///< ground-truth voxel edge (issue 2 default)
+  bool render = true;         ///< write scene.png
 };
 
 /// scene.json's content: bbox, explorable volume (m^3), triangle count, floors, home, sensor.

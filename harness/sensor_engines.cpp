@@ -25,9 +25,9 @@ SensorChoice choose_sensor(const std::string& sensor, const std::string& engine,
   return c;
 }
 
-std::unique_ptr<vehicle::RangeSensorEngine> make_sensor_engine(const SensorChoice& choice,
-                                                               const scenarios::World& world,
-                                                               const scenarios::TriangleMesh& mesh) {
+std::unique_ptr<vehicle::RangeSensorEngine> make_sensor_engine(
+    const SensorChoice& choice, const scenarios::World& world,
+    const scenarios::TriangleMesh& mesh) {
   if (choice.engine == "gl") return std::make_unique<vehicle::GlDepthEngine>(mesh);
   return std::make_unique<vehicle::BulletRayEngine>(world);
 }

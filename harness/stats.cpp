@@ -41,7 +41,8 @@ SignedRankResult wilcoxon_signed_rank(const std::vector<double>& before,
   // Mid-ranks of |d|.
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return std::abs(d[a]) < std::abs(d[b]); });
+  std::sort(order.begin(), order.end(),
+            [&](auto a, auto b) { return std::abs(d[a]) < std::abs(d[b]); });
   std::vector<double> rank(n);
   bool ties = false;
   double tie_term = 0;  // sum of (t^3 - t) over tie groups
@@ -82,7 +83,8 @@ SignedRankResult wilcoxon_signed_rank(const std::vector<double>& before,
   // Continuity correction toward the mean.
   const double z = (std::abs(r.w_plus - mean) - 0.5) / std::sqrt(var);
   const boost::math::normal normal;
-  r.p_value = std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(normal, std::max(0.0, z))));
+  r.p_value =
+      std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(normal, std::max(0.0, z))));
   return r;
 }
 

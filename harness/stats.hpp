@@ -10,8 +10,8 @@ namespace tabv::harness {
 struct Summary {
   std::size_t n = 0;
   double mean = 0;
-  double std = 0;        ///< sample standard deviation (n - 1); 0 for n < 2
-  double ci95_low = 0;   ///< mean -+ t_{0.975, n-1} std / sqrt(n); equal to mean for n < 2
+  double std = 0;       ///< sample standard deviation (n - 1); 0 for n < 2
+  double ci95_low = 0;  ///< mean -+ t_{0.975, n-1} std / sqrt(n); equal to mean for n < 2
   double ci95_high = 0;
 };
 
@@ -24,7 +24,7 @@ struct Summary {
 /// is zero.
 struct SignedRankResult {
   std::size_t n_nonzero = 0;
-  double w_plus = 0;     ///< sum of ranks of the positive differences
+  double w_plus = 0;  ///< sum of ranks of the positive differences
   double p_value = 1;
 };
 [[nodiscard]] SignedRankResult wilcoxon_signed_rank(const std::vector<double>& before,

@@ -37,13 +37,34 @@ bool parse_bool(const std::string& s, const std::string& column) {
 }  // namespace
 
 const std::vector<std::string>& summary_columns() {
-  static const std::vector<std::string> kColumns = {
-      "run_id",        "scene",          "scene_seed",     "planner",      "seed",
-      "sensor",        "iterations",     "energy_budget",  "time_budget",  "coverage",
-      "energy_used",   "time_used",      "energy_remaining", "time_remaining", "ground_time",
-      "air_time",      "modality_ratio", "mode_switches",  "returned_home", "exit_reason",
-      "collisions",    "plan_calls",     "plan_ms_mean",   "plan_ms_p95",  "sim_time",
-      "wall_s",        "status",         "error"};
+  static const std::vector<std::string> kColumns = {"run_id",
+                                                    "scene",
+                                                    "scene_seed",
+                                                    "planner",
+                                                    "seed",
+                                                    "sensor",
+                                                    "iterations",
+                                                    "energy_budget",
+                                                    "time_budget",
+                                                    "coverage",
+                                                    "energy_used",
+                                                    "time_used",
+                                                    "energy_remaining",
+                                                    "time_remaining",
+                                                    "ground_time",
+                                                    "air_time",
+                                                    "modality_ratio",
+                                                    "mode_switches",
+                                                    "returned_home",
+                                                    "exit_reason",
+                                                    "collisions",
+                                                    "plan_calls",
+                                                    "plan_ms_mean",
+                                                    "plan_ms_p95",
+                                                    "sim_time",
+                                                    "wall_s",
+                                                    "status",
+                                                    "error"};
   return kColumns;
 }
 
@@ -52,44 +73,37 @@ bool is_wall_clock_column(const std::string& column) {
 }
 
 std::vector<std::string> to_fields(const SummaryRow& r) {
-  return {csv_field(r.run_id),
-          csv_field(r.scene),
-          integer(r.scene_seed),
-          csv_field(r.planner),
-          integer(r.seed),
-          csv_field(r.sensor),
-          integer(r.iterations),
-          num(r.energy_budget),
-          num(r.time_budget),
-          num(r.coverage),
-          num(r.energy_used),
-          num(r.time_used),
-          num(r.energy_remaining),
-          num(r.time_remaining),
-          num(r.ground_time),
-          num(r.air_time),
-          r.modality_ratio ? num(*r.modality_ratio) : std::string(),
-          integer(r.mode_switches),
-          r.returned_home ? "true" : "false",
-          csv_field(r.exit_reason),
-          integer(r.collisions),
-          integer(r.plan_calls),
-          num(r.plan_ms_mean),
-          num(r.plan_ms_p95),
-          num(r.sim_time),
-          num(r.wall_s),
-          csv_field(r.status),
+  return {csv_field(r.run_id), csv_field(r.scene), integer(r.scene_seed), csv_field(r.planner),
+          integer(r.seed), csv_field(r.sensor), integer(r.iterations), num(r.energy_budget),
+          num(r.time_budget), num(r.coverage), num(r.energy_used), num(r.time_used),
+          num(r.energy_remaining), num(r.time_remaining), num(r.ground_time), num(r.air_time),
+          r.modality_ratio ? num(*r.modality_ratio) : std::string(), integer(r.mode_switches),
+          r.returned_home ? "true" : "false", csv_field(r.exit_reason), integer(r.collisions),
+          integer(r.plan_calls), num(r.plan_ms_mean), num(r.plan_ms_p95), num(r.sim_time),
+          num(r.wall_s), csv_field(r.status),
           // CONTRACTS.md: the error message is always quoted.
-          "\"" + [&] {
-            std::string e;
-            for (char c : r.error) e += (c == '"') ? std::string("\"\"") : std::string(1, c);
-            return e;
-          }() + "\""};
+          "\"" +
+              [&] {
+                std::string e;
+                for (char c : r.error) e += (c == '"') ? std::string("\"\"") : std::string(1, c);
+                return e;
+              }() +
+              "\""};
 }
 
-std::string summary_csv(const std::vector<SummaryRow>& rows) {
-  std::string text = csv_line(summary_columns()) + "\n";
-  for (const auto& r : rows) text += csv_line(to_fields(r)) + "\n";
+std::string summary_csv(const std::vector<SummaryRow>& rows,
+                        const std::vector<std::string>& extra_columns,
+                        const std::vector<std::vector<std::string>>& extra_values) {
+  std::vector<std::string> header = summary_columns();
+  header.insert(header.end(), extra_columns.begin(), extra_columns.end());
+  std::string text = csv_line(header) + "\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::vector<std::string> fields = to_fields(rows[i]);
+    if (!extra_columns.empty()) {
+      for (const auto& v : extra_values.at(i)) fields.push_back(csv_field(v));
+    }
+    text += csv_line(fields) + "\n";
+  }
   return text;
 }
 
@@ -109,12 +123,18 @@ SummaryRow parse_summary_row(const std::vector<std::string>& header,
   r.sensor = get("sensor");
   r.iterations = static_cast<int>(parse_integer(get("iterations"), "iterations"));
   const std::vector<std::pair<const char*, double SummaryRow::*>> doubles = {
-      {"energy_budget", &SummaryRow::energy_budget}, {"time_budget", &SummaryRow::time_budget},
-      {"coverage", &SummaryRow::coverage},           {"energy_used", &SummaryRow::energy_used},
-      {"time_used", &SummaryRow::time_used},         {"energy_remaining", &SummaryRow::energy_remaining},
-      {"time_remaining", &SummaryRow::time_remaining}, {"ground_time", &SummaryRow::ground_time},
-      {"air_time", &SummaryRow::air_time},           {"plan_ms_mean", &SummaryRow::plan_ms_mean},
-      {"plan_ms_p95", &SummaryRow::plan_ms_p95},     {"sim_time", &SummaryRow::sim_time},
+      {"energy_budget", &SummaryRow::energy_budget},
+      {"time_budget", &SummaryRow::time_budget},
+      {"coverage", &SummaryRow::coverage},
+      {"energy_used", &SummaryRow::energy_used},
+      {"time_used", &SummaryRow::time_used},
+      {"energy_remaining", &SummaryRow::energy_remaining},
+      {"time_remaining", &SummaryRow::time_remaining},
+      {"ground_time", &SummaryRow::ground_time},
+      {"air_time", &SummaryRow::air_time},
+      {"plan_ms_mean", &SummaryRow::plan_ms_mean},
+      {"plan_ms_p95", &SummaryRow::plan_ms_p95},
+      {"sim_time", &SummaryRow::sim_time},
       {"wall_s", &SummaryRow::wall_s}};
   for (const auto& [name, member] : doubles) {
     const auto& s = get(name);

@@ -20,24 +20,25 @@ struct SummaryRow {
   double energy_budget = 0;
   double time_budget = 0;
   // Outcome (metered by the simulation, CONTRACTS.md).
-  double coverage = 0;            ///< observed fraction of the ground truth's explorable volume
+  double coverage = 0;  ///< observed fraction of the ground truth's explorable volume
   double energy_used = 0;
   double time_used = 0;
   double energy_remaining = 0;
-  double time_remaining = 0;      ///< negative when the return overran the (soft) time budget
+  double time_remaining = 0;  ///< negative when the return overran the (soft) time budget
   double ground_time = 0;
   double air_time = 0;
   std::optional<double> modality_ratio;  ///< ground_time / air_time; empty when air_time is 0
   int mode_switches = 0;
   bool returned_home = false;
-  std::string exit_reason;        ///< no_clusters, no_valid_node, budget_return, budget_exhausted, sim_time_limit, error
+  std::string exit_reason;  ///< no_clusters, no_valid_node, budget_return, budget_exhausted,
+                            ///< sim_time_limit, error
   int collisions = 0;
   int plan_calls = 0;
   double plan_ms_mean = 0;
   double plan_ms_p95 = 0;
   double sim_time = 0;
   double wall_s = 0;
-  std::string status = "ok";      ///< ok, failed, timeout
+  std::string status = "ok";  ///< ok, failed, timeout
   std::string error;
 };
 
@@ -48,8 +49,11 @@ struct SummaryRow {
 
 /// The row's fields, formatted (CONTRACTS.md: '.' decimals, true/false, error quoted).
 [[nodiscard]] std::vector<std::string> to_fields(const SummaryRow& row);
-/// A whole summary.csv text with the given rows.
-[[nodiscard]] std::string summary_csv(const std::vector<SummaryRow>& rows);
+/// A whole summary.csv text with the given rows; `extra_columns` (a sweep's swept options)
+/// follow CONTRACTS.md's columns, row i's values in extra_values[i].
+[[nodiscard]] std::string summary_csv(
+    const std::vector<SummaryRow>& rows, const std::vector<std::string>& extra_columns = {},
+    const std::vector<std::vector<std::string>>& extra_values = {});
 /// Parses fields named by `header` back into a row. Throws std::invalid_argument naming the
 /// column for a missing column or a malformed number.
 [[nodiscard]] SummaryRow parse_summary_row(const std::vector<std::string>& header,

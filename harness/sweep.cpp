@@ -13,12 +13,12 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "algorithms/planner/planner_registry.hpp"
 #include "harness/atomic_file.hpp"
 #include "harness/child_process.hpp"
 #include "harness/csv.hpp"
 #include "harness/manifest.hpp"
 #include "harness/run_worker.hpp"
-#include "algorithms/planner/planner_registry.hpp"
 #include "scenarios/input_error.hpp"
 #include "scenarios/scene_loader.hpp"
 
@@ -95,7 +95,8 @@ RunWorker& worker_for_next_run(std::vector<std::unique_ptr<RunWorker>>& workers,
       w = std::make_unique<RunWorker>(options.run_in_fork, limits);
       return *w;
     }
-  if (static_cast<int>(workers.size()) >= jobs) throw std::logic_error("sweep: every worker is busy");
+  if (static_cast<int>(workers.size()) >= jobs)
+    throw std::logic_error("sweep: every worker is busy");
   workers.push_back(std::make_unique<RunWorker>(options.run_in_fork, limits));
   return *workers.back();
 }
@@ -139,8 +140,6 @@ class Progress {
 
 }  // namespace
 
-BuildInfo this_build() { return {TABV_GIT_COMMIT, TABV_BUILD_TYPE}; }
-
 ExperimentVocabulary default_vocabulary() {
   ExperimentVocabulary v;
   v.planners = algorithms::planner_names();
@@ -156,23 +155,39 @@ std::optional<std::string> run_status(const fs::path& run_dir) {
   return s;
 }
 
-std::vector<SummaryRow> collect_rows(const fs::path& out, const std::vector<RunParams>& runs) {
+// The sweep's summary.csv: every finished run's row, plus one column per swept option.
+std::string sweep_summary(const fs::path& out, const std::vector<RunParams>& runs,
+                          const std::vector<std::string>& swept_options) {
   std::vector<SummaryRow> rows;
+  std::vector<std::vector<std::string>> option_values;
+  const auto defaults = list_options();
+  auto value_of = [&](const RunParams& p, const std::string& key) {
+    for (const auto& [k, v] : p.options)
+      if (k == key) return v;
+    for (const auto& o : defaults)
+      if (o.key == key) return o.value;
+    return std::string();
+  };
   for (const auto& p : runs) {
     const auto dir = out / "runs" / p.run_id();
     if (!run_status(dir)) continue;
     const auto table = parse_csv(slurp(dir / "summary.csv"));
-    for (const auto& fields : table.rows) rows.push_back(parse_summary_row(table.header, fields));
+    for (const auto& fields : table.rows) {
+      rows.push_back(parse_summary_row(table.header, fields));
+      std::vector<std::string> values;
+      for (const auto& key : swept_options) values.push_back(value_of(p, key));
+      option_values.push_back(std::move(values));
+    }
   }
-  return rows;
+  return summary_csv(rows, swept_options, option_values);
 }
 
 int run_sweep(const SweepOptions& options) {
   const ExperimentSpec spec = load_experiment_spec(options.spec, default_vocabulary());
   const auto all_runs = spec.expand();
   const auto runs = shard(all_runs, options.shard_k, options.shard_n);
-  const int jobs = options.jobs > 0 ? options.jobs
-                                    : std::max(1u, std::thread::hardware_concurrency());
+  const int jobs =
+      options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   if (options.jobs < 0) throw scenarios::InputError("command line", "--jobs", "must be positive");
 
   if (options.dry_run) {
@@ -202,8 +217,8 @@ int run_sweep(const SweepOptions& options) {
   }
   if (skipped) spdlog::info("sweep: {} of {} runs already complete", skipped, runs.size());
   Progress progress(runs.size(), skipped);
-  const ChildLimits limits{.wall_s = spec.limits.run_wall_s, .kill_grace_s = 5,
-                           .memory_mb = spec.limits.run_memory_mb};
+  const ChildLimits limits{
+      .wall_s = spec.limits.run_wall_s, .kill_grace_s = 5, .memory_mb = spec.limits.run_memory_mb};
 
   // A worker whose sweep stopped reading gets EPIPE from its answer, not a SIGPIPE death.
   if (options.run_in_fork) ::signal(SIGPIPE, SIG_IGN);
@@ -247,9 +262,11 @@ int run_sweep(const SweepOptions& options) {
       if (!outcome->ok() || !fs::exists(it->temp / "summary.csv")) {
         status = outcome->kind == ChildOutcome::Kind::kTimedOut ? "timeout" : "failed";
         std::string error = outcome->describe();
-        if (const auto tail = tail_of_file(it->temp / "run.log"); !tail.empty()) error += ": " + tail;
-        write_file_atomically(it->temp / "summary.csv",
-                              summary_csv({failed_row(it->params, status, error, outcome->wall_s)}));
+        if (const auto tail = tail_of_file(it->temp / "run.log"); !tail.empty())
+          error += ": " + tail;
+        write_file_atomically(
+            it->temp / "summary.csv",
+            summary_csv({failed_row(it->params, status, error, outcome->wall_s)}));
       }
       publish(it->temp, final_dir, status);
       progress.finished(it->params.run_id(), status, outcome->wall_s);
@@ -259,7 +276,8 @@ int run_sweep(const SweepOptions& options) {
   }
   workers.clear();  // idle: killed and reaped
 
-  write_file_atomically(options.out / "summary.csv", summary_csv(collect_rows(options.out, runs)));
+  write_file_atomically(options.out / "summary.csv",
+                        sweep_summary(options.out, runs, spec.swept_options));
   finish_manifest(options.out, manifest);
   return progress.failures() ? 1 : 0;
 }

@@ -20,23 +20,16 @@ namespace tabv::harness {
 struct SweepOptions {
   std::filesystem::path spec;
   std::filesystem::path out;
-  int jobs = 0;                        ///< 0: the number of cores
-  int shard_k = 1, shard_n = 1;        ///< --shard K/N
-  bool dry_run = false;                ///< list the runs, run nothing, write nothing
-  bool allow_mixed_builds = false;     ///< resume into a folder made by another build
-  std::filesystem::path executable;    ///< the tabvbench binary the children run
+  int jobs = 0;                      ///< 0: the number of cores
+  int shard_k = 1, shard_n = 1;      ///< --shard K/N
+  bool dry_run = false;              ///< list the runs, run nothing, write nothing
+  bool allow_mixed_builds = false;   ///< resume into a folder made by another build
+  std::filesystem::path executable;  ///< the tabvbench binary the children run
   /// When set, runs execute in forked worker processes (harness/run_worker.hpp) that call
   /// this with each run's command line (argv[0] included), instead of exec'ing `executable`
   /// once per run.
   std::function<int(const std::vector<std::string>&)> run_in_fork;
 };
-
-/// The identity of this build, recorded in manifests (git commit, build type).
-struct BuildInfo {
-  std::string commit;
-  std::string build_type;
-};
-[[nodiscard]] BuildInfo this_build();
 
 /// The vocabulary a spec is checked against: registered planners and built-in scenes.
 [[nodiscard]] ExperimentVocabulary default_vocabulary();

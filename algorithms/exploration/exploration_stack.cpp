@@ -24,8 +24,7 @@ PathEstimateOptions with_home(PathEstimateOptions o, const Eigen::Vector3d& home
 }  // namespace
 
 ExplorationStack::ExplorationStack(const Eigen::AlignedBox3d& box,
-                                   const vehicle::SensorModel& sensor,
-                                   const Eigen::Vector3d& home,
+                                   const vehicle::SensorModel& sensor, const Eigen::Vector3d& home,
                                    const ExplorationStackOptions& options)
     : options_(options),
       map_(box, options.map),
@@ -80,8 +79,8 @@ void ExplorationStack::restore_pad(ScanIntegration& out) {
   }
 }
 
-ScanIntegration ExplorationStack::assume_known_pad(const Eigen::Vector3d& floor_point, double radius_m,
-                                                   double clearance_m) {
+ScanIntegration ExplorationStack::assume_known_pad(const Eigen::Vector3d& floor_point,
+                                                   double radius_m, double clearance_m) {
   ScanIntegration out;
   const double r = map_.resolution();
   // Walk whole cells from the cell just above the floor: scene homes often lie on cell

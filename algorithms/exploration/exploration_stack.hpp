@@ -56,7 +56,7 @@ struct StackStageTimes {
 
 /// What one scan changed, for the episode's bookkeeping and logs.
 struct ScanIntegration {
-  MapUpdate map;                    ///< cells whose state changed (coverage counts from these)
+  MapUpdate map;  ///< cells whose state changed (coverage counts from these)
   std::vector<int> removed_clusters;
 };
 
@@ -118,7 +118,7 @@ class ExplorationStack {
   MapPathEstimator paths_;
   vehicle::Scan pushed_;  ///< integrate()'s copy of the scan, reused
   StackStageTimes times_;
-  bool clusters_changed_ = false;  ///< groups() has clusters to (re)generate
+  bool clusters_changed_ = false;        ///< groups() has clusters to (re)generate
   std::vector<std::uint8_t> pad_floor_;  ///< per cell: 1 for the home pad's floor cells
 };
 

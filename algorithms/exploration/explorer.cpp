@@ -22,7 +22,8 @@ double ms_since(Clock::time_point t0) {
 
 // A viewpoint by its cluster, strategy and position (to the millimetre): the planner's index
 // into a filtered set would name another viewpoint once one before it is left out.
-Explorer::ViewpointKey Explorer::blacklist_key(int cluster_id, Strategy strategy, const Viewpoint& v) {
+Explorer::ViewpointKey Explorer::blacklist_key(int cluster_id, Strategy strategy,
+                                               const Viewpoint& v) {
   return {cluster_id, static_cast<int>(strategy), std::lround(v.position.x() * 1000.0),
           std::lround(v.position.y() * 1000.0), std::lround(v.position.z() * 1000.0)};
 }
@@ -41,7 +42,8 @@ std::vector<ViewpointGroup> without_blacklisted(const std::vector<ViewpointGroup
     auto filter = [&](std::vector<Viewpoint>& set, Strategy s) {
       std::vector<Viewpoint> kept;
       for (std::size_t i = 0; i < set.size(); ++i)
-        if (!blacklist.count(Explorer::blacklist_key(g.cluster_id, s, set[i]))) kept.push_back(set[i]);
+        if (!blacklist.count(Explorer::blacklist_key(g.cluster_id, s, set[i])))
+          kept.push_back(set[i]);
       set = std::move(kept);
     };
     filter(f.as, Strategy::kAerial);
@@ -55,7 +57,8 @@ std::vector<ViewpointGroup> without_blacklisted(const std::vector<ViewpointGroup
 
 // Throws std::invalid_argument naming `key` when `v` is not finite or not `ok`.
 void check_option(const std::string& key, double v, bool ok) {
-  if (!std::isfinite(v) || !ok) throw std::invalid_argument(key + " = " + std::to_string(v) + " is out of range");
+  if (!std::isfinite(v) || !ok)
+    throw std::invalid_argument(key + " = " + std::to_string(v) + " is out of range");
 }
 
 TrajectorySample hold_sample(Modality modality, const Eigen::Vector3d& position, double yaw) {
@@ -80,21 +83,30 @@ VehicleCostParams cost_params_of(const vehicle::VehicleParams& p) {
 
 const char* to_string(DecidedBy d) {
   switch (d) {
-    case DecidedBy::kPlanner: return "planner";
-    case DecidedBy::kReturnRule: return "return_rule";
-    case DecidedBy::kReturning: return "returning";
+    case DecidedBy::kPlanner:
+      return "planner";
+    case DecidedBy::kReturnRule:
+      return "return_rule";
+    case DecidedBy::kReturning:
+      return "returning";
   }
   return "?";
 }
 
 const char* to_string(ReplanTrigger t) {
   switch (t) {
-    case ReplanTrigger::kStart: return "start";
-    case ReplanTrigger::kGoalCovered: return "goal_covered";
-    case ReplanTrigger::kTrajectoryFinished: return "trajectory_finished";
-    case ReplanTrigger::kInterval: return "interval";
-    case ReplanTrigger::kBudgetCheck: return "budget_check";
-    case ReplanTrigger::kDiverged: return "diverged";
+    case ReplanTrigger::kStart:
+      return "start";
+    case ReplanTrigger::kGoalCovered:
+      return "goal_covered";
+    case ReplanTrigger::kTrajectoryFinished:
+      return "trajectory_finished";
+    case ReplanTrigger::kInterval:
+      return "interval";
+    case ReplanTrigger::kBudgetCheck:
+      return "budget_check";
+    case ReplanTrigger::kDiverged:
+      return "diverged";
   }
   return "?";
 }
@@ -105,7 +117,7 @@ std::optional<ReplanTrigger> replan_trigger(const TriggerInputs& in, const Repla
   if (in.diverged) return ReplanTrigger::kDiverged;
   if (in.switching) return std::nullopt;
   if (in.goal_covered_fraction > o.goal_covered_fraction) return ReplanTrigger::kGoalCovered;  // i)
-  if (in.since_decision_s >= o.interval_s) return ReplanTrigger::kInterval;                    // iii)
+  if (in.since_decision_s >= o.interval_s) return ReplanTrigger::kInterval;  // iii)
   if (in.budget_check_due) return ReplanTrigger::kBudgetCheck;
   return std::nullopt;
 }
@@ -114,7 +126,8 @@ namespace {
 
 // The named planner, configured from the explorer's options and the vehicle (one source for
 // eq. 3-4's vehicle terms, the transition time and the return safety).
-std::unique_ptr<Planner> configured_planner(std::string_view name, std::uint64_t seed, const ExplorerOptions& o,
+std::unique_ptr<Planner> configured_planner(std::string_view name, std::uint64_t seed,
+                                            const ExplorerOptions& o,
                                             const vehicle::VehicleParams& vehicle, bool yaw_free) {
   PlannerOptions p;
   p.seed = seed;
@@ -158,13 +171,15 @@ Explorer::Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& s
   stack_ = std::make_unique<ExplorationStack>(box, sensor, home_sensor_, options_.stack);
   MotionPlannerOptions motion = options_.motion;
   motion.modalities = modalities;
-  motion_ = std::make_unique<BimodalMotionPlanner>(stack_->map(), stack_->ground(), stack_->views(), vehicle_, motion);
+  motion_ = std::make_unique<BimodalMotionPlanner>(stack_->map(), stack_->ground(), stack_->views(),
+                                                   vehicle_, motion);
 }
 
 Explorer::~Explorer() = default;
 
 ScanIntegration Explorer::assume_known_pad() {
-  return stack_->assume_known_pad(home_floor_, options_.home_pad_radius_m, options_.home_pad_clearance_m);
+  return stack_->assume_known_pad(home_floor_, options_.home_pad_radius_m,
+                                  options_.home_pad_clearance_m);
 }
 
 const ScanIntegration& Explorer::observe(const vehicle::Scan& scan, Modality modality) {
@@ -192,7 +207,8 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
                        (trajectory_->sample(trajectory_->duration()).modality == robot.modality ||
                         t - trajectory_t0_ >= trajectory_->duration() + 3.0));
   const std::optional<TrajectorySample> sp =
-      trajectory_ && !finished ? std::optional(trajectory_->sample(t - trajectory_t0_)) : std::nullopt;
+      trajectory_ && !finished ? std::optional(trajectory_->sample(t - trajectory_t0_))
+                               : std::nullopt;
   // Tracking diverged (a collision, a gust of the controller): replan from the real state.
   const bool diverged = sp && sp->modality == robot.modality &&
                         (sp->position - robot.body_position).norm() > options_.replan.divergence_m;
@@ -202,7 +218,8 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
   if (returning_) {
     // Re-plan the way home when it ended short of home, or tracking diverged.
     const double wait = trajectory_ ? options_.replan.interval_s : options_.replan.retry_interval_s;
-    if (((finished && since >= wait) || diverged) && home_attempts_ < options_.ret.max_home_attempts) {
+    if (((finished && since >= wait) || diverged) &&
+        home_attempts_ < options_.ret.max_home_attempts) {
       last_decision_t_ = t;
       DecisionRecord r;
       r.t = t;
@@ -234,7 +251,8 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
 
 double Explorer::goal_covered_fraction() const {
   if (!goal_cluster_ || goal_cluster_->cells.empty()) return 0.0;
-  return static_cast<double>(stack_->frontiers().covered_count(*goal_cluster_)) / goal_cluster_->cells.size();
+  return static_cast<double>(stack_->frontiers().covered_count(*goal_cluster_)) /
+         goal_cluster_->cells.size();
 }
 
 MotionStart Explorer::motion_start(const RobotState& robot) const {
@@ -275,7 +293,8 @@ void Explorer::plan_home(const RobotState& robot, DecisionRecord& record) {
   if (motion_->options().modalities != ModalitySet::kTerrestrialOnly &&
       !(way.plan.ok() && way.time_s <= left.time_s)) {
     WayHome fastest = way_home(robot, MotionObjective::kTime);
-    if (fastest.plan.ok() && (!way.plan.ok() || fastest.time_s < way.time_s) && fastest.energy <= left.energy) {
+    if (fastest.plan.ok() && (!way.plan.ok() || fastest.time_s < way.time_s) &&
+        fastest.energy <= left.energy) {
       way = std::move(fastest);
       record.motion_status = "ok_fastest";
     }
@@ -293,7 +312,8 @@ void Explorer::plan_home(const RobotState& robot, DecisionRecord& record) {
 // of the best real way home from here (the least-energy one, else the fastest) with a margin
 // for tracking, or none when there is no way home yet. Supp. 4 ii's check on what the vehicle
 // will actually fly.
-std::optional<std::pair<double, double>> Explorer::planned_home_slack(const RobotState& robot) const {
+std::optional<std::pair<double, double>> Explorer::planned_home_slack(
+    const RobotState& robot) const {
   const Budget& left = robot.remaining;
   const double p_air = vehicle_.power_aerial;
   const auto& r = options_.ret;
@@ -303,13 +323,15 @@ std::optional<std::pair<double, double>> Explorer::planned_home_slack(const Robo
     if (!way.plan.ok()) continue;
     const double ws = left.time_s - (r.margin_factor * way.time_s + r.margin_s);
     const double we = left.energy - (r.margin_factor * way.energy + r.margin_s * p_air);
-    if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air)) best = {ws, we};
+    if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air))
+      best = {ws, we};
     if (ws > 0.0 && we > 0.0) break;  // the least-energy way fits: no need for the fastest
   }
   return best;
 }
 
-void Explorer::decide(const RobotState& robot, ReplanTrigger trigger, std::vector<DecisionRecord>& out) {
+void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
+                      std::vector<DecisionRecord>& out) {
   last_decision_t_ = robot.t;
   const double p_air = vehicle_.power_aerial;
   // Eq. (3)-(4) price no take-off or landing: the planner decides with one of each held back.
@@ -379,8 +401,9 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger, std::vecto
     r.cluster_id = goal.cluster_id;
     const auto t1 = Clock::now();
     // A 360 deg LiDAR sees the same at any heading: no turn to a viewpoint yaw at the end.
-    MotionPlan plan = motion_->plan(motion_start(robot), {goal.viewpoint.position, goal.viewpoint.yaw_rad,
-                                                          goal.viewpoint.modality, /*any_yaw=*/yaw_free_});
+    MotionPlan plan =
+        motion_->plan(motion_start(robot), {goal.viewpoint.position, goal.viewpoint.yaw_rad,
+                                            goal.viewpoint.modality, /*any_yaw=*/yaw_free_});
     r.motion_ms += ms_since(t1);
     r.motion_status = to_string(plan.status);
     out.push_back(std::move(r));
@@ -399,8 +422,11 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger, std::vecto
 }
 
 void ReplanOptions::validate() const {
-  auto check = [](const char* name, double v, bool ok) { check_option(std::string("replan.") + name, v, ok); };
-  check("goal_covered_fraction", goal_covered_fraction, goal_covered_fraction >= 0.0 && goal_covered_fraction <= 1.0);
+  auto check = [](const char* name, double v, bool ok) {
+    check_option(std::string("replan.") + name, v, ok);
+  };
+  check("goal_covered_fraction", goal_covered_fraction,
+        goal_covered_fraction >= 0.0 && goal_covered_fraction <= 1.0);
   check("interval_s", interval_s, interval_s > 0.0);
   check("retry_interval_s", retry_interval_s, retry_interval_s > 0.0);
   check("divergence_m", divergence_m, divergence_m > 0.0);
@@ -408,7 +434,9 @@ void ReplanOptions::validate() const {
 }
 
 void ReturnPolicy::validate() const {
-  auto check = [](const char* name, double v, bool ok) { check_option(std::string("return.") + name, v, ok); };
+  auto check = [](const char* name, double v, bool ok) {
+    check_option(std::string("return.") + name, v, ok);
+  };
   check("factor", factor, factor >= 1.0);
   check("exact_home_window_s", exact_home_window_s, exact_home_window_s >= 0.0);
   check("min_budget_check_s", min_budget_check_s, min_budget_check_s > 0.0);

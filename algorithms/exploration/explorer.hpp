@@ -32,7 +32,7 @@ namespace tabv::algorithms {
 
 /// What the explorer reads of the robot at a tick: its own state and the metered budgets.
 struct RobotState {
-  double t = 0.0;                                          ///< sim time, s
+  double t = 0.0;                                           ///< sim time, s
   Eigen::Vector3d body_position = Eigen::Vector3d::Zero();  ///< body centre, m
   Eigen::Vector3d body_velocity = Eigen::Vector3d::Zero();  ///< m/s
   double yaw = 0.0;                                         ///< rad
@@ -63,8 +63,8 @@ enum class ReplanTrigger : std::uint8_t {
 /// triggers i), iii) and the budget check do not interrupt (a new plan from mid-landing would
 /// climb back to the take-off height and land again, forever).
 struct TriggerInputs {
-  bool has_trajectory = false;        ///< a trajectory is being followed (or just ended)
-  bool finished = false;              ///< it has ended, in its final modality (or there is none)
+  bool has_trajectory = false;  ///< a trajectory is being followed (or just ended)
+  bool finished = false;        ///< it has ended, in its final modality (or there is none)
   bool diverged = false;
   bool switching = false;
   double goal_covered_fraction = 0.0;
@@ -145,7 +145,8 @@ class Explorer {
   using ViewpointKey = std::tuple<int, int, long, long, long>;  // cluster id, strategy, mm position
 
  public:
-  [[nodiscard]] static ViewpointKey blacklist_key(int cluster_id, Strategy strategy, const Viewpoint& v);
+  [[nodiscard]] static ViewpointKey blacklist_key(int cluster_id, Strategy strategy,
+                                                  const Viewpoint& v);
 
  private:
   struct WayHome {
@@ -157,7 +158,8 @@ class Explorer {
   void plan_home(const RobotState& robot, DecisionRecord& record);
   [[nodiscard]] WayHome way_home(const RobotState& robot, MotionObjective objective) const;
   /// The (time, energy) slack of the best real way home with the tracking margin, or none.
-  [[nodiscard]] std::optional<std::pair<double, double>> planned_home_slack(const RobotState& robot) const;
+  [[nodiscard]] std::optional<std::pair<double, double>> planned_home_slack(
+      const RobotState& robot) const;
   [[nodiscard]] double goal_covered_fraction() const;
   [[nodiscard]] MotionStart motion_start(const RobotState& robot) const;
   void follow(std::unique_ptr<BimodalTrajectory> trajectory, double t);
@@ -180,7 +182,7 @@ class Explorer {
   std::string exit_reason_;
   DecisionReason reason_ = DecisionReason::kNoClusters;  ///< of the return decision
   double last_decision_t_ = -1e9;
-  double budget_check_t_ = 1e18;  ///< the next decision must come by then (decide())
+  double budget_check_t_ = 1e18;                 ///< the next decision must come by then (decide())
   std::optional<FrontierCluster> goal_cluster_;  ///< as it was at the decision (trigger i)
   std::set<ViewpointKey> blacklist_;
   int home_attempts_ = 0;

@@ -79,7 +79,8 @@ struct ReturnPolicy {
   template <class Visitor>
   void visit(Visitor&& v) {
     v("factor", factor, "Supp. 4 ii (\"conservative\"; chosen 1.25)");
-    v("reserve_transitions", reserve_transitions, "chosen: eq. (3)-(4) price no take-off or landing");
+    v("reserve_transitions", reserve_transitions,
+      "chosen: eq. (3)-(4) price no take-off or landing");
     v("exact_home_window_s", exact_home_window_s, "chosen: plan the real way home near the end");
     v("min_budget_check_s", min_budget_check_s, "chosen: the return check's shortest interval");
     v("margin_factor", margin_factor, "chosen: tracking margin on a planned way home");

@@ -56,28 +56,14 @@ std::unique_ptr<octomap::OcTree> to_octree(const OccupancyGrid& grid) {
   return tree;
 }
 
-void write_octomap_bt(const OccupancyGrid& grid, const std::filesystem::path& path) {
+void write_octomap_bt(const OccupancyGrid& grid, std::ostream& out) {
   const std::unique_ptr<octomap::OcTree> tree = to_octree(grid);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
   bool written = false;
   {
     const QuietStderr quiet;
-    written = tree->writeBinary(tmp.string());
+    written = tree->writeBinary(out);
   }
-  if (!written) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("cannot write OctoMap file '" + tmp.string() + "'");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("cannot rename '" + tmp.string() + "' to '" + path.string() +
-                             "': " + ec.message());
-  }
+  if (!written || !out) throw std::runtime_error("cannot write the OctoMap .bt stream");
 }
 
 }  // namespace tabv::algorithms

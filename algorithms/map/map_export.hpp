@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <ostream>
 
 #include "algorithms/map/occupancy_grid.hpp"
 
@@ -17,8 +18,8 @@ namespace tabv::algorithms {
 [[nodiscard]] std::unique_ptr<octomap::OcTree> to_octree(const OccupancyGrid& grid);
 
 /// Writes to_octree(grid) with OcTree::writeBinary (the maximum-likelihood .bt format: each
-/// known cell free or occupied) to `path`, atomically: to `path` + ".tmp", then renamed.
-/// Throws std::runtime_error naming the path when the file cannot be written.
-void write_octomap_bt(const OccupancyGrid& grid, const std::filesystem::path& path);
+/// known cell free or occupied) to `out` (the harness writes files atomically:
+/// harness/atomic_file.hpp). Throws std::runtime_error when the stream fails.
+void write_octomap_bt(const OccupancyGrid& grid, std::ostream& out);
 
 }  // namespace tabv::algorithms

@@ -35,8 +35,9 @@ struct ScriptedRun {
 // The robot is its setpoint (perfect tracking), in the modality its phase would be;
 // `nudge(t)` may displace it (a collision).
 template <class Nudge>
-ScriptedRun run_scripted(Explorer& explorer, const test::BoxWorld& world, const vehicle::SensorModel& sensor,
-                         const vehicle::VehicleParams& vp, const Budget& total, double t_max, Nudge nudge) {
+ScriptedRun run_scripted(Explorer& explorer, const test::BoxWorld& world,
+                         const vehicle::SensorModel& sensor, const vehicle::VehicleParams& vp,
+                         const Budget& total, double t_max, Nudge nudge) {
   ScriptedRun run;
   RobotState robot;
   robot.body_position = explorer.home_sensor() - Eigen::Vector3d(0, 0, vp.sensor_mount_z_m());
@@ -61,26 +62,34 @@ ScriptedRun run_scripted(Explorer& explorer, const test::BoxWorld& world, const 
     robot.yaw = sp.yaw;
     // As the vehicle's phases: a take-off is aerial at once, a landing stays aerial until the
     // descent is over (the wheels touch down).
-    if (sp.modality == Modality::kAerial || std::abs(sp.velocity.z()) < 1e-9) robot.modality = sp.modality;
-    robot.remaining.energy -= kDt * (robot.modality == Modality::kAerial ? vp.power_aerial : vp.power_terrestrial);
+    if (sp.modality == Modality::kAerial || std::abs(sp.velocity.z()) < 1e-9)
+      robot.modality = sp.modality;
+    robot.remaining.energy -=
+        kDt * (robot.modality == Modality::kAerial ? vp.power_aerial : vp.power_terrestrial);
     robot.remaining.time_s -= kDt;
   }
   if (std::getenv("EXPLORER_DUMP"))  // EXPLORER_DUMP=1: the decisions on stderr, for debugging
     for (const auto& d : run.decisions)
-      std::fprintf(stderr, "%6.1f %-20s %-12s %-8s %-14s %-14s g=%s\n", d.t, to_string(d.trigger), to_string(d.decided_by),
-                   to_string(d.kind), to_string(d.reason), d.motion_status.c_str(),
-                   d.goal ? (std::to_string(d.goal->position.x()) + "," + std::to_string(d.goal->position.y()) + "," +
-                             std::to_string(d.goal->position.z()) + " " + vehicle::to_string(d.goal->modality)).c_str()
-                          : "-");
+      std::fprintf(
+          stderr, "%6.1f %-20s %-12s %-8s %-14s %-14s g=%s\n", d.t, to_string(d.trigger),
+          to_string(d.decided_by), to_string(d.kind), to_string(d.reason), d.motion_status.c_str(),
+          d.goal
+              ? (std::to_string(d.goal->position.x()) + "," + std::to_string(d.goal->position.y()) +
+                 "," + std::to_string(d.goal->position.z()) + " " +
+                 vehicle::to_string(d.goal->modality))
+                    .c_str()
+              : "-");
   run.remaining = robot.remaining;
   run.last = robot;
   run.t_end = robot.t;
   return run;
 }
 
-ScriptedRun run_scripted(Explorer& explorer, const test::BoxWorld& world, const vehicle::SensorModel& sensor,
-                         const vehicle::VehicleParams& vp, const Budget& total, double t_max) {
-  return run_scripted(explorer, world, sensor, vp, total, t_max, [](double) { return Eigen::Vector3d::Zero(); });
+ScriptedRun run_scripted(Explorer& explorer, const test::BoxWorld& world,
+                         const vehicle::SensorModel& sensor, const vehicle::VehicleParams& vp,
+                         const Budget& total, double t_max) {
+  return run_scripted(explorer, world, sensor, vp, total, t_max,
+                      [](double) { return Eigen::Vector3d::Zero(); });
 }
 
 const Eigen::Vector3d kHomeFloor(1.0, 1.0, 0.0);
@@ -88,7 +97,8 @@ const Eigen::Vector3d kHomeFloor(1.0, 1.0, 0.0);
 // The map's box: the room and its walls, floor and ceiling (a hit lands just beyond the
 // room's inner face, in the wall's voxel layer).
 Eigen::AlignedBox3d map_box(const test::BoxWorld& w) {
-  return {w.room.min() - Eigen::Vector3d::Constant(0.2), w.room.max() + Eigen::Vector3d::Constant(0.2)};
+  return {w.room.min() - Eigen::Vector3d::Constant(0.2),
+          w.room.max() + Eigen::Vector3d::Constant(0.2)};
 }
 
 std::set<ReplanTrigger> triggers_of(const ScriptedRun& run) {
@@ -109,7 +119,8 @@ TEST(ExplorerTest, ExploresTheOfficeAndComesHomeDecidingOnSupp4Triggers) {
   EXPECT_EQ(explorer.exit_reason(), "no_clusters");
   EXPECT_EQ(run.decisions.front().trigger, ReplanTrigger::kStart);
   const auto triggers = triggers_of(run);
-  EXPECT_TRUE(triggers.count(ReplanTrigger::kInterval) || triggers.count(ReplanTrigger::kGoalCovered) ||
+  EXPECT_TRUE(triggers.count(ReplanTrigger::kInterval) ||
+              triggers.count(ReplanTrigger::kGoalCovered) ||
               triggers.count(ReplanTrigger::kTrajectoryFinished));
   // iii): no two planner decisions while following a trajectory are further apart than the
   // interval, unless a take-off or landing was under way (not interrupted) or a way home.
@@ -119,7 +130,8 @@ TEST(ExplorerTest, ExploresTheOfficeAndComesHomeDecidingOnSupp4Triggers) {
     const auto& d = run.decisions[i];
     if (d.t != run.decisions[i - 1].t) previous_t = run.decisions[i - 1].t;
     if (d.trigger == ReplanTrigger::kInterval && previous_t >= 0.0)
-      EXPECT_GE(d.t - previous_t + 1e-9, std::min(o.interval_s, o.retry_interval_s)) << "at t = " << d.t;
+      EXPECT_GE(d.t - previous_t + 1e-9, std::min(o.interval_s, o.retry_interval_s))
+          << "at t = " << d.t;
   }
   // The planner's answers stand as they were.
   for (const auto& d : run.decisions) {
@@ -141,7 +153,8 @@ TEST(ExplorerTest, TrackingThatDivergesIsReplannedAtOnce) {
     return std::abs(t - 5.0) < 0.05 ? Eigen::Vector3d(0, 1.5, 0) : Eigen::Vector3d::Zero();
   });
   bool replanned = false;
-  for (const auto& d : run.decisions) replanned = replanned || (d.trigger == ReplanTrigger::kDiverged && std::abs(d.t - 5.1) < 0.06);
+  for (const auto& d : run.decisions)
+    replanned = replanned || (d.trigger == ReplanTrigger::kDiverged && std::abs(d.t - 5.1) < 0.06);
   EXPECT_TRUE(replanned);
   EXPECT_GE(explorer.divergences(), 1);
 }
@@ -185,8 +198,8 @@ TEST(ExplorerTest, TheReturnRuleBringsABudgetBlindPlannerHomeAndSaysSo) {
   const auto sensor = vehicle::sensor_by_name("depth");
   const vehicle::VehicleParams vp;
   const Budget total{3000, 30};  // time binds: 30 s
-  Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total, std::make_unique<FarthestPlanner>(),
-                    ModalitySet::kBimodal);
+  Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total,
+                    std::make_unique<FarthestPlanner>(), ModalitySet::kBimodal);
   const ScriptedRun run = run_scripted(explorer, world, sensor, vp, total, 60);
   int rule = 0;
   for (const auto& d : run.decisions) {
@@ -249,12 +262,14 @@ TEST(ExplorerTest, AGoalTheMotionCannotReachIsGivenUpAndNeverOfferedAgain) {
   auto owned = std::make_unique<AerialFirstPlanner>();
   AerialFirstPlanner* planner = owned.get();
   ExplorerOptions o;
-  Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total, std::move(owned), ModalitySet::kTerrestrialOnly, o);
+  Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total, std::move(owned),
+                    ModalitySet::kTerrestrialOnly, o);
   const ScriptedRun run = run_scripted(explorer, world, sensor, vp, total, 20);
   ASSERT_GE(planner->chosen.size(), 2u);
   // Each aerial goal fails (goal_blocked) and is chosen once only.
   std::set<AerialFirstPlanner::Key> seen;
-  for (const auto& k : planner->chosen) EXPECT_TRUE(seen.insert(k).second) << "a failed goal was offered again";
+  for (const auto& k : planner->chosen)
+    EXPECT_TRUE(seen.insert(k).second) << "a failed goal was offered again";
   int failed = 0;
   for (const auto& d : run.decisions)
     if (d.kind == DecisionKind::kGoto) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <filesystem>
 
 #include "algorithms/synthetic_scans.hpp"
@@ -28,9 +30,11 @@ TEST(MapExportTest, WrittenFileReadsBackToTheGridStates) {
   const OccupancyGrid grid = explored_office();
   const test::TempDir dir;
   const std::filesystem::path path = dir.path() / "map.bt";
-  write_octomap_bt(grid, path);
+  {
+    std::ofstream out(path, std::ios::binary);
+    write_octomap_bt(grid, out);
+  }
   ASSERT_TRUE(std::filesystem::exists(path));
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "map.bt.tmp"));
 
   octomap::OcTree tree(0.05);
   ASSERT_TRUE(tree.readBinary(path.string()));
@@ -70,16 +74,10 @@ TEST(MapExportTest, OcTreeKeepsTheLogOdds) {
   }
 }
 
-TEST(MapExportTest, UnwritablePathThrowsNamingIt) {
+TEST(MapExportTest, AFailingStreamThrows) {
   const OccupancyGrid grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(1, 1, 1)));
-  const test::TempDir dir;
-  const std::filesystem::path path = dir.path() / "no" / "such" / "dir" / "map.bt";
-  try {
-    write_octomap_bt(grid, path);
-    FAIL() << "expected an exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("map.bt"), std::string::npos) << e.what();
-  }
+  std::ofstream out;  // not open: every write fails
+  EXPECT_THROW(write_octomap_bt(grid, out), std::runtime_error);
 }
 
 }  // namespace

@@ -18,6 +18,8 @@
 // Run: build/bench_map --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
+
+#include <fstream>
 #include <octomap/OcTree.h>
 #include <unistd.h>
 
@@ -326,7 +328,10 @@ void BM_WriteOctomapBt(benchmark::State& state) {
   for (const Scan& s : sequence().scans) grid->update(s);
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("bench_map_" + std::to_string(::getpid()) + ".bt");
-  for (auto _ : state) tabv::algorithms::write_octomap_bt(*grid, path);
+  for (auto _ : state) {
+    std::ofstream out(path, std::ios::binary);
+    tabv::algorithms::write_octomap_bt(*grid, out);
+  }
   state.counters["file_kb"] = static_cast<double>(std::filesystem::file_size(path)) / 1024.0;
   state.counters["known_cells"] = grid->known_count();
   std::filesystem::remove(path);

@@ -115,5 +115,62 @@ TEST(ExperimentSpecTest, EveryShippedSpecLoads) {
   EXPECT_GE(loaded, 10);
 }
 
+// [options] apply to every run, an option listed in [grid] is an axis; the run ids cover
+// every option that differs from its default, so no two of these runs share a folder.
+TEST(ExperimentSpecTest, OptionsAndOptionAxesEnterEveryRunAndItsId) {
+  const auto spec = load_experiment_spec(std::filesystem::path(TABV_SOURCE_DIR) / "harness/experiments/option_sweep.toml",
+                                         default_vocabulary());
+  EXPECT_EQ(spec.swept_options, std::vector<std::string>{"replan.interval_s"});
+  const auto runs = spec.expand();
+  ASSERT_EQ(runs.size(), 4u);  // 2 intervals x 2 seeds
+  std::set<std::string> ids;
+  std::set<std::string> intervals;
+  for (const auto& r : runs) {
+    ids.insert(r.run_id());
+    bool gamma = false;
+    for (const auto& [k, v] : r.options) {
+      if (k == "bm_mcts.gamma_ig") gamma = v == "0.7";
+      if (k == "replan.interval_s") intervals.insert(v);
+    }
+    EXPECT_TRUE(gamma) << r.canonical();
+    EXPECT_NE(r.canonical().find("replan.interval_s="), std::string::npos);
+    // The run's command line carries them.
+    const auto args = r.run_arguments();
+    EXPECT_NE(std::find(args.begin(), args.end(), "bm_mcts.gamma_ig=0.7"), args.end());
+  }
+  EXPECT_EQ(ids.size(), 4u);
+  EXPECT_EQ(intervals, (std::set<std::string>{"2", "5"}));
+}
+
+// A value equal to its default is no option at all: same id as a spec without it.
+TEST(ExperimentSpecTest, AnOptionAtItsDefaultLeavesTheIdAlone) {
+  test::TempDir dir;
+  const auto plain = load_experiment_spec(write_spec(dir, kValid), kVocab).expand();
+  const auto with = load_experiment_spec(write_spec(dir, std::string(kValid) + "[options]\n\"replan.interval_s\" = 3.0\n"), kVocab).expand();
+  ASSERT_EQ(plain.size(), with.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_EQ(plain[i].run_id(), with[i].run_id());
+}
+
+TEST(ExperimentSpecTest, BadOptionsNameTheKey) {
+  const std::vector<BadCase> cases = {
+      {std::string(kValid) + "[options]\n\"bm_mcts.gama\" = 0.8\n", "options.bm_mcts.gama"},
+      {std::string(kValid) + "[options]\nbm_mcts.gamma_ig = \"high\"\n", "bm_mcts.gamma_ig"},
+      {std::string(kValid) + "[options]\n\"bm_mcts.iterations\" = 2.5\n", "bm_mcts.iterations"},
+      {std::string(kValid) + "[options]\n\"replan.interval_s\" = -1.0\n", "options"},
+      {std::string(kValid) + "\"replan.interval_s\" = []\n", "grid.replan.interval_s"},
+      {std::string(kValid) + "\"replan.intervals\" = [2.0]\n", "grid.replan.intervals"},
+      {std::string(kValid) + "\"planner.ig_source\" = [\"best\"]\n", "planner.ig_source"},
+  };
+  for (const auto& c : cases) {
+    test::TempDir dir;
+    try {
+      (void)load_experiment_spec(write_spec(dir, c.text), kVocab);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const scenarios::InputError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tabv::harness
