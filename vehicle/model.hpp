@@ -150,7 +150,7 @@ struct VehicleParams {
 
   /// Throws std::invalid_argument naming the first field that is not finite and positive,
   /// or a sensor height not above the wheel radius, or a half width below the wheel radius.
-  /// (Inline: algorithms/ compiles model.cpp itself and must not need tabv_vehicle.)
+  /// (Inline: plain data, usable without linking any vehicle library.)
   void validate() const {
     visit([](const char* name, const double& field, const char*) {
       if (!std::isfinite(field) || field <= 0.0)

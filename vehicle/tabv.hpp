@@ -5,7 +5,7 @@
 //
 //   scenarios::World world(scene.mesh);
 //   vehicle::Tabv tabv(world, vehicle::Tabv::on_ground(scene.home, yaw));
-//   while (...) { tabv.step(command_from_trajectory(tabv.time_s())); ... tabv.sensor_pose() ... }
+//   while (...) { tabv.step(command); ... tabv.sensor_pose() ... }  // command: the explorer's setpoint
 //   tabv.meter()  // energy_used, ground/air time, mode switches, collisions, falls, status
 //
 // Commands: vehicle/command.hpp (the contract). The real modality is the controller's phase

@@ -1,8 +1,9 @@
 #pragma once
 // The robot's picture of the world, kept up to date scan by scan (Sec. IV, Supp. 1-3): the
 // map, its frontier clusters, ground segments and inflated views, the viewpoint groups, the
-// topo-graph and the path-estimate service. One object so the episode feeds it scans and asks
-// it for the exploration state, without knowing the update order of the pieces.
+// topo-graph and the path-estimate service. One object so the explorer feeds it scans and asks
+// it for the viewpoint groups, paths and maps, without knowing the update order of the pieces
+// (the explorer, algorithms/exploration/explorer.hpp, builds the planner's ExplorationState).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -198,9 +198,12 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
     const std::int32_t cell = node_cell(e.id);
     const Modality mode = node_modality(e.id);
     const Eigen::Vector3i c = map_.index_to_cell(cell);
+    // A vehicle that only flies (`uav-only`, `fuel`) rolls nowhere: it takes off where it
+    // stands and lands only on its goal (home).
+    const bool aerial_only = options_.modalities == ModalitySet::kAerialOnly;
     if (mode == Modality::kTerrestrial) {
       const bool at_start = e.id == start_id;
-      if (!aerial_target) {
+      if (!aerial_target && !aerial_only) {
         // The lowest drivable cell of each xy neighbour's column within the step limit; a
         // diagonal move needs both cells it passes between drivable too (no corner cutting).
         std::int32_t next[3][3];
@@ -217,7 +220,8 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
             relax(e.id, e.g, ni, Modality::kTerrestrial, len * per_m_ground);
           }
       }
-      if ((!aerial_target || at_start) && options_.modalities != ModalitySet::kTerrestrialOnly) {
+      if ((!aerial_target || at_start) && (!aerial_only || at_start) &&
+          options_.modalities != ModalitySet::kTerrestrialOnly) {
         if (const std::int32_t up = takeoff_cell(cell); up >= 0)
           relax(e.id, e.g, up, Modality::kAerial, takeoff_cost);
       }
@@ -233,7 +237,7 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
         const Eigen::Vector3i g = c - Eigen::Vector3i(0, 0, takeoff_cells_);
         if (map_.contains_cell(g)) {
           const std::int32_t gi = map_.cell_to_index(g);
-          if (drivable(gi) && takeoff_cell(gi) == cell)
+          if (drivable(gi) && takeoff_cell(gi) == cell && (!aerial_only || node_id(gi, Modality::kTerrestrial) == goal_id))
             relax(e.id, e.g, gi, Modality::kTerrestrial, landing_cost);
         }
       }

@@ -101,6 +101,31 @@ TEST(MotionPartitionTest, DoorInTheWallIsDrivenThroughInsteadOfFlown) {
   EXPECT_TRUE(respects_limits(x, w->params()));
 }
 
+// A vehicle that only flies (`uav-only`, `fuel`; ModalitySet::kAerialOnly): where the door
+// lets a bimodal one roll the whole way, it takes off at once, flies, and lands only on the
+// goal; an aerial goal is never touched down on the way either.
+TEST(MotionPartitionTest, AnAerialOnlyVehicleTakesOffAtOnceAndLandsOnlyOnTheGoal) {
+  const auto w = partition_world(Wall::kWithDoor);
+  MotionPlannerOptions o;
+  o.modalities = algorithms::ModalitySet::kAerialOnly;
+  const auto plan = w->planner(o).plan(w->rolling({10, 5, 1}), w->ground_goal({30, 5, 1}));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kTerrestrial);
+  // The take-off is the first piece (samples from t = 0 are aerial), the landing the last.
+  EXPECT_EQ(x.s.front().modality, Modality::kAerial);
+  EXPECT_EQ(x.switches(), 1);
+  const int up = first_in(x, Modality::kAerial), down = last_in(x, Modality::kAerial);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x.s[i].modality != Modality::kTerrestrial) continue;
+    // Rolling only before the take-off (still at the start) and after the landing (at the goal).
+    const Eigen::Vector3d at = static_cast<int>(i) < up ? w->rest_on({10, 5, 1}) : w->rest_on({30, 5, 1});
+    EXPECT_TRUE(static_cast<int>(i) < up || static_cast<int>(i) > down) << "t=" << x.t[i];
+    EXPECT_LT((x.s[i].position - at).head<2>().norm(), 0.05) << "rolled at t=" << x.t[i];
+  }
+  EXPECT_TRUE(stays_safe(x, *w, kMargin));
+  expect_ends_at(x, w->rest_on({30, 5, 1}), 0.0, Modality::kTerrestrial);
+}
+
 TEST(MotionStairTest, GoingUpTheStairFliesAndNeverRollsOnTheTreads) {
   const auto w = stair_world();
   const auto plan = w->planner().plan(w->rolling({8, 10, 1}), w->ground_goal({40, 10, 11}));
