@@ -172,6 +172,8 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
            s.body.linear_velocity.norm() < 0.1;
   };
 
+  vehicle::SensorModel halved_model = vehicle::planning_fov(sensor.model, Modality::kTerrestrial);
+  halved_model.v_center_deg = sensor.model.v_center_deg;  // the withdrawn reading: about the horizon
   Eigen::Isometry3d last_scan_pose = Eigen::Isometry3d::Identity();
   bool scanned = false;
   // A 360 deg LiDAR turned about its own vertical axis sees what it saw: only its tilt counts.
@@ -188,7 +190,10 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     scanned = true;
     last_scan_pose = pose;
     stage_t0 = Clock::now();
-    const auto scan = engine->scan(pose, vehicle::for_modality(sensor.model, tabv.modality()));
+    // The same sensor and FoV in both modalities (Supp. 10, ../shared/notes/paper-gaps.md):
+    // rolling, its lower half sees the nearby floor (EpisodeSettings::halve_rolling_fov).
+    const bool halved = es.halve_rolling_fov && tabv.modality() == Modality::kTerrestrial;
+    const auto scan = engine->scan(pose, halved ? halved_model : sensor.model);
     lap(stages.sensing_s);
     const auto& integration = explorer.observe(scan, tabv.modality());
     stage_t0 = Clock::now();
@@ -227,6 +232,18 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     const auto status = tabv.step(command);
     lap(stages.physics_s);
     ++step;
+    if (budget_running) {
+      const auto s = tabv.state();
+      const double speed = s.body.linear_velocity.norm();
+      EpisodeMotionMetrics& mm = result.motion;
+      if (s.modality == Modality::kTerrestrial) {
+        if (speed >= 0.05) mm.ground_drive_s += dt;
+        else if (std::abs(s.body.angular_velocity.z()) > 0.1) mm.ground_turn_s += dt;
+        mm.ground_distance_m += speed * dt;
+      } else {
+        mm.air_distance_m += speed * dt;
+      }
+    }
     if (status != vehicle::VehicleStatus::kOk) {
       error = tabv.meter().status_message;
       end_reason = "error";
@@ -242,6 +259,10 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     }
     if (budget_running && rem.energy <= 0) {
       end_reason = "budget_exhausted";  // energy is hard: it stops where it is (paper-gaps)
+      break;
+    }
+    if (budget_running && !explorer.budget_aware() && rem.time_s <= 0) {
+      end_reason = "budget_exhausted";  // FUEL explores until a resource is used up (Table 1's 100*)
       break;
     }
     if (tabv.time_s() >= sim_limit) {

@@ -45,6 +45,14 @@ struct EpisodeStageTimes {
   double physics_s = 0;               ///< vehicle control and Bullet steps
 };
 
+/// How the robot moved and decided (metrics.csv; issue 12's measures of breadth and rolling).
+struct EpisodeMotionMetrics {
+  double ground_drive_s = 0;       ///< rolling with |v| >= 0.05 m/s
+  double ground_turn_s = 0;        ///< rolling slower than that while turning faster than 0.1 rad/s
+  double ground_distance_m = 0;    ///< rolled
+  double air_distance_m = 0;       ///< flown
+};
+
 struct EpisodeResult {
   SummaryRow summary;
   RunOptions options;  ///< every option's effective value (options.json)
@@ -55,6 +63,7 @@ struct EpisodeResult {
   std::vector<Eigen::Vector3d> path;                    ///< body centre at every sensing tick
   std::vector<vehicle::Modality> path_modes;
   EpisodeStageTimes stages;
+  EpisodeMotionMetrics motion;
 };
 
 /// Runs one episode. Bad input (unknown scene, planner, sensor, engine; bad budgets) throws

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,7 +35,7 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
       "t,planner,kind,reason,goal_x,goal_y,goal_z,goal_yaw,goal_modality,iterations,nodes,clusters,"
       "plan_ms,reward_diff,expected_energy_remaining,expected_time_remaining,motion_status,motion_"
       "ms,"
-      "trigger,decided_by,planner_kind,planner_reason,goal_cluster\n";
+      "trigger,decided_by,planner_kind,planner_reason,goal_cluster,robot_x,robot_y,robot_z\n";
   const double nan = std::nan("");
   for (const auto& r : rows) {
     const Eigen::Vector3d goal = r.goal ? r.goal->position : Eigen::Vector3d::Constant(nan);
@@ -60,9 +61,45 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
                    algorithms::to_string(r.decided_by),
                    algorithms::to_string(r.planner_kind),
                    algorithms::to_string(r.planner_reason),
-                   std::to_string(r.cluster_id)}) +
+                   std::to_string(r.cluster_id), csv_number(r.robot_position.x()),
+                   csv_number(r.robot_position.y()), csv_number(r.robot_position.z())}) +
          "\n";
   }
+  return s;
+}
+
+// metrics.csv: how the robot decided and moved (beyond CONTRACTS.md): the goal-abandon rate
+// (a planner goto that leaves the previous goal while it is still > 1 m away, for one > 2 m
+// away), the median time between decisions, rolling speed and turning in place.
+std::string metrics_csv(const EpisodeResult& r) {
+  int gotos = 0, abandoned = 0;
+  const Eigen::Vector3d* previous_goal = nullptr;
+  std::vector<double> intervals;
+  double last_t = -1.0;
+  for (const auto& d : r.decisions) {
+    if (d.decided_by != algorithms::DecidedBy::kPlanner) continue;
+    if (last_t >= 0.0 && d.t > last_t) intervals.push_back(d.t - last_t);
+    last_t = d.t;
+    if (!d.goal) continue;
+    if (previous_goal && (*previous_goal - d.robot_position).norm() > 1.0 &&
+        (d.goal->position - d.robot_position).norm() > 2.0 && (d.goal->position - *previous_goal).norm() > 1e-3)
+      ++abandoned;
+    if (previous_goal) ++gotos;
+    previous_goal = &d.goal->position;
+  }
+  std::sort(intervals.begin(), intervals.end());
+  const auto& m = r.motion;
+  const double ground = r.summary.ground_time;
+  const std::vector<std::pair<const char*, double>> rows = {
+      {"goto_decisions", gotos + (previous_goal ? 1.0 : 0.0)},
+      {"goal_abandon_rate", gotos ? static_cast<double>(abandoned) / gotos : 0.0},
+      {"median_decision_interval_s", intervals.empty() ? 0.0 : intervals[intervals.size() / 2]},
+      {"ground_distance_m", m.ground_distance_m},
+      {"air_distance_m", m.air_distance_m},
+      {"ground_drive_speed_mps", m.ground_drive_s > 0 ? m.ground_distance_m / m.ground_drive_s : 0.0},
+      {"ground_turn_in_place_share", ground > 0 ? m.ground_turn_s / ground : 0.0}};
+  std::string s = "metric,value\n";
+  for (const auto& [name, v] : rows) s += csv_line({name, csv_number(v)}) + "\n";
   return s;
 }
 
@@ -112,6 +149,7 @@ void write_episode_files(const EpisodeResult& result, const std::filesystem::pat
   // Not in CONTRACTS.md's list: an extra file, the per-stage wall time of the README's breakdown.
   write_file_atomically(dir / "stages.csv", stages_csv(result.stages, result.summary.wall_s));
   write_file_atomically(dir / "options.json", options_json(result.options).dump(2) + "\n");
+  write_file_atomically(dir / "metrics.csv", metrics_csv(result));
   lap("csv");
   write_file_atomically(dir / "map.bt", [&](std::ostream& out) {
     algorithms::write_octomap_bt(result.stack->map(), out);

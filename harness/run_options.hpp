@@ -25,6 +25,10 @@ struct EpisodeSettings {
   double min_scan_rotation_rad = 0.035;  ///< ... or turned this much (2 deg)
   double trajectory_interval_s = 1.0;    ///< trajectory.csv row spacing, sim s
   double home_tolerance_m = 0.35;        ///< "home" = within this of p_H, rolling and still
+  /// The sensor while rolling: false (paper-gaps, corrected), the same sensor and FoV as in flight
+  /// (a low sensor's lower half sees the nearby floor); true, the vertical FoV halved about the
+  /// horizon (the withdrawn reading, for comparison: it caps a rolling robot's view at ~1.5 m).
+  bool halve_rolling_fov = false;
 
   void validate() const;
 
@@ -36,6 +40,7 @@ struct EpisodeSettings {
     v("min_scan_rotation_rad", min_scan_rotation_rad, "chosen: ... or 2 deg of turn");
     v("trajectory_interval_s", trajectory_interval_s, "trajectory.csv row spacing, sim s");
     v("home_tolerance_m", home_tolerance_m, "chosen: home = within this of p_H, rolling and still");
+    v("halve_rolling_fov", halve_rolling_fov, "Supp. 10, paper-gaps: false, the same FoV rolling (true: halved about the horizon)");
   }
 };
 

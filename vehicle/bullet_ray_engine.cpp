@@ -13,7 +13,7 @@
 namespace tabv::vehicle {
 namespace {
 
-/// Direction caches stay small: a run uses one sensor in two modalities (for_modality).
+/// Direction caches stay small: a run uses few sensor models.
 constexpr std::size_t kMaxCachedModels = 8;
 
 /// Why `model` cannot be cast, or std::nullopt when it can.
@@ -30,8 +30,9 @@ std::optional<std::string> invalid_reason(const SensorModel& model) {
   if (model.projection == Projection::kPinhole) {
     if (model.h_fov_deg >= 180.0)
       return who + "pinhole h_fov_deg = " + std::to_string(model.h_fov_deg) + " must be < 180";
-    if (model.v_fov_deg >= 180.0)
-      return who + "pinhole v_fov_deg = " + std::to_string(model.v_fov_deg) + " must be < 180";
+    if (std::abs(model.v_center_deg) + model.v_fov_deg / 2.0 >= 90.0)
+      return who + "pinhole v_fov_deg = " + std::to_string(model.v_fov_deg) + " about " +
+             std::to_string(model.v_center_deg) + " deg reaches beyond +-90 deg";
   } else {
     if (model.h_fov_deg > 360.0)
       return who + "h_fov_deg = " + std::to_string(model.h_fov_deg) + " must be <= 360";

@@ -21,7 +21,7 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 /// Far plane = max range x this. Any margin >= the depth quantisation near the far plane
 /// (~0.1 mm, see GlDepthEngineOptions) keeps a surface exactly at max range in the frustum.
 constexpr double kFarMargin = 1.01;
-/// Per-model constants kept: a run uses one sensor in two modalities (for_modality).
+/// Per-model constants kept, per model a run uses.
 constexpr std::size_t kMaxCachedModels = 4;
 /// Spherical sensors: the coarsest cube-face pixel pitch (radians; >= 40 pixels per face even
 /// for a model with few rays) and the finest (2048-pixel faces: six fit a GL viewport row).
@@ -44,14 +44,16 @@ Eigen::Matrix4d sensor_to_gl_camera() {
 }
 
 /// glFrustum of the pinhole whose image plane x = 1 spans [-tan(h/2), tan(h/2)] x
-/// [-tan(v/2), tan(v/2)]: GL samples pixel centres, so pixel (c, row) sees exactly the ray
-/// of ray_directions' column c and row (rows - 1 - row).
+/// [tan(c - v/2), tan(c + v/2)] (c: v_center_deg): GL samples pixel centres, so pixel (c, row)
+/// sees exactly the ray of ray_directions' column c and row (rows - 1 - row).
 Eigen::Matrix4f pinhole_frustum(const SensorModel& model, double near_m, double far_m) {
   const double tan_h = std::tan(model.h_fov_deg * kDegToRad / 2.0);
-  const double tan_v = std::tan(model.v_fov_deg * kDegToRad / 2.0);
+  const double centre = model.v_center_deg * kDegToRad, half_v = model.v_fov_deg * kDegToRad / 2.0;
+  const double top = std::tan(centre + half_v), bottom = std::tan(centre - half_v);
   Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
   p(0, 0) = 1.0 / tan_h;
-  p(1, 1) = 1.0 / tan_v;
+  p(1, 1) = 2.0 / (top - bottom);
+  p(1, 2) = (top + bottom) / (top - bottom);
   p(2, 2) = -(far_m + near_m) / (far_m - near_m);
   p(2, 3) = -2.0 * far_m * near_m / (far_m - near_m);
   p(3, 2) = -1.0;
@@ -79,9 +81,9 @@ std::string why_unsupported_fov(const SensorModel& m, double oversampling) {
     if (!(m.h_fov_deg > 0.0 && m.h_fov_deg < 180.0))
       return "sensor '" + m.name + "' h_fov_deg " + std::to_string(m.h_fov_deg) +
              " outside (0, 180)";
-    if (!(m.v_fov_deg > 0.0 && m.v_fov_deg < 180.0))
-      return "sensor '" + m.name + "' v_fov_deg " + std::to_string(m.v_fov_deg) +
-             " outside (0, 180)";
+    if (!(m.v_fov_deg > 0.0 && std::abs(m.v_center_deg) + m.v_fov_deg / 2.0 < 90.0))
+      return "sensor '" + m.name + "' v_fov_deg " + std::to_string(m.v_fov_deg) + " about " +
+             std::to_string(m.v_center_deg) + " deg reaches beyond +-90 deg";
     return {};
   }
   if (!(m.h_fov_deg > 0.0 && m.h_fov_deg <= 360.0))

@@ -105,8 +105,7 @@ class GlDepthEngine final : public RangeSensorEngine {
   [[nodiscard]] const GlDepthEngineOptions& options() const { return options_; }
 
  private:
-  /// Per-model constants, computed once per distinct model (a run alternates between two:
-  /// for_modality's aerial and ground variants).
+  /// Per-model constants, computed once per distinct model.
   struct Frame {
     SensorModel model;
     std::vector<Eigen::Vector3f> directions;  ///< ray_directions(model), sensor frame

@@ -46,10 +46,11 @@ SensorModel sensor_by_name(const std::string& name, double voxel_m) {
   return m;
 }
 
-SensorModel for_modality(const SensorModel& model, Modality modality) {
+SensorModel planning_fov(const SensorModel& model, Modality modality) {
   if (modality == Modality::kAerial) return model;
   SensorModel t = model;
   t.v_fov_deg = model.v_fov_deg / 2.0;
+  t.v_center_deg = model.v_center_deg + model.v_fov_deg / 4.0;
   t.rows = std::max(2, (model.rows + 1) / 2);
   return t;
 }
@@ -60,12 +61,14 @@ std::vector<Eigen::Vector3f> ray_directions(const SensorModel& model) {
   dirs.reserve(static_cast<std::size_t>(model.ray_count()));
   const double h = model.h_fov_deg * kDegToRad;
   const double v = model.v_fov_deg * kDegToRad;
+  const double centre = model.v_center_deg * kDegToRad;
   if (model.projection == Projection::kPinhole) {
-    // Image plane at x = 1; pixel (c, r) centre at ((c + 0.5) / columns) across the plane.
+    // Image plane at x = 1; pixel (c, r) centre at ((c + 0.5) / columns) across the plane; rows
+    // from tan(centre + v/2) at the top to tan(centre - v/2) at the bottom.
     const double half_w = std::tan(h / 2.0);
-    const double half_h = std::tan(v / 2.0);
+    const double top = std::tan(centre + v / 2.0), bottom = std::tan(centre - v / 2.0);
     for (int r = 0; r < model.rows; ++r) {
-      const double z = half_h * (1.0 - 2.0 * (r + 0.5) / model.rows);
+      const double z = top + (bottom - top) * (r + 0.5) / model.rows;
       for (int c = 0; c < model.columns; ++c) {
         const double y = half_w * (1.0 - 2.0 * (c + 0.5) / model.columns);
         dirs.emplace_back(Eigen::Vector3d(1.0, y, z).normalized().cast<float>());
@@ -76,7 +79,7 @@ std::vector<Eigen::Vector3f> ray_directions(const SensorModel& model) {
     const int h_div = wraps ? model.columns : std::max(1, model.columns - 1);
     const int v_div = std::max(1, model.rows - 1);
     for (int r = 0; r < model.rows; ++r) {
-      const double el = model.rows == 1 ? 0.0 : v / 2.0 - v * r / v_div;
+      const double el = centre + (model.rows == 1 ? 0.0 : v / 2.0 - v * r / v_div);
       for (int c = 0; c < model.columns; ++c) {
         const double az = model.columns == 1 ? 0.0 : h / 2.0 - h * c / h_div;
         dirs.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));

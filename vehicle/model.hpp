@@ -29,7 +29,10 @@ struct SensorModel {
   std::string name = "depth";
   Projection projection = Projection::kPinhole;
   double h_fov_deg = 90.0;      ///< horizontal field of view, centred on +x
-  double v_fov_deg = 60.0;      ///< vertical field of view, centred on elevation 0
+  double v_fov_deg = 60.0;      ///< vertical field of view, centred on elevation v_center_deg
+  /// Elevation of the vertical FoV's centre, deg (0: symmetric about the horizon). The sensors
+  /// are mounted level; planning_fov() uses it for the upper half a low sensor sees rooms with.
+  double v_center_deg = 0.0;
   double max_range_m = 3.5;
   int columns = 56;             ///< rays across the horizontal FoV
   int rows = 38;                ///< rays across the vertical FoV
@@ -48,10 +51,12 @@ struct SensorModel {
 [[nodiscard]] int rays_matched_to_voxel(double fov_deg, double max_range_m, double voxel_m,
                                         bool wraps_around);
 
-/// The model's effective FoV in a modality. Supp. 10: while rolling, the vertical FoV is about
-/// half the aerial one; we keep the horizontal FoV and halve the vertical span about its centre
-/// (../shared/notes/paper-gaps.md), with the rows halved to keep the angular step.
-[[nodiscard]] SensorModel for_modality(const SensorModel& model, Modality modality);
+/// The FoV the planner's model of a viewpoint uses in a modality (Supp. 10; the sensor itself
+/// is the same in both modalities, ../shared/notes/paper-gaps.md). Aerial: the model as it is.
+/// Terrestrial: the upper half, elevations [0, +v/2] (v_center_deg = +v/4, rows halved): rolling,
+/// the low, level sensor's lower half looks at the nearby floor, which the ground planner needs,
+/// and only the upper half sees the rooms (the paper's "about half").
+[[nodiscard]] SensorModel planning_fov(const SensorModel& model, Modality modality);
 
 /// Unit ray directions in the sensor frame, row-major (row 0 = top, column 0 = left).
 /// Pinhole: through pixel centres of a columns x rows image spanning the FoVs (the same

@@ -55,9 +55,12 @@ double EuclideanPathEstimator::length(const Eigen::Vector3d& a, const Eigen::Vec
 
 ReturnLegs EuclideanPathEstimator::return_home(const Eigen::Vector3d& from) const {
   const double total = (options_.home - from).norm();
-  if (!options_.return_terrestrial_where_possible) return {0.0, total, true};
-  const double flown = blocked_fraction(from, options_.home) * total;
-  return {total - flown, flown, true};
+  const double flown = options_.return_terrestrial_where_possible ? blocked_fraction(from, options_.home) * total : total;
+  ReturnLegs legs{.terrestrial_m = total - flown, .aerial_m = flown, .feasible = true, .flights = flown > 0.0 ? 1 : 0};
+  legs.rolled_terrestrial_m = legs.terrestrial_m;  // a straight line: nothing more to roll
+  legs.rolled_aerial_m = legs.aerial_m;
+  legs.rolled_flights = legs.flights;
+  return legs;
 }
 
 }  // namespace tabv::algorithms

@@ -18,19 +18,27 @@ inline constexpr double kInfeasibleLength = 1.0e6;
 }
 
 /// A conservative way home (Supp. 4 ii): the lengths along the topo-graph path home, split by
-/// the modality the robot recorded on each stretch.
+/// the modality the robot recorded on each stretch, and the same route with each flown run
+/// whose two ends stand on one connected ground segment rolled instead (the cheapest feasible
+/// modality per leg: a flight over rollable floor is rolled home; issue 12).
 struct ReturnLegs {
   double terrestrial_m = 0.0;  ///< length rolled
   double aerial_m = 0.0;       ///< length flown
   bool feasible = true;        ///< false: no way home is known
+  int flights = 0;             ///< maximal flown runs (each a take-off and a landing)
+  /// The route with the rollable flown runs rolled (each at its terrestrial path estimate).
+  double rolled_terrestrial_m = 0.0;
+  double rolled_aerial_m = 0.0;
+  int rolled_flights = 0;
 };
 
 /// Time and energy of a return: each stretch at its modality's speed and power (eq. 3-4);
-/// an infeasible return costs kInfeasibleLength flown.
-[[nodiscard]] inline Cost return_cost(const ReturnLegs& legs, const CostModel& model) {
+/// an infeasible return costs kInfeasibleLength flown. `rolled`: the variant with the
+/// rollable flown runs rolled.
+[[nodiscard]] inline Cost return_cost(const ReturnLegs& legs, const CostModel& model, bool rolled = false) {
   if (!legs.feasible) return model.move(kInfeasibleLength, 0.0, CostModality::kAerial);
-  return model.move(legs.terrestrial_m, 0.0, CostModality::kTerrestrial) +
-         model.move(legs.aerial_m, 0.0, CostModality::kAerial);
+  return model.move(rolled ? legs.rolled_terrestrial_m : legs.terrestrial_m, 0.0, CostModality::kTerrestrial) +
+         model.move(rolled ? legs.rolled_aerial_m : legs.aerial_m, 0.0, CostModality::kAerial);
 }
 
 /// Path lengths between points. Implementations are deterministic (expansion budgets, never

@@ -135,7 +135,9 @@ std::unique_ptr<Planner> configured_planner(std::string_view name, std::uint64_t
   p.common.vehicle = cost_params_of(vehicle);
   p.common.yaw_free = yaw_free;
   p.common.switch_time_s = vehicle.transition_time_s();
-  p.common.return_safety = {.factor = o.ret.factor, .switch_time_s = vehicle.transition_time_s()};
+  p.common.return_safety = {.factor = o.ret.factor,
+                            .switch_time_s = vehicle.transition_time_s(),
+                            .roll_where_possible = o.ret.roll_rollable_flights};
   p.bm_mcts = o.bm_mcts;
   p.tsp = o.tsp;
   p.fuel = o.fuel;
@@ -150,11 +152,11 @@ Explorer::Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& s
                    const ExplorerOptions& options)
     : Explorer(box, sensor, home_floor, vehicle, total,
                configured_planner(planner, seed, options, vehicle, sensor.h_fov_deg >= 360.0),
-               planner_modalities(planner), options) {}
+               planner_traits(planner), options) {}
 
 Explorer::Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& sensor,
                    const Eigen::Vector3d& home_floor, const vehicle::VehicleParams& vehicle,
-                   const Budget& total, std::unique_ptr<Planner> planner, ModalitySet modalities,
+                   const Budget& total, std::unique_ptr<Planner> planner, PlannerTraits traits,
                    const ExplorerOptions& options)
     : options_(options),
       vehicle_(vehicle),
@@ -164,13 +166,14 @@ Explorer::Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& s
       home_sensor_(home_floor + Eigen::Vector3d(0, 0, vehicle.sensor_height_ground_m)),
       // A 360 deg LiDAR sees the same at every yaw: no turns are planned or charged for it.
       yaw_free_(sensor.h_fov_deg >= 360.0),
+      traits_(traits),
       planner_(std::move(planner)) {
   options_.validate();
   vehicle_.validate();
   if (!planner_) throw std::invalid_argument("Explorer: no planner");
   stack_ = std::make_unique<ExplorationStack>(box, sensor, home_sensor_, options_.stack);
   MotionPlannerOptions motion = options_.motion;
-  motion.modalities = modalities;
+  motion.modalities = traits.modalities;
   motion_ = std::make_unique<BimodalMotionPlanner>(stack_->map(), stack_->ground(), stack_->views(),
                                                    vehicle_, motion);
 }
@@ -223,6 +226,7 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
       last_decision_t_ = t;
       DecisionRecord r;
       r.t = t;
+      r.robot_position = robot.sensor_position;
       r.trigger = diverged ? ReplanTrigger::kDiverged : ReplanTrigger::kInterval;
       r.decided_by = DecidedBy::kReturning;
       r.kind = r.planner_kind = DecisionKind::kReturnHome;
@@ -335,8 +339,9 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
   last_decision_t_ = robot.t;
   const double p_air = vehicle_.power_aerial;
   // Eq. (3)-(4) price no take-off or landing: the planner decides with one of each held back.
-  const double reserve_s =
-      options_.ret.reserve_transitions ? vehicle_.takeoff_time_s + vehicle_.landing_time_s : 0.0;
+  const double reserve_s = options_.ret.reserve_transitions && traits_.budget_aware
+                               ? vehicle_.takeoff_time_s + vehicle_.landing_time_s
+                               : 0.0;
   for (int attempt = 0; attempt < options_.replan.max_motion_failures; ++attempt) {
     const auto groups = without_blacklisted(stack_->groups(), blacklist_);
     ExplorationState state;
@@ -354,6 +359,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     DecisionRecord r;
     r.plan_ms = ms_since(t0);
     r.t = robot.t;
+    r.robot_position = robot.sensor_position;
     r.trigger = trigger;  // every try of one decision
     r.planner_kind = r.kind = d.kind;
     r.planner_reason = r.reason = d.reason;
@@ -370,7 +376,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     double slack_e = budget.energy - d.home_cost.energy;
     const auto t_home = Clock::now();
     const double window = options_.ret.exact_home_window_s;
-    if (d.is_goto() && (slack_s < window || slack_e < window * p_air)) {
+    if (traits_.budget_aware && d.is_goto() && (slack_s < window || slack_e < window * p_air)) {
       if (const auto exact = planned_home_slack(robot)) {
         slack_s = std::min(slack_s, exact->first);
         slack_e = std::min(slack_e, exact->second);

@@ -26,6 +26,7 @@
 #include "algorithms/exploration/explorer_options.hpp"
 #include "algorithms/motion/motion_planner.hpp"
 #include "algorithms/planner/planner.hpp"
+#include "algorithms/planner/planner_registry.hpp"
 #include "vehicle/model.hpp"
 
 namespace tabv::algorithms {
@@ -85,6 +86,7 @@ struct DecisionRecord {
   DecisionKind planner_kind = DecisionKind::kReturnHome;
   DecisionReason planner_reason = DecisionReason::kNoClusters;
   std::optional<Viewpoint> goal;  ///< the goal viewpoint of a goto
+  Eigen::Vector3d robot_position = Eigen::Vector3d::Zero();  ///< the sensor, when deciding
   int cluster_id = -1;
   int iterations = 0, nodes = 0, clusters = 0;
   double reward_diff = std::numeric_limits<double>::quiet_NaN();  ///< Fig. 7(e)
@@ -104,11 +106,11 @@ class Explorer {
            const Eigen::Vector3d& home_floor, const vehicle::VehicleParams& vehicle,
            const Budget& total, std::string_view planner, std::uint64_t seed,
            const ExplorerOptions& options = {});
-  /// The same with a planner of the caller's (tests, a user's own planner) and the modalities
-  /// its motion may use.
+  /// The same with a planner of the caller's (tests, a user's own planner) and its traits (the
+  /// modalities its motion may use; whether the return rule applies).
   Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& sensor,
            const Eigen::Vector3d& home_floor, const vehicle::VehicleParams& vehicle,
-           const Budget& total, std::unique_ptr<Planner> planner, ModalitySet modalities,
+           const Budget& total, std::unique_ptr<Planner> planner, PlannerTraits traits,
            const ExplorerOptions& options = {});
   Explorer(const Explorer&) = delete;
   Explorer& operator=(const Explorer&) = delete;
@@ -138,6 +140,9 @@ class Explorer {
   [[nodiscard]] const BimodalMotionPlanner& motion() const { return *motion_; }
   [[nodiscard]] const ExplorerOptions& options() const { return options_; }
   [[nodiscard]] int divergences() const { return divergences_; }
+  /// The planner plans within the budgets (PlannerTraits): if not, nothing brings it home
+  /// before a budget is spent.
+  [[nodiscard]] bool budget_aware() const { return traits_.budget_aware; }
 
  private:
   /// A viewpoint the motion planner could not reach: left out of later decisions (until its
@@ -171,6 +176,7 @@ class Explorer {
   Eigen::Vector3d home_floor_;
   Eigen::Vector3d home_sensor_;
   bool yaw_free_ = false;
+  PlannerTraits traits_;
   std::unique_ptr<ExplorationStack> stack_;
   std::unique_ptr<BimodalMotionPlanner> motion_;
   std::unique_ptr<Planner> planner_;

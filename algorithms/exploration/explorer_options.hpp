@@ -53,6 +53,10 @@ struct ReturnPolicy {
   /// home with a flown stretch also pays one take-off and one landing
   /// (VehicleParams::transition_time_s() each, at P_A).
   double factor = 1.25;
+  /// Each leg home in the cheapest feasible modality (issue 12): a flown run over one connected
+  /// ground segment is priced rolled when that strains the tighter budget less. false: every
+  /// stretch in the modality the robot used there (the literal recorded return).
+  bool roll_rollable_flights = true;
   /// The planner decides with the remaining budgets less one take-off and one landing
   /// (VehicleParams::takeoff_time_s + landing_time_s, at P_A): eq. (3)-(4) price neither, and a
   /// flight started with its bare cost in hand cannot land again (chosen: without it two_rooms
@@ -79,6 +83,7 @@ struct ReturnPolicy {
   template <class Visitor>
   void visit(Visitor&& v) {
     v("factor", factor, "Supp. 4 ii (\"conservative\"; chosen 1.25)");
+    v("roll_rollable_flights", roll_rollable_flights, "Supp. 4 ii: legs flown over rollable floor priced rolled (chosen)");
     v("reserve_transitions", reserve_transitions,
       "chosen: eq. (3)-(4) price no take-off or landing");
     v("exact_home_window_s", exact_home_window_s, "chosen: plan the real way home near the end");

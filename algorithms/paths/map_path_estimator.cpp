@@ -210,9 +210,33 @@ ReturnLegs MapPathEstimator::return_home(const Eigen::Vector3d& from) const {
     legs.feasible = false;
     return legs;
   }
-  for (const TopoStretch& s : route.stretches)
-    (s.modality == vehicle::Modality::kTerrestrial ? legs.terrestrial_m : legs.aerial_m) +=
-        s.length_m();
+  // Recorded: each stretch in the modality the robot used there. Rolled: each maximal flown
+  // run whose two ends stand on one ground segment (connected, rollable floor: segments are
+  // the components of ground-connected cells) at its terrestrial estimate instead.
+  const auto& st = route.stretches;
+  for (std::size_t i = 0; i < st.size();) {
+    if (st[i].modality == vehicle::Modality::kTerrestrial) {
+      legs.terrestrial_m += st[i].length_m();
+      legs.rolled_terrestrial_m += st[i].length_m();
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    double flown = 0.0;
+    for (; j < st.size() && st[j].modality == vehicle::Modality::kAerial; ++j) flown += st[j].length_m();
+    legs.aerial_m += flown;
+    ++legs.flights;
+    const double rolled = same_ground_segment(st[i].from, st[j - 1].to)
+                              ? estimate(st[i].from, st[j - 1].to, CostModality::kTerrestrial).length_m
+                              : kInfeasibleLength;
+    if (is_feasible_length(rolled)) {
+      legs.rolled_terrestrial_m += rolled;
+    } else {
+      legs.rolled_aerial_m += flown;
+      ++legs.rolled_flights;
+    }
+    i = j;
+  }
   return legs;
 }
 

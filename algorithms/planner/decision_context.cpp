@@ -114,34 +114,39 @@ void ReturnSafety::validate() const {
 }
 
 Cost DecisionContext::return_from(const Eigen::Vector3d& p) const {
-  Cost c;
-  bool flies = false;
+  const ReturnSafety& safety = options_.return_safety;
+  // Supp. 4 ii: a conservative estimate (ReturnSafety): a factor on the route, and a take-off
+  // and a landing for every flight on it.
+  auto conservative = [&](Cost c, int flights) {
+    c.time_s *= safety.factor;
+    c.energy *= safety.factor;
+    c.time_s += 2.0 * flights * safety.switch_time_s;
+    c.energy += model_.energy_for(2.0 * flights * safety.switch_time_s, CostModality::kAerial);
+    return c;
+  };
   switch (return_model_) {
     case ReturnModel::kRecorded: {
       const ReturnLegs legs = state_.paths->return_home(p);
-      c = return_cost(legs, model_);
-      flies = !legs.feasible || legs.aerial_m > 0.0;
-      break;
+      if (!legs.feasible) return conservative(return_cost(legs, model_), 1);
+      // Each leg in the cheapest feasible modality: the recorded route, or the one that rolls
+      // the flights over rollable floor, whichever leaves more of the tighter budget.
+      const Cost recorded = conservative(return_cost(legs, model_), legs.flights);
+      const Cost rolled = conservative(return_cost(legs, model_, true), legs.rolled_flights);
+      auto strain = [&](const Cost& c) {
+        return std::max(c.energy / std::max(remaining_.energy, 1e-9), c.time_s / std::max(remaining_.time_s, 1e-9));
+      };
+      return safety.roll_where_possible && strain(rolled) < strain(recorded) ? rolled : recorded;
     }
     case ReturnModel::kAerial:
-      c = model_.move(state_.paths->length(p, state_.home, CostModality::kAerial), 0.0,
-                      CostModality::kAerial);
-      flies = true;
-      break;
+      return conservative(model_.move(state_.paths->length(p, state_.home, CostModality::kAerial), 0.0,
+                                      CostModality::kAerial),
+                          1);
     case ReturnModel::kTerrestrial:
-      c = model_.move(state_.paths->length(p, state_.home, CostModality::kTerrestrial), 0.0,
-                      CostModality::kTerrestrial);
-      break;
+      return conservative(model_.move(state_.paths->length(p, state_.home, CostModality::kTerrestrial), 0.0,
+                                      CostModality::kTerrestrial),
+                          0);
   }
-  // Supp. 4 ii: a conservative estimate (ReturnSafety).
-  const ReturnSafety& safety = options_.return_safety;
-  c.time_s *= safety.factor;
-  c.energy *= safety.factor;
-  if (flies) {
-    c.time_s += 2.0 * safety.switch_time_s;
-    c.energy += model_.energy_for(2.0 * safety.switch_time_s, CostModality::kAerial);
-  }
-  return c;
+  return {};
 }
 
 Cost DecisionContext::move(const ViewPose& from, const CandidateViewpoint& to) const {

@@ -28,6 +28,9 @@ struct ReturnSafety {
   /// A route home with a flown stretch pays one take-off and one landing, this long each at
   /// P_A, s.
   double switch_time_s = 0.0;
+  /// kRecorded returns: also price the route with its flights over rollable floor rolled, and
+  /// take whichever strains the tighter budget less (ReturnLegs). false: the recorded modalities.
+  bool roll_where_possible = false;
 
   void validate() const;
 };

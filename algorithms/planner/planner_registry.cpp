@@ -13,40 +13,40 @@ using Factory = std::unique_ptr<Planner> (*)(const PlannerOptions&);
 
 struct Registration {
   const char* name;
-  ModalitySet modalities;  ///< what the planner and its motion may use (Supp. 8.2)
+  PlannerTraits traits;
   Factory make;
 };
 
 // One line per planner.
 constexpr Registration kPlanners[] = {
-    {"bm-mcts", ModalitySet::kBimodal,
+    {"bm-mcts", {ModalitySet::kBimodal, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<BmMctsPlanner>("bm-mcts", o.common, o.bm_mcts, ModalitySet::kBimodal,
                                               o.seed);
      }},
-    {"nbv", ModalitySet::kBimodal,
+    {"nbv", {ModalitySet::kBimodal, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<NbvPlanner>(o.common);
      }},
-    {"tsp", ModalitySet::kBimodal,
+    {"tsp", {ModalitySet::kBimodal, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<TspPlanner>(o.common, o.tsp, o.bm_mcts.gamma_ig);
      }},
-    {"uav-only", ModalitySet::kAerialOnly,
+    {"uav-only", {ModalitySet::kAerialOnly, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<BmMctsPlanner>("uav-only", o.common, o.bm_mcts,
                                               ModalitySet::kAerialOnly, o.seed);
      }},
-    {"ugv-only", ModalitySet::kTerrestrialOnly,
+    {"ugv-only", {ModalitySet::kTerrestrialOnly, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<BmMctsPlanner>("ugv-only", o.common, o.bm_mcts,
                                               ModalitySet::kTerrestrialOnly, o.seed);
      }},
-    {"ugv-cross", ModalitySet::kBimodal,
+    {"ugv-cross", {ModalitySet::kBimodal, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<UgvCrossPlanner>(o.common, o.bm_mcts, o.seed);
      }},
-    {"fuel", ModalitySet::kAerialOnly,
+    {"fuel", {ModalitySet::kAerialOnly, false},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<FuelPlanner>(o.common, o.fuel);
      }},
@@ -68,7 +68,9 @@ std::unique_ptr<Planner> make_planner(std::string_view name, const PlannerOption
   return registration(name).make(options);
 }
 
-ModalitySet planner_modalities(std::string_view name) { return registration(name).modalities; }
+ModalitySet planner_modalities(std::string_view name) { return registration(name).traits.modalities; }
+
+PlannerTraits planner_traits(std::string_view name) { return registration(name).traits; }
 
 std::vector<std::string> planner_names() {
   std::vector<std::string> names;

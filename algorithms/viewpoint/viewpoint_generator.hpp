@@ -39,7 +39,7 @@ struct GenerationStats {
 class ViewpointGenerator {
  public:
   /// `sensor` is the vehicle's sensor as mounted in flight (the terrestrial FoV is derived by
-  /// vehicle::for_modality). `grid` and `world` must outlive the generator. Throws
+  /// vehicle::planning_fov). `grid` and `world` must outlive the generator. Throws
   /// std::invalid_argument for bad options (ViewpointOptions::validate) or a bad sensor.
   ViewpointGenerator(const OccupancyGrid& grid, const ViewpointWorld& world,
                      const vehicle::SensorModel& sensor, const ViewpointOptions& options = {});

@@ -57,6 +57,10 @@ struct ViewpointOptions {
   /// strategy as drawing from the full raw set (false, the default), because a shared best
   /// aerial viewpoint belongs in both alternatives. true: the literal reading.
   bool hs_excludes_as_viewpoints = false;
+  /// The FoV of a terrestrial viewpoint in the planner's model (Supp. 10 "about half"): true,
+  /// the upper half [0, +v/2] (vehicle::planning_fov; paper-gaps, corrected); false, the half
+  /// about the horizon [-v/4, +v/4] (the withdrawn reading, kept for comparison).
+  bool terrestrial_fov_upper_half = true;
 
   /// Throws std::invalid_argument naming the first bad field and its value.
   void validate() const;
@@ -82,6 +86,7 @@ struct ViewpointOptions {
     v("coverage_target", coverage_target, "stop once this fraction of C is covered (Alg. 1)");
     v("min_gain_fraction", min_gain_fraction, "stop when the best Delta IG < this x C.size (Alg. 1)");
     v("hs_excludes_as_viewpoints", hs_excludes_as_viewpoints, "Alg. 1: HS greedy leaves out the AS viewpoints (chosen: false)");
+    v("terrestrial_fov_upper_half", terrestrial_fov_upper_half, "Supp. 10, paper-gaps: a rolling viewpoint sees the upper half (false: the half about the horizon)");
   }
 };
 

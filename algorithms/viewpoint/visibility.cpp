@@ -28,6 +28,13 @@ std::uint64_t block_of(const octomap::OcTreeKey& key, int factor) {
   return (axis(0) << 42) | (axis(1) << 21) | axis(2);
 }
 
+// The planner's model of a terrestrial viewpoint (ViewpointOptions::terrestrial_fov_upper_half).
+vehicle::SensorModel terrestrial_view(const vehicle::SensorModel& aerial, bool upper_half) {
+  vehicle::SensorModel m = vehicle::planning_fov(aerial, vehicle::Modality::kTerrestrial);
+  if (!upper_half) m.v_center_deg = aerial.v_center_deg;  // the half about the horizon
+  return m;
+}
+
 bool full_circle(const vehicle::SensorModel& sensor) {
   return sensor.projection == vehicle::Projection::kSpherical && sensor.h_fov_deg >= 360.0;
 }
@@ -39,19 +46,24 @@ FovGeometry::FovGeometry(const vehicle::SensorModel& sensor)
       all_yaws(full_circle(sensor)),
       half_h_rad(std::min(kPi, 0.5 * sensor.h_fov_deg * kDegToRad)),
       cos_half_h(std::cos(half_h_rad)),
-      tan_half_v(std::tan(0.5 * sensor.v_fov_deg * kDegToRad)) {}
+      tan_up(std::tan((sensor.v_center_deg + 0.5 * sensor.v_fov_deg) * kDegToRad)),
+      tan_down(std::tan((0.5 * sensor.v_fov_deg - sensor.v_center_deg) * kDegToRad)) {}
 
 std::optional<double> FovGeometry::yaw_half_width(const Eigen::Vector3d& offset) const {
   const double d_xy = std::sqrt(offset.x() * offset.x() + offset.y() * offset.y());
-  const double dz = std::abs(offset.z());
+  // Above the sensor the upper bound holds, below it the lower one; a target level with the
+  // sensor (to 10 um: cell centres are floats) is on the horizon, inside both.
+  const double dz = std::abs(offset.z()) < 1e-5 ? 0.0 : std::abs(offset.z());
+  const double tan_v = offset.z() >= 0.0 ? tan_up : tan_down;
   if (!pinhole) {
-    // Azimuth x elevation grid: |elevation| <= v/2 does not depend on yaw.
-    if (dz > d_xy * tan_half_v) return std::nullopt;
+    // Azimuth x elevation grid: the elevation bound does not depend on yaw.
+    if (dz > d_xy * tan_v) return std::nullopt;
     return all_yaws ? kPi : half_h_rad;
   }
-  // Pinhole, level: forward = d_xy cos(delta); |dz| <= forward tan(v/2) bounds |delta|.
+  // Pinhole, level: forward = d_xy cos(delta); dz <= forward tan_v bounds |delta|.
   if (d_xy <= 0.0) return std::nullopt;
-  const double ratio = dz / (d_xy * tan_half_v);
+  if (dz > 0.0 && !(tan_v > 0.0)) return std::nullopt;
+  const double ratio = dz > 0.0 ? dz / (d_xy * tan_v) : 0.0;
   if (ratio > 1.0) return std::nullopt;
   return ratio <= cos_half_h ? half_h_rad
                              : std::acos(ratio);  // acos(ratio) >= h/2 iff ratio <= cos
@@ -115,7 +127,7 @@ VisibilityEvaluator::VisibilityEvaluator(const OccupancyGrid& grid,
                                          const ViewpointOptions& options)
     : grid_(grid),
       aerial_sensor_(aerial_sensor),
-      terrestrial_sensor_(vehicle::for_modality(aerial_sensor, vehicle::Modality::kTerrestrial)),
+      terrestrial_sensor_(terrestrial_view(aerial_sensor, options.terrestrial_fov_upper_half)),
       aerial_fov_(aerial_sensor_),
       terrestrial_fov_(terrestrial_sensor_),
       options_(options) {

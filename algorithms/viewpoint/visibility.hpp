@@ -60,15 +60,18 @@ struct FovGeometry {
   bool all_yaws;      ///< spherical with h >= 360 deg: every yaw
   double half_h_rad;  ///< h/2, at most pi
   double cos_half_h;
-  double tan_half_v;
+  double tan_up;      ///< tan of the FoV's upper elevation, centre + v/2
+  double tan_down;    ///< tan of minus its lower elevation, v/2 - centre (0: nothing below level)
 };
 
 /// The FoV test for one offset (target - sensor, world frame, m) of a level sensor (no roll,
 /// no pitch; sensor frame x forward, z up), range not included: the half width of the yaw
-/// window, or nullopt if no yaw puts the offset inside the FoV.
-/// Pinhole (depth camera): inside iff |lateral| <= forward tan(h/2) and |dz| <= forward
-/// tan(v/2), i.e. |yaw - az| <= min(h/2, acos(|dz| / (d_xy tan(v/2)))). Spherical (LiDAR,
-/// Livox): |elevation| <= v/2 and |yaw - az| <= h/2 (any yaw for h >= 360 deg).
+/// window, or nullopt if no yaw puts the offset inside the FoV. The vertical FoV spans
+/// elevations [c - v/2, c + v/2] (c = v_center_deg; tan_down, tan_up below).
+/// Pinhole (depth camera): inside iff |lateral| <= forward tan(h/2) and -forward tan_down <= dz
+/// <= forward tan_up, i.e. |yaw - az| <= min(h/2, acos(dz / (d_xy tan_up))) above the sensor
+/// (acos(-dz / (d_xy tan_down)) below). Spherical (LiDAR, Livox): elevation within the span and
+/// |yaw - az| <= h/2 (any yaw for h >= 360 deg).
 [[nodiscard]] std::optional<double> fov_yaw_half_width(const vehicle::SensorModel& sensor,
                                                        const Eigen::Vector3d& offset);
 
@@ -91,7 +94,7 @@ struct ViewpointCoverage {
 class VisibilityEvaluator {
  public:
   /// `aerial_sensor` is the full sensor model; the terrestrial one is
-  /// vehicle::for_modality(aerial_sensor, kTerrestrial) (Supp. 10: vertical FoV halved).
+  /// vehicle::planning_fov(aerial_sensor, kTerrestrial) (Supp. 10: the upper half).
   /// `grid` must outlive the evaluator. Throws std::invalid_argument for options that fail
   /// ViewpointOptions::validate or a sensor without a positive range.
   VisibilityEvaluator(const OccupancyGrid& grid, const vehicle::SensorModel& aerial_sensor,

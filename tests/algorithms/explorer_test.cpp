@@ -47,9 +47,7 @@ ScriptedRun run_scripted(Explorer& explorer, const test::BoxWorld& world,
   for (double t = 0.0; t < t_max; t += kDt) {
     robot.t = t;
     robot.sensor_position = robot.body_position + Eigen::Vector3d(0, 0, vp.sensor_mount_z_m());
-    explorer.observe(world.scan(test::sensor_pose(robot.sensor_position, robot.yaw),
-                                vehicle::for_modality(sensor, robot.modality)),
-                     robot.modality);
+    explorer.observe(world.scan(test::sensor_pose(robot.sensor_position, robot.yaw), sensor), robot.modality);
     if (explorer.returning() && robot.modality == Modality::kTerrestrial &&
         (robot.sensor_position - explorer.home_sensor()).norm() < 0.35) {
       run.home = true;
@@ -57,7 +55,7 @@ ScriptedRun run_scripted(Explorer& explorer, const test::BoxWorld& world,
     }
     for (auto& d : explorer.tick(robot)) run.decisions.push_back(std::move(d));
     const TrajectorySample sp = explorer.setpoint(t + kDt);
-    robot.body_position = sp.position + nudge(t);
+    robot.body_position = sp.position + nudge(t, sp);
     robot.body_velocity = sp.velocity;
     robot.yaw = sp.yaw;
     // As the vehicle's phases: a take-off is aerial at once, a landing stays aerial until the
@@ -89,7 +87,7 @@ ScriptedRun run_scripted(Explorer& explorer, const test::BoxWorld& world,
                          const vehicle::SensorModel& sensor, const vehicle::VehicleParams& vp,
                          const Budget& total, double t_max) {
   return run_scripted(explorer, world, sensor, vp, total, t_max,
-                      [](double) { return Eigen::Vector3d::Zero(); });
+                      [](double, const TrajectorySample&) { return Eigen::Vector3d(Eigen::Vector3d::Zero()); });
 }
 
 const Eigen::Vector3d kHomeFloor(1.0, 1.0, 0.0);
@@ -148,13 +146,19 @@ TEST(ExplorerTest, TrackingThatDivergesIsReplannedAtOnce) {
   const vehicle::VehicleParams vp;
   const Budget total{3000, 900};
   Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total, "bm-mcts", 1);
-  // At t = 5 s the robot is pushed 1.5 m sideways for one tick (a collision).
-  const ScriptedRun run = run_scripted(explorer, world, sensor, vp, total, 8.0, [](double t) {
-    return std::abs(t - 5.0) < 0.05 ? Eigen::Vector3d(0, 1.5, 0) : Eigen::Vector3d::Zero();
-  });
+  // The first time the robot drives after t = 2 s it is pushed 1.5 m sideways for one tick
+  // (a collision): the next tick replans from where it is.
+  double pushed_at = -1.0;
+  const ScriptedRun run = run_scripted(explorer, world, sensor, vp, total, 12.0,
+                                       [&](double t, const TrajectorySample& sp) -> Eigen::Vector3d {
+                                         if (pushed_at >= 0.0 || t < 2.0 || sp.velocity.norm() < 0.1) return Eigen::Vector3d::Zero();
+                                         pushed_at = t;
+                                         return Eigen::Vector3d(0, 1.5, 0);
+                                       });
+  ASSERT_GE(pushed_at, 0.0) << "the robot never drove";
   bool replanned = false;
   for (const auto& d : run.decisions)
-    replanned = replanned || (d.trigger == ReplanTrigger::kDiverged && std::abs(d.t - 5.1) < 0.06);
+    replanned = replanned || (d.trigger == ReplanTrigger::kDiverged && std::abs(d.t - (pushed_at + kDt)) < 0.06);
   EXPECT_TRUE(replanned);
   EXPECT_GE(explorer.divergences(), 1);
 }
@@ -199,7 +203,7 @@ TEST(ExplorerTest, TheReturnRuleBringsABudgetBlindPlannerHomeAndSaysSo) {
   const vehicle::VehicleParams vp;
   const Budget total{3000, 30};  // time binds: 30 s
   Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total,
-                    std::make_unique<FarthestPlanner>(), ModalitySet::kBimodal);
+                    std::make_unique<FarthestPlanner>(), PlannerTraits{});
   const ScriptedRun run = run_scripted(explorer, world, sensor, vp, total, 60);
   int rule = 0;
   for (const auto& d : run.decisions) {
@@ -216,6 +220,22 @@ TEST(ExplorerTest, TheReturnRuleBringsABudgetBlindPlannerHomeAndSaysSo) {
   EXPECT_EQ(explorer.exit_reason(), "budget_return");
   EXPECT_TRUE(run.home);
   EXPECT_GE(run.remaining.time_s, 0.0) << "home only after the time budget";
+}
+
+// FUEL plans without budgets (PlannerTraits::budget_aware = false): the explorer's return rule
+// leaves it alone, so it is still exploring when the time is spent (the episode ends it there).
+TEST(ExplorerTest, ABudgetUnawarePlannerIsNotBroughtHomeByTheReturnRule) {
+  const auto world = test::small_office();
+  const auto sensor = vehicle::sensor_by_name("depth");
+  const vehicle::VehicleParams vp;
+  const Budget total{3000, 30};
+  Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total, std::make_unique<FarthestPlanner>(),
+                    PlannerTraits{.budget_aware = false});
+  EXPECT_FALSE(explorer.budget_aware());
+  const ScriptedRun run = run_scripted(explorer, world, sensor, vp, total, 40);
+  for (const auto& d : run.decisions) EXPECT_NE(d.decided_by, DecidedBy::kReturnRule) << "at t = " << d.t;
+  EXPECT_FALSE(explorer.returning());
+  EXPECT_LT(run.remaining.time_s, 0.0);
 }
 
 // A planner that always picks an aerial viewpoint when one is offered, for a vehicle whose
@@ -263,7 +283,7 @@ TEST(ExplorerTest, AGoalTheMotionCannotReachIsGivenUpAndNeverOfferedAgain) {
   AerialFirstPlanner* planner = owned.get();
   ExplorerOptions o;
   Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total, std::move(owned),
-                    ModalitySet::kTerrestrialOnly, o);
+                    PlannerTraits{.modalities = ModalitySet::kTerrestrialOnly}, o);
   const ScriptedRun run = run_scripted(explorer, world, sensor, vp, total, 20);
   ASSERT_GE(planner->chosen.size(), 2u);
   // Each aerial goal fails (goal_blocked) and is chosen once only.

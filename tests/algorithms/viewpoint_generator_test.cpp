@@ -230,10 +230,14 @@ TEST(ViewpointGeneratorTest, ClusterOnAnUnreachablePlatformGetsNoTerrestrialView
 
 TEST(ViewpointGeneratorTest, PlatformLargeEnoughToBeGroundGetsTerrestrialViewpointsOnIt) {
   // The same scene with a 1.6 x 1.6 m top: a ground segment, so the vehicle may land there and
-  // roll; its terrestrial viewpoints sit 0.25 m above the top.
+  // roll; its terrestrial viewpoints sit 0.25 m above the top. (The cluster lies below their
+  // sensor: with the planner's upper-half FoV they would see none of it, so this eligibility
+  // test uses the half about the horizon.)
   const ExploredScene s = pillar_scene(1.6);
   const FrontierCluster& cluster = s.cluster_at({3.05, 3.05, 1.55});
-  const ViewpointGenerator gen(s.grid, s.world, vehicle::sensor_by_name("depth"));
+  ViewpointOptions o;
+  o.terrestrial_fov_upper_half = false;
+  const ViewpointGenerator gen(s.grid, s.world, vehicle::sensor_by_name("depth"), o);
   const ViewpointGroup g = gen.generate(cluster);
   ASSERT_FALSE(g.hs.empty());
   EXPECT_EQ(g.hs.front().modality, Modality::kTerrestrial);

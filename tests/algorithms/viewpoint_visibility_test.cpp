@@ -54,14 +54,20 @@ TEST(FovTest, DepthCameraVerticalEdgeFollowsTheImagePlane) {
   EXPECT_FALSE(fov_yaw_half_width(depth, Vector3d(0, 0, 1)).has_value());
 }
 
-TEST(FovTest, TerrestrialModalityHalvesTheVerticalFov) {
+// Supp. 10 as paper-gaps reads it: rolling, the planner counts the upper half of the FoV only
+// (the lower half sees the nearby floor).
+TEST(FovTest, TerrestrialPlanningFovIsTheUpperHalf) {
   const vehicle::SensorModel aerial = vehicle::sensor_by_name("depth");
-  const vehicle::SensorModel rolling = vehicle::for_modality(aerial, Modality::kTerrestrial);
+  const vehicle::SensorModel rolling = vehicle::planning_fov(aerial, Modality::kTerrestrial);
   const Vector3d at_20_deg = offset_at(0, 2.0, 2.0 * std::tan(20.0 * kDeg));
   EXPECT_TRUE(in_field_of_view(aerial, at_20_deg, 0.0));
-  EXPECT_FALSE(in_field_of_view(rolling, at_20_deg, 0.0));
-  EXPECT_TRUE(in_field_of_view(rolling, offset_at(0, 2.0, 2.0 * std::tan(14.9 * kDeg)), 0.0));
-  EXPECT_FALSE(in_field_of_view(rolling, offset_at(0, 2.0, 2.0 * std::tan(15.1 * kDeg)), 0.0));
+  EXPECT_TRUE(in_field_of_view(rolling, at_20_deg, 0.0));
+  EXPECT_TRUE(in_field_of_view(rolling, offset_at(0, 2.0, 2.0 * std::tan(29.9 * kDeg)), 0.0));
+  EXPECT_FALSE(in_field_of_view(rolling, offset_at(0, 2.0, 2.0 * std::tan(30.1 * kDeg)), 0.0));
+  const Vector3d below = offset_at(0, 2.0, -2.0 * std::tan(5.0 * kDeg));
+  EXPECT_TRUE(in_field_of_view(aerial, below, 0.0));
+  EXPECT_FALSE(in_field_of_view(rolling, below, 0.0));
+  EXPECT_TRUE(in_field_of_view(rolling, offset_at(0, 2.0, 0.0), 0.0));  // the horizon itself
   // Horizontal FoV kept.
   EXPECT_TRUE(in_field_of_view(rolling, offset_at(44.9, 2.0, 0.0), 0.0));
   EXPECT_FALSE(in_field_of_view(rolling, offset_at(45.1, 2.0, 0.0), 0.0));
@@ -87,8 +93,9 @@ TEST(FovTest, YawWindowAgreesWithTheCameraFrameTestOnRandomOffsets) {
   std::uniform_real_distribution<double> u(-3.0, 3.0), yaw_u(-std::numbers::pi, std::numbers::pi);
   for (const char* name : {"depth", "livox"}) {
     for (Modality m : {Modality::kAerial, Modality::kTerrestrial}) {
-      const vehicle::SensorModel s = vehicle::for_modality(vehicle::sensor_by_name(name), m);
-      const double th = std::tan(0.5 * s.h_fov_deg * kDeg), tv = std::tan(0.5 * s.v_fov_deg * kDeg);
+      const vehicle::SensorModel s = vehicle::planning_fov(vehicle::sensor_by_name(name), m);
+      const double lo = (s.v_center_deg - 0.5 * s.v_fov_deg) * kDeg, hi = (s.v_center_deg + 0.5 * s.v_fov_deg) * kDeg;
+      const double th = std::tan(0.5 * s.h_fov_deg * kDeg), t_lo = std::tan(lo), t_hi = std::tan(hi);
       int checked = 0;
       for (int i = 0; i < 20000; ++i) {
         const Vector3d o(u(rng), u(rng), u(rng));
@@ -98,15 +105,13 @@ TEST(FovTest, YawWindowAgreesWithTheCameraFrameTestOnRandomOffsets) {
         bool expected;
         double margin;
         if (s.projection == vehicle::Projection::kPinhole) {
-          expected = fwd > 0 && std::abs(lat) <= fwd * th && std::abs(o.z()) <= fwd * tv;
-          margin =
-              std::min(std::abs(std::abs(lat) - fwd * th), std::abs(std::abs(o.z()) - fwd * tv));
+          expected = fwd > 0 && std::abs(lat) <= fwd * th && o.z() >= fwd * t_lo && o.z() <= fwd * t_hi;
+          margin = std::min({std::abs(std::abs(lat) - fwd * th), std::abs(o.z() - fwd * t_lo),
+                             std::abs(o.z() - fwd * t_hi)});
         } else {
           const double az = std::atan2(lat, fwd), el = std::atan2(o.z(), std::hypot(fwd, lat));
-          expected =
-              std::abs(az) <= 0.5 * s.h_fov_deg * kDeg && std::abs(el) <= 0.5 * s.v_fov_deg * kDeg;
-          margin = std::min(std::abs(std::abs(az) - 0.5 * s.h_fov_deg * kDeg),
-                            std::abs(std::abs(el) - 0.5 * s.v_fov_deg * kDeg));
+          expected = std::abs(az) <= 0.5 * s.h_fov_deg * kDeg && el >= lo && el <= hi;
+          margin = std::min({std::abs(std::abs(az) - 0.5 * s.h_fov_deg * kDeg), std::abs(el - lo), std::abs(el - hi)});
         }
         if (margin < 1e-6) continue;  // on an edge: either answer is right
         ++checked;
@@ -185,12 +190,19 @@ TEST(VisibilityTest, IgEqualsTheHandCountedVisibleCells) {
   EXPECT_NEAR(aerial.viewpoint.yaw_rad, 0.0, 1e-12);  // ties go to the reference yaw
   EXPECT_EQ(aerial.viewpoint.modality, Modality::kAerial);
 
-  // Terrestrial at the same position: the halved vertical FoV loses the steep cells.
+  // Terrestrial at the same position: the upper half of the FoV (paper-gaps) still holds the
+  // level row and the steep cells (22 deg up), the half about the horizon (+-15 deg) loses them.
   const ViewpointCoverage rolling = eval.evaluate(s.v, Modality::kTerrestrial, targets, 0.0);
+  EXPECT_EQ(rolling.viewpoint.ig, 6);
+  EXPECT_EQ(seen_cells(rolling, targets), expected);
+  ViewpointOptions centred = options;
+  centred.terrestrial_fov_upper_half = false;
+  const VisibilityEvaluator eval_centred(s.grid, vehicle::sensor_by_name("depth"), centred);
+  const ViewpointCoverage level = eval_centred.evaluate(s.v, Modality::kTerrestrial, targets, 0.0);
   std::vector<std::int32_t> row = s.visible;
   std::sort(row.begin(), row.end());
-  EXPECT_EQ(rolling.viewpoint.ig, 4);
-  EXPECT_EQ(seen_cells(rolling, targets), row);
+  EXPECT_EQ(level.viewpoint.ig, 4);
+  EXPECT_EQ(seen_cells(level, targets), row);
 }
 
 TEST(VisibilityTest, YawIsOptimisedAwayFromABadReference) {

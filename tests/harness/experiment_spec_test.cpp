@@ -103,7 +103,7 @@ TEST(ExperimentSpecTest, BadInputNamesTheKey) {
 TEST(ExperimentSpecTest, EveryShippedSpecLoads) {
   const std::filesystem::path root(TABV_SOURCE_DIR);
   int loaded = 0;
-  for (const auto& folder : {root / "harness/experiments", root / "harness/experiments/reproduce",
+  for (const auto& folder : {root / "harness/experiments", root / "harness/experiments/reproduce", root / "harness/experiments/large_house",
                              root / "tests/bench/sweep"})
     for (const auto& e : std::filesystem::directory_iterator(folder)) {
       if (e.path().extension() != ".toml") continue;

@@ -26,7 +26,7 @@ TEST_P(HomePlan, HomeIsGroundAndPlannableAfterThePadAndOneScan) {
   const Eigen::Vector3d home_sensor = scene.home + Eigen::Vector3d(0, 0, params.sensor_height_ground_m);
   algorithms::ExplorationStack stack(scene.bounds(), sensor.model, home_sensor);
   (void)stack.assume_known_pad(scene.home, 1.0, 1.0);
-  (void)stack.integrate(engine->scan(tabv.sensor_pose(), vehicle::for_modality(sensor.model, tabv.modality())));
+  (void)stack.integrate(engine->scan(tabv.sensor_pose(), sensor.model));
 
   const auto under = stack.ground().ground_cell_below(home_sensor);
   ASSERT_TRUE(under.has_value()) << "no ground cell under home " << home_sensor.transpose();

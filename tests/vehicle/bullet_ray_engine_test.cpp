@@ -92,7 +92,7 @@ TEST(BulletRayEngineTest, ScansMatchAnalyticBoxDistancesFromManyPoses) {
                                      pose({3.7, 3.1, 2.6}, 135, 15, -30)};
   for (const char* name : {"depth", "lidar", "livox"}) {
     for (const Modality mod : {Modality::kAerial, Modality::kTerrestrial}) {
-      const SensorModel model = for_modality(sensor_by_name(name), mod);
+      const SensorModel model = planning_fov(sensor_by_name(name), mod);
       for (const auto& p : poses) expect_matches_box(engine.scan(p, model), model);
     }
   }
@@ -257,7 +257,7 @@ TEST(BulletRayEngineTest, AlternatingModelsUseTheRightRays) {
   const scenarios::World world(test::box_room(kLo, kHi));
   BulletRayEngine engine(world);
   const SensorModel air = sensor_by_name("depth");
-  const SensorModel ground = for_modality(air, Modality::kTerrestrial);
+  const SensorModel ground = planning_fov(air, Modality::kTerrestrial);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(engine.scan(pose({2, 2, 1}, 0), air).size(), 56u * 38u);
     const Scan g = engine.scan(pose({2, 2, 1}, 0), ground);

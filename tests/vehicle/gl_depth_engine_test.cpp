@@ -67,12 +67,12 @@ TEST(GlDepthEngineTest, RangeIsASphereNotAPlane) {
   EXPECT_GT(misses, 100);
 }
 
-/// The three sensors of sensor_by_name, aerial and ground (for_modality) variants.
+/// The three sensors of sensor_by_name, aerial and ground (planning_fov) variants.
 std::vector<SensorModel> every_sensor() {
   std::vector<SensorModel> out;
   for (const char* name : {"depth", "lidar", "livox"}) {
     out.push_back(sensor_by_name(name));
-    out.push_back(for_modality(out.back(), Modality::kTerrestrial));
+    out.push_back(planning_fov(out.back(), Modality::kTerrestrial));
   }
   return out;
 }
@@ -188,7 +188,7 @@ TEST(GlDepthEngineTest, SwitchesBetweenModalityModelsAndResolutions) {
   fine.columns = 160;
   fine.rows = 120;
   fine.max_range_m = 10.0;
-  const SensorModel ground = for_modality(aerial, Modality::kTerrestrial);
+  const SensorModel ground = planning_fov(aerial, Modality::kTerrestrial);
   const Eigen::Isometry3d p = pose({0.5, 1.5, 1.25}, 0);  // 3.5 m from the far wall
   for (const SensorModel* m :
        std::vector<const SensorModel*>{&aerial, &ground, &fine, &aerial, &ground}) {

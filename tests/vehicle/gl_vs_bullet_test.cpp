@@ -49,11 +49,11 @@ std::vector<SensorModel> pinhole_models() {
   SensorModel fine = aerial;
   fine.columns = 160;
   fine.rows = 120;
-  return {aerial, for_modality(aerial, Modality::kTerrestrial), fine};
+  return {aerial, planning_fov(aerial, Modality::kTerrestrial), fine};
 }
 std::vector<SensorModel> lidar_models(const char* name) {
   const SensorModel aerial = sensor_by_name(name);
-  return {aerial, for_modality(aerial, Modality::kTerrestrial)};
+  return {aerial, planning_fov(aerial, Modality::kTerrestrial)};
 }
 
 void expect_engines_agree(const TriangleMesh& mesh, std::vector<Eigen::Isometry3d> poses,

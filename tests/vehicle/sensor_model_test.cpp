@@ -77,27 +77,28 @@ TEST(SensorModelTest, MatchedRaysAreTheFewestWithinOneVoxelAtMaxRange) {
   EXPECT_EQ(rays_matched_to_voxel(180.0 / std::numbers::pi, 1.0, 0.1, false), 11);
 }
 
-TEST(SensorModelTest, TerrestrialModalityHalvesTheVerticalFovAndKeepsTheStep) {
+TEST(SensorModelTest, PlanningFovWhileRollingIsTheUpperHalfAtTheSameStep) {
   for (const char* name : {"depth", "lidar", "livox"}) {
     const SensorModel air = sensor_by_name(name);
-    EXPECT_EQ(for_modality(air, Modality::kAerial), air) << name;
-    const SensorModel ground = for_modality(air, Modality::kTerrestrial);
+    EXPECT_EQ(planning_fov(air, Modality::kAerial), air) << name;
+    const SensorModel ground = planning_fov(air, Modality::kTerrestrial);
     EXPECT_DOUBLE_EQ(ground.v_fov_deg, air.v_fov_deg / 2.0) << name;
+    EXPECT_DOUBLE_EQ(ground.v_center_deg, air.v_fov_deg / 4.0) << name;  // [0, +v/2]
     EXPECT_DOUBLE_EQ(ground.h_fov_deg, air.h_fov_deg) << name;
     EXPECT_EQ(ground.columns, air.columns) << name;
     EXPECT_DOUBLE_EQ(ground.max_range_m, air.max_range_m) << name;
     EXPECT_EQ(ground.projection, air.projection) << name;
   }
   // Depth: 38 rows over 60 deg -> 19 rows over 30 deg (same pixel pitch).
-  EXPECT_EQ(for_modality(sensor_by_name("depth"), Modality::kTerrestrial).rows, 19);
+  EXPECT_EQ(planning_fov(sensor_by_name("depth"), Modality::kTerrestrial).rows, 19);
   // LiDAR: 49 rows = 48 steps of 1.25 deg -> 25 rows = 24 steps of 1.25 deg.
-  EXPECT_EQ(for_modality(sensor_by_name("lidar"), Modality::kTerrestrial).rows, 25);
+  EXPECT_EQ(planning_fov(sensor_by_name("lidar"), Modality::kTerrestrial).rows, 25);
 }
 
 TEST(SensorModelTest, AllRayDirectionsAreUnitVectorsInRowMajorCount) {
   for (const char* name : {"depth", "lidar", "livox"}) {
     for (const Modality mod : {Modality::kAerial, Modality::kTerrestrial}) {
-      const SensorModel m = for_modality(sensor_by_name(name), mod);
+      const SensorModel m = planning_fov(sensor_by_name(name), mod);
       const auto dirs = ray_directions(m);
       ASSERT_EQ(dirs.size(), static_cast<std::size_t>(m.ray_count())) << name;
       for (const auto& d : dirs) EXPECT_NEAR(d.norm(), 1.0f, 1e-6f) << name;
@@ -175,10 +176,17 @@ TEST(SensorModelTest, LivoxColumnsRunFromLeftToRightEdge) {
   EXPECT_NEAR(elevation_deg(dirs.back()), -30.0, 1e-4);
 }
 
-TEST(SensorModelTest, TerrestrialDepthTopRowIsHalfAPixelBelowFifteenDegrees) {
-  const SensorModel m = for_modality(sensor_by_name("depth"), Modality::kTerrestrial);
+TEST(SensorModelTest, UpperHalfDepthRowsSpanTheHorizonToThirtyDegrees) {
+  const SensorModel m = planning_fov(sensor_by_name("depth"), Modality::kTerrestrial);
   const auto dirs = ray_directions(m);
-  EXPECT_NEAR(dirs.front().z() / dirs.front().x(), std::tan(15 * kDeg) * (1.0 - 1.0 / 19.0), 1e-6);
+  // 19 rows from tan(30 deg) down to tan(0): the top row's centre half a row below the top.
+  EXPECT_NEAR(dirs.front().z() / dirs.front().x(), std::tan(30 * kDeg) * (1.0 - 0.5 / 19.0), 1e-6);
+  EXPECT_NEAR(dirs.back().z() / dirs.back().x(), std::tan(30 * kDeg) * (0.5 / 19.0), 1e-6);
+  // Spherical: elevations 30 deg down to 0 exactly.
+  const SensorModel l = planning_fov(sensor_by_name("lidar"), Modality::kTerrestrial);
+  const auto ld = ray_directions(l);
+  EXPECT_NEAR(elevation_deg(ld.front()), 30.0, 1e-4);
+  EXPECT_NEAR(elevation_deg(ld.back()), 0.0, 1e-4);
 }
 
 TEST(SensorModelTest, RejectsModelsWithoutRays) {
