@@ -9,6 +9,7 @@
 
 #include "algorithms/planner/planner_registry.hpp"
 #include "harness/coverage_meter.hpp"
+#include "harness/preset_follower.hpp"
 #include "harness/sensor_engines.hpp"
 #include "scenarios/input_error.hpp"
 #include "scenarios/scene_loader.hpp"
@@ -34,42 +35,6 @@ double percentile(std::vector<double> v, double q) {
   const auto hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
-
-// Follows the scene's preset path (Fig. 8(c), Supp. 8.3) at a constant speed: a carrot moving
-// along the polyline; the explorer is off meanwhile.
-class PresetFollower {
- public:
-  PresetFollower(std::vector<Eigen::Vector3d> points, Modality mode, double speed)
-      : points_(std::move(points)), mode_(mode), speed_(speed) {
-    for (std::size_t i = 1; i < points_.size(); ++i)
-      length_ += (points_[i] - points_[i - 1]).norm();
-  }
-  [[nodiscard]] bool done(double t) const { return t * speed_ >= length_ + 1.0; }
-  [[nodiscard]] vehicle::Command command(double t) const {
-    double s = std::min(t * speed_, length_);
-    for (std::size_t i = 1; i < points_.size(); ++i) {
-      const Eigen::Vector3d d = points_[i] - points_[i - 1];
-      const double len = d.norm();
-      if (s <= len || i + 1 == points_.size()) {
-        vehicle::Command c;
-        c.mode = mode_;
-        c.position = points_[i - 1] + d * (len > 0 ? std::min(1.0, s / len) : 0.0);
-        c.velocity = (t * speed_ < length_ && len > 0) ? Eigen::Vector3d(d / len * speed_)
-                                                       : Eigen::Vector3d::Zero();
-        c.yaw = std::atan2(d.y(), d.x());
-        return c;
-      }
-      s -= len;
-    }
-    return vehicle::Command::hold(mode_, points_.back(), 0.0);
-  }
-
- private:
-  std::vector<Eigen::Vector3d> points_;
-  Modality mode_;
-  double speed_;
-  double length_ = 0;
-};
 
 vehicle::Command command_of(const algorithms::TrajectorySample& sp) {
   vehicle::Command c;
@@ -232,18 +197,7 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     const auto status = tabv.step(command);
     lap(stages.physics_s);
     ++step;
-    if (budget_running) {
-      const auto s = tabv.state();
-      const double speed = s.body.linear_velocity.norm();
-      EpisodeMotionMetrics& mm = result.motion;
-      if (s.modality == Modality::kTerrestrial) {
-        if (speed >= 0.05) mm.ground_drive_s += dt;
-        else if (std::abs(s.body.angular_velocity.z()) > 0.1) mm.ground_turn_s += dt;
-        mm.ground_distance_m += speed * dt;
-      } else {
-        mm.air_distance_m += speed * dt;
-      }
-    }
+    if (budget_running) result.motion.add(tabv.state(), dt);
     if (status != vehicle::VehicleStatus::kOk) {
       error = tabv.meter().status_message;
       end_reason = "error";

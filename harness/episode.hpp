@@ -51,6 +51,18 @@ struct EpisodeMotionMetrics {
   double ground_turn_s = 0;        ///< rolling slower than that while turning faster than 0.1 rad/s
   double ground_distance_m = 0;    ///< rolled
   double air_distance_m = 0;       ///< flown
+
+  /// Accounts one physics step of `dt` s ending in `state`.
+  void add(const vehicle::VehicleState& state, double dt) {
+    const double speed = state.body.linear_velocity.norm();
+    if (state.modality == vehicle::Modality::kAerial) {
+      air_distance_m += speed * dt;
+      return;
+    }
+    if (speed >= 0.05) ground_drive_s += dt;
+    else if (std::abs(state.body.angular_velocity.z()) > 0.1) ground_turn_s += dt;
+    ground_distance_m += speed * dt;
+  }
 };
 
 struct EpisodeResult {

@@ -19,6 +19,14 @@ struct ReplanOptions {
   /// i) "more than half of the goal cluster is covered": the fraction of the goal cluster's
   /// cells (at the decision) that are no longer frontier cells.
   double goal_covered_fraction = 0.5;
+  /// ... counted only this long after the decision, sim s (not in the paper; FUEL's
+  /// replan_thresh2 is 0.5 s). Chosen 2 s: a cluster next to the robot is half seen by the
+  /// next scans anyway, and trigger i) at once made decisions every 0.1-0.2 s that abandoned
+  /// 50-73% of their goals on large_two_story. Measured against 0 s, bm-mcts, 3 seeds on each
+  /// of large_two_story E800/T100 and E300/T400, two_story_house E1000/T600, office_partition
+  /// E300/T200 (12 pairs): coverage +0.038 (95% CI +-0.036), 10 of 12 pairs higher; 1 s: +0.020
+  /// +-0.036; trigger i) off: +0.034 +-0.040 (2026-12-16).
+  double goal_covered_min_s = 2.0;
   /// iii) "a predefined time interval" (not given): replan at least this often, sim s
   /// (chosen: 3 s, a few decisions per room at v_A = 1 m/s).
   double interval_s = 3.0;
@@ -38,6 +46,7 @@ struct ReplanOptions {
   template <class Visitor>
   void visit(Visitor&& v) {
     v("goal_covered_fraction", goal_covered_fraction, "Supp. 4 i (\"more than half\")");
+    v("goal_covered_min_s", goal_covered_min_s, "FUEL's replan_thresh2 (not in the paper): trigger i) only after this, s");
     v("interval_s", interval_s, "Supp. 4 iii (interval not given; chosen 3 s)");
     v("retry_interval_s", retry_interval_s, "chosen: retry after a decision without trajectory");
     v("divergence_m", divergence_m, "chosen: replan when tracking diverges (issue 5)");

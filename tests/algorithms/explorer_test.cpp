@@ -146,12 +146,12 @@ TEST(ExplorerTest, TrackingThatDivergesIsReplannedAtOnce) {
   const vehicle::VehicleParams vp;
   const Budget total{3000, 900};
   Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total, "bm-mcts", 1);
-  // The first time the robot drives after t = 2 s it is pushed 1.5 m sideways for one tick
+  // The first time the robot moves horizontally after t = 2 s it is pushed 1.5 m sideways for one tick
   // (a collision): the next tick replans from where it is.
   double pushed_at = -1.0;
   const ScriptedRun run = run_scripted(explorer, world, sensor, vp, total, 12.0,
                                        [&](double t, const TrajectorySample& sp) -> Eigen::Vector3d {
-                                         if (pushed_at >= 0.0 || t < 2.0 || sp.velocity.norm() < 0.1) return Eigen::Vector3d::Zero();
+                                         if (pushed_at >= 0.0 || t < 2.0 || sp.velocity.head<2>().norm() < 0.1) return Eigen::Vector3d::Zero();
                                          pushed_at = t;
                                          return Eigen::Vector3d(0, 1.5, 0);
                                        });

@@ -7,7 +7,8 @@ namespace tabv::algorithms {
 namespace {
 
 TEST(ReplanningTest, TriggersInTheOrderOfSupp4) {
-  const ReplanOptions o;  // > 50% covered, 3 s interval, 1 s retry
+  ReplanOptions o;  // > 50% covered, 3 s interval, 1 s retry
+  o.goal_covered_min_s = 0.0;
   TriggerInputs in;
   in.has_trajectory = true;
   EXPECT_EQ(replan_trigger(in, o), std::nullopt);
@@ -46,6 +47,18 @@ TEST(ReplanningTest, WithoutATrajectoryTheRetryIntervalApplies) {
   EXPECT_EQ(replan_trigger(in, o), std::nullopt);
   in.since_decision_s = 1.0;
   EXPECT_EQ(replan_trigger(in, o), ReplanTrigger::kInterval);
+}
+
+TEST(ReplanningTest, ACoveredGoalCountsOnlyAfterTheMinimumTime) {
+  ReplanOptions o;
+  o.goal_covered_min_s = 1.0;
+  TriggerInputs in;
+  in.has_trajectory = true;
+  in.goal_covered_fraction = 0.9;
+  in.since_decision_s = 0.5;
+  EXPECT_EQ(replan_trigger(in, o), std::nullopt);
+  in.since_decision_s = 1.0;
+  EXPECT_EQ(replan_trigger(in, o), ReplanTrigger::kGoalCovered);
 }
 
 TEST(ReplanningTest, TheBudgetCheckComesLast) {
