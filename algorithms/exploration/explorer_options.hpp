@@ -20,13 +20,13 @@ struct ReplanOptions {
   /// cells (at the decision) that are no longer frontier cells.
   double goal_covered_fraction = 0.5;
   /// ... counted only this long after the decision, sim s (not in the paper; FUEL's
-  /// replan_thresh2 is 0.5 s). Chosen 2 s: a cluster next to the robot is half seen by the
-  /// next scans anyway, and trigger i) at once made decisions every 0.1-0.2 s that abandoned
-  /// 50-73% of their goals on large_two_story. Measured against 0 s, bm-mcts, 3 seeds on each
-  /// of large_two_story E800/T100 and E300/T400, two_story_house E1000/T600, office_partition
-  /// E300/T200 (12 pairs): coverage +0.038 (95% CI +-0.036), 10 of 12 pairs higher; 1 s: +0.020
-  /// +-0.036; trigger i) off: +0.034 +-0.040 (2026-12-16).
-  double goal_covered_min_s = 2.0;
+  /// replan_thresh2 is 0.5 s). Default 0, the paper's rule. Measured 2026-12-16: with the 360 deg
+  /// LiDAR the trigger fires every 0.1-0.2 s and abandons 50-73% of bm-mcts's goals on
+  /// large_two_story; 2 s raised bm-mcts's coverage by +0.038 (95% CI +-0.036, 12 seed pairs
+  /// over four scene/budget cells) but cost fuel 0.12 on large_two_story (0.387 -> 0.266 at
+  /// E300/T400, 0.651 -> 0.544 at E800/T100), so it is no shared default: each planner should
+  /// replan by its own method's rule (FUEL's FSM), which the explorer does not have yet.
+  double goal_covered_min_s = 0.0;
   /// iii) "a predefined time interval" (not given): replan at least this often, sim s
   /// (chosen: 3 s, a few decisions per room at v_A = 1 m/s).
   double interval_s = 3.0;
