@@ -58,7 +58,7 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
   if (p.iterations < 0)
     throw scenarios::InputError("command line", "--iterations", "must be positive");
   try {
-    (void)algorithms::planner_modalities(p.planner);
+    (void)algorithms::planner_traits(p.planner);
   } catch (const std::invalid_argument& e) {
     throw scenarios::InputError("command line", "--planner", e.what());
   }
@@ -138,7 +138,8 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
   };
 
   vehicle::SensorModel halved_model = vehicle::planning_fov(sensor.model, Modality::kTerrestrial);
-  halved_model.v_center_deg = sensor.model.v_center_deg;  // the withdrawn reading: about the horizon
+  halved_model.v_center_deg =
+      sensor.model.v_center_deg;  // the withdrawn reading: about the horizon
   Eigen::Isometry3d last_scan_pose = Eigen::Isometry3d::Identity();
   bool scanned = false;
   // A 360 deg LiDAR turned about its own vertical axis sees what it saw: only its tilt counts.
@@ -216,7 +217,8 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
       break;
     }
     if (budget_running && !explorer.budget_aware() && rem.time_s <= 0) {
-      end_reason = "budget_exhausted";  // FUEL explores until a resource is used up (Table 1's 100*)
+      end_reason =
+          "budget_exhausted";  // FUEL explores until a resource is used up (Table 1's 100*)
       break;
     }
     if (tabv.time_s() >= sim_limit) {

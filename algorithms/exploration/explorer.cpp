@@ -18,17 +18,13 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-}  // namespace
-
 // A viewpoint by its cluster, strategy and position (to the millimetre): the planner's index
 // into a filtered set would name another viewpoint once one before it is left out.
-Explorer::ViewpointKey Explorer::blacklist_key(int cluster_id, Strategy strategy,
-                                               const Viewpoint& v) {
+std::tuple<int, int, long, long, long> viewpoint_key(int cluster_id, Strategy strategy,
+                                                     const Viewpoint& v) {
   return {cluster_id, static_cast<int>(strategy), std::lround(v.position.x() * 1000.0),
           std::lround(v.position.y() * 1000.0), std::lround(v.position.z() * 1000.0)};
 }
-
-namespace {
 
 // The groups with every blacklisted viewpoint removed (and groups left empty dropped).
 template <class Blacklist>
@@ -42,8 +38,7 @@ std::vector<ViewpointGroup> without_blacklisted(const std::vector<ViewpointGroup
     auto filter = [&](std::vector<Viewpoint>& set, Strategy s) {
       std::vector<Viewpoint> kept;
       for (std::size_t i = 0; i < set.size(); ++i)
-        if (!blacklist.count(Explorer::blacklist_key(g.cluster_id, s, set[i])))
-          kept.push_back(set[i]);
+        if (!blacklist.count(viewpoint_key(g.cluster_id, s, set[i]))) kept.push_back(set[i]);
       set = std::move(kept);
     };
     filter(f.as, Strategy::kAerial);
@@ -110,8 +105,9 @@ std::optional<ReplanTrigger> replan_trigger(const TriggerInputs& in, const Repla
   if (in.finished && in.since_decision_s >= o.retry_interval_s) return ReplanTrigger::kInterval;
   if (in.diverged) return ReplanTrigger::kDiverged;
   if (in.switching) return std::nullopt;
-  if (in.goal_covered_fraction > o.goal_covered_fraction && in.since_decision_s >= o.goal_covered_min_s)
-    return ReplanTrigger::kGoalCovered;  // i)
+  if (in.goal_covered_fraction > o.goal_covered_fraction &&
+      in.since_decision_s >= o.goal_covered_min_s)
+    return ReplanTrigger::kGoalCovered;                                      // i)
   if (in.since_decision_s >= o.interval_s) return ReplanTrigger::kInterval;  // iii)
   if (in.budget_check_due) return ReplanTrigger::kBudgetCheck;
   return std::nullopt;
@@ -417,7 +413,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     // Only the goal's own failures rule the goal out; a start the planner cannot leave (e.g.
     // still unmapped ground under the wheels) is retried after the interval.
     if (plan.status == MotionStatus::kStartBlocked) break;
-    blacklist_.insert(blacklist_key(goal.cluster_id, goal.strategy, goal.viewpoint));
+    blacklist_.insert(viewpoint_key(goal.cluster_id, goal.strategy, goal.viewpoint));
   }
   hold_at(robot);  // every try failed: hold still and let the map grow
 }

@@ -85,7 +85,7 @@ struct DecisionRecord {
   /// The planner's own answer (kind, reason), unchanged even where the return rule overruled it.
   DecisionKind planner_kind = DecisionKind::kReturnHome;
   DecisionReason planner_reason = DecisionReason::kNoClusters;
-  std::optional<Viewpoint> goal;  ///< the goal viewpoint of a goto
+  std::optional<Viewpoint> goal;                             ///< the goal viewpoint of a goto
   Eigen::Vector3d robot_position = Eigen::Vector3d::Zero();  ///< the sensor, when deciding
   int cluster_id = -1;
   int iterations = 0, nodes = 0, clusters = 0;
@@ -146,14 +146,9 @@ class Explorer {
 
  private:
   /// A viewpoint the motion planner could not reach: left out of later decisions (until its
-  /// cluster is regrown under a new id, when it is a new viewpoint anyway).
-  using ViewpointKey = std::tuple<int, int, long, long, long>;  // cluster id, strategy, mm position
-
- public:
-  [[nodiscard]] static ViewpointKey blacklist_key(int cluster_id, Strategy strategy,
-                                                  const Viewpoint& v);
-
- private:
+  /// cluster is regrown under a new id, when it is a new viewpoint anyway). Keyed by cluster,
+  /// strategy and position to the millimetre (explorer.cpp's viewpoint_key).
+  using ViewpointKey = std::tuple<int, int, long, long, long>;
   struct WayHome {
     MotionPlan plan;
     double time_s = 0.0, energy = 0.0;
@@ -190,7 +185,7 @@ class Explorer {
   double last_decision_t_ = -1e9;
   double budget_check_t_ = 1e18;                 ///< the next decision must come by then (decide())
   std::optional<FrontierCluster> goal_cluster_;  ///< as it was at the decision (trigger i)
-  std::set<ViewpointKey> blacklist_;
+  std::set<ViewpointKey> blacklist_;             ///< viewpoints the motion planner could not reach
   int home_attempts_ = 0;
   int divergences_ = 0;
   ScanIntegration last_integration_;

@@ -19,34 +19,41 @@ struct Registration {
 
 // One line per planner.
 constexpr Registration kPlanners[] = {
-    {"bm-mcts", {ModalitySet::kBimodal, true},
+    {"bm-mcts",
+     {ModalitySet::kBimodal, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<BmMctsPlanner>("bm-mcts", o.common, o.bm_mcts, ModalitySet::kBimodal,
                                               o.seed);
      }},
-    {"nbv", {ModalitySet::kBimodal, true},
+    {"nbv",
+     {ModalitySet::kBimodal, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<NbvPlanner>(o.common);
      }},
-    {"tsp", {ModalitySet::kBimodal, true},
+    {"tsp",
+     {ModalitySet::kBimodal, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<TspPlanner>(o.common, o.tsp, o.bm_mcts.gamma_ig);
      }},
-    {"uav-only", {ModalitySet::kAerialOnly, true},
+    {"uav-only",
+     {ModalitySet::kAerialOnly, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<BmMctsPlanner>("uav-only", o.common, o.bm_mcts,
                                               ModalitySet::kAerialOnly, o.seed);
      }},
-    {"ugv-only", {ModalitySet::kTerrestrialOnly, true},
+    {"ugv-only",
+     {ModalitySet::kTerrestrialOnly, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<BmMctsPlanner>("ugv-only", o.common, o.bm_mcts,
                                               ModalitySet::kTerrestrialOnly, o.seed);
      }},
-    {"ugv-cross", {ModalitySet::kBimodal, true},
+    {"ugv-cross",
+     {ModalitySet::kBimodal, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<UgvCrossPlanner>(o.common, o.bm_mcts, o.seed);
      }},
-    {"fuel", {ModalitySet::kAerialOnly, false},
+    {"fuel",
+     {ModalitySet::kAerialOnly, false},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<FuelPlanner>(o.common, o.fuel);
      }},
@@ -67,8 +74,6 @@ const Registration& registration(std::string_view name) {
 std::unique_ptr<Planner> make_planner(std::string_view name, const PlannerOptions& options) {
   return registration(name).make(options);
 }
-
-ModalitySet planner_modalities(std::string_view name) { return registration(name).traits.modalities; }
 
 PlannerTraits planner_traits(std::string_view name) { return registration(name).traits; }
 

@@ -33,7 +33,9 @@ struct PlannerOptions {
 
 /// What the explorer needs to know of a planner besides its decisions.
 struct PlannerTraits {
-  ModalitySet modalities = ModalitySet::kBimodal;  ///< planner_modalities()
+  /// The modalities the planner may use: its viewpoints and, through the explorer, its motion
+  /// (`uav-only` and `fuel` fly, `ugv-only` rolls, the others both).
+  ModalitySet modalities = ModalitySet::kBimodal;
   /// Whether it plans within the budgets. FUEL does not (Supp. 8.2; the paper's FUEL explores
   /// until a resource is used up: 300* and 100* in Table 1): the explorer's return rule leaves
   /// it alone and the episode ends when either budget is spent.
@@ -42,11 +44,6 @@ struct PlannerTraits {
 
 /// The named planner's traits. Throws std::invalid_argument for an unknown name.
 [[nodiscard]] PlannerTraits planner_traits(std::string_view name);
-
-/// The modalities the named planner may use: its viewpoints and, through the explorer, its
-/// motion (`uav-only` and `fuel` fly, `ugv-only` rolls, the others both). Throws
-/// std::invalid_argument for an unknown name.
-[[nodiscard]] ModalitySet planner_modalities(std::string_view name);
 
 /// The registered names, in registration order.
 [[nodiscard]] std::vector<std::string> planner_names();
