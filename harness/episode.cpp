@@ -143,7 +143,7 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
   Eigen::Isometry3d last_scan_pose = Eigen::Isometry3d::Identity();
   bool scanned = false;
   // A 360 deg LiDAR turned about its own vertical axis sees what it saw: only its tilt counts.
-  const bool yaw_free = sensor.model.h_fov_deg >= 360.0;
+  const bool yaw_free = vehicle::sees_every_yaw(sensor.model);
   auto sense = [&]() {
     const Eigen::Isometry3d pose = tabv.sensor_pose();
     const double moved = (pose.translation() - last_scan_pose.translation()).norm();
@@ -161,7 +161,7 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     const bool halved = es.halve_rolling_fov && tabv.modality() == Modality::kTerrestrial;
     const auto scan = engine->scan(pose, halved ? halved_model : sensor.model);
     lap(stages.sensing_s);
-    const auto& integration = explorer.observe(scan, tabv.modality());
+    const auto integration = explorer.observe(scan, tabv.modality());
     stage_t0 = Clock::now();
     coverage.add(integration.map, explorer.stack().map());
     lap(stages.coverage_s);

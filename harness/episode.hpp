@@ -47,10 +47,10 @@ struct EpisodeStageTimes {
 
 /// How the robot moved and decided (metrics.csv; issue 12's measures of breadth and rolling).
 struct EpisodeMotionMetrics {
-  double ground_drive_s = 0;       ///< rolling with |v| >= 0.05 m/s
-  double ground_turn_s = 0;        ///< rolling slower than that while turning faster than 0.1 rad/s
-  double ground_distance_m = 0;    ///< rolled
-  double air_distance_m = 0;       ///< flown
+  double ground_drive_s = 0;     ///< rolling with |v| >= 0.05 m/s
+  double ground_turn_s = 0;      ///< rolling slower than that while turning faster than 0.1 rad/s
+  double ground_distance_m = 0;  ///< rolled
+  double air_distance_m = 0;     ///< flown
 
   /// Accounts one physics step of `dt` s ending in `state`.
   void add(const vehicle::VehicleState& state, double dt) {
@@ -59,8 +59,10 @@ struct EpisodeMotionMetrics {
       air_distance_m += speed * dt;
       return;
     }
-    if (speed >= 0.05) ground_drive_s += dt;
-    else if (std::abs(state.body.angular_velocity.z()) > 0.1) ground_turn_s += dt;
+    if (speed >= 0.05)
+      ground_drive_s += dt;
+    else if (std::abs(state.body.angular_velocity.z()) > 0.1)
+      ground_turn_s += dt;
     ground_distance_m += speed * dt;
   }
 };

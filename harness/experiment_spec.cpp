@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -75,11 +74,7 @@ class Reader {
 std::optional<std::string> option_text(const toml::node& n) {
   if (n.is_boolean()) return *n.value<bool>() ? "true" : "false";
   if (n.is_integer()) return std::to_string(*n.value<std::int64_t>());
-  if (n.is_floating_point()) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof(buf), *n.value<double>());
-    return std::string(buf, r.ptr);
-  }
+  if (n.is_floating_point()) return option_number_text(*n.value<double>());
   if (n.is_string()) return *n.value<std::string>();
   return std::nullopt;
 }

@@ -4,9 +4,9 @@
 
 namespace tabv::harness {
 
-// Copied from ../shared/PARAMETERS.md (beside the checkout), "Paper's Table 2" (coverage %, energy used, time taken
-// s; * = resource used up) and "Paper's Table 1" (FUEL 58.4 % at E300,T400 with an energy
-// shortage, 95.4 % at E800,T100).
+// Copied from ../shared/PARAMETERS.md (beside the checkout), "Paper's Table 2" (coverage %, energy
+// used, time taken s; * = resource used up) and "Paper's Table 1" (FUEL 58.4 % at E300,T400 with an
+// energy shortage, 95.4 % at E800,T100).
 const std::vector<PaperTableEntry>& paper_tables_1_2() {
   static const std::vector<PaperTableEntry> kEntries = {
       // case 1: E = 300, T = 400

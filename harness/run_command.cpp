@@ -61,8 +61,10 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
                    algorithms::to_string(r.decided_by),
                    algorithms::to_string(r.planner_kind),
                    algorithms::to_string(r.planner_reason),
-                   std::to_string(r.cluster_id), csv_number(r.robot_position.x()),
-                   csv_number(r.robot_position.y()), csv_number(r.robot_position.z())}) +
+                   std::to_string(r.cluster_id),
+                   csv_number(r.robot_position.x()),
+                   csv_number(r.robot_position.y()),
+                   csv_number(r.robot_position.z())}) +
          "\n";
   }
   return s;
@@ -72,7 +74,7 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
 // (a planner goto that leaves the previous goal while it is still > 1 m away, for one > 2 m
 // away), the median time between decisions, rolling speed and turning in place.
 std::string metrics_csv(const EpisodeResult& r) {
-  int gotos = 0, abandoned = 0;
+  int gotos = 0, changes = 0, abandoned = 0;  // changes: gotos after the first
   const Eigen::Vector3d* previous_goal = nullptr;
   std::vector<double> intervals;
   double last_t = -1.0;
@@ -82,21 +84,24 @@ std::string metrics_csv(const EpisodeResult& r) {
     last_t = d.t;
     if (!d.goal) continue;
     if (previous_goal && (*previous_goal - d.robot_position).norm() > 1.0 &&
-        (d.goal->position - d.robot_position).norm() > 2.0 && (d.goal->position - *previous_goal).norm() > 1e-3)
+        (d.goal->position - d.robot_position).norm() > 2.0 &&
+        (d.goal->position - *previous_goal).norm() > 1e-3)
       ++abandoned;
-    if (previous_goal) ++gotos;
+    ++gotos;
+    if (previous_goal) ++changes;
     previous_goal = &d.goal->position;
   }
   std::sort(intervals.begin(), intervals.end());
   const auto& m = r.motion;
   const double ground = r.summary.ground_time;
   const std::vector<std::pair<const char*, double>> rows = {
-      {"goto_decisions", gotos + (previous_goal ? 1.0 : 0.0)},
-      {"goal_abandon_rate", gotos ? static_cast<double>(abandoned) / gotos : 0.0},
+      {"goto_decisions", static_cast<double>(gotos)},
+      {"goal_abandon_rate", changes ? static_cast<double>(abandoned) / changes : 0.0},
       {"median_decision_interval_s", intervals.empty() ? 0.0 : intervals[intervals.size() / 2]},
       {"ground_distance_m", m.ground_distance_m},
       {"air_distance_m", m.air_distance_m},
-      {"ground_drive_speed_mps", m.ground_drive_s > 0 ? m.ground_distance_m / m.ground_drive_s : 0.0},
+      {"ground_drive_speed_mps",
+       m.ground_drive_s > 0 ? m.ground_distance_m / m.ground_drive_s : 0.0},
       {"ground_turn_in_place_share", ground > 0 ? m.ground_turn_s / ground : 0.0}};
   std::string s = "metric,value\n";
   for (const auto& [name, v] : rows) s += csv_line({name, csv_number(v)}) + "\n";

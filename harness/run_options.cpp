@@ -52,12 +52,6 @@ void walk(RunOptions& options, Leaf&& leaf) {
   options.visit(w);
 }
 
-std::string number_text(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);  // shortest round trip
-  return std::string(buf, r.ptr);
-}
-
 template <class T>
 std::string text_of(const T& v) {
   if constexpr (std::is_same_v<T, bool>) {
@@ -67,7 +61,7 @@ std::string text_of(const T& v) {
       if (e == v) return name;
     return "?";
   } else if constexpr (std::is_floating_point_v<T>) {
-    return number_text(v);
+    return option_number_text(v);
   } else {
     return std::to_string(v);
   }
@@ -131,10 +125,16 @@ nlohmann::ordered_json json_of(const T& v) {
 
 }  // namespace
 
+std::string option_number_text(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);  // shortest round trip
+  return std::string(buf, r.ptr);
+}
+
 void EpisodeSettings::validate() const {
   auto check = [](const char* name, double v) {
     if (!std::isfinite(v) || v <= 0.0)
-      throw std::invalid_argument(std::string("episode.") + name + " = " + number_text(v) +
+      throw std::invalid_argument(std::string("episode.") + name + " = " + option_number_text(v) +
                                   " must be > 0");
   };
   check("sense_hz", sense_hz);

@@ -40,7 +40,8 @@ struct EpisodeSettings {
     v("min_scan_rotation_rad", min_scan_rotation_rad, "chosen: ... or 2 deg of turn");
     v("trajectory_interval_s", trajectory_interval_s, "trajectory.csv row spacing, sim s");
     v("home_tolerance_m", home_tolerance_m, "chosen: home = within this of p_H, rolling and still");
-    v("halve_rolling_fov", halve_rolling_fov, "Supp. 10, paper-gaps: false, the same FoV rolling (true: halved about the horizon)");
+    v("halve_rolling_fov", halve_rolling_fov,
+      "Supp. 10, paper-gaps: false, the same FoV rolling (true: halved about the horizon)");
   }
 };
 
@@ -87,6 +88,9 @@ using OptionOverrides = std::vector<std::pair<std::string, std::string>>;
 
 /// Every option's effective value: {"key": value, ...} in visit order (options.json).
 [[nodiscard]] nlohmann::ordered_json options_json(const RunOptions& options);
+
+/// A number as option text: its shortest round-trip form (what `--set` and options.json use).
+[[nodiscard]] std::string option_number_text(double v);
 
 /// Whether `key` names an option.
 [[nodiscard]] bool is_option(std::string_view key);

@@ -51,6 +51,12 @@ struct SensorModel {
 [[nodiscard]] int rays_matched_to_voxel(double fov_deg, double max_range_m, double voxel_m,
                                         bool wraps_around);
 
+/// A sensor that sees all around (the 360 deg LiDAR): what it sees does not depend on yaw, so no
+/// turn is planned, charged or rescanned for.
+[[nodiscard]] inline bool sees_every_yaw(const SensorModel& model) {
+  return model.projection == Projection::kSpherical && model.h_fov_deg >= 360.0;
+}
+
 /// The FoV the planner's model of a viewpoint uses in a modality (Supp. 10; the sensor itself
 /// is the same in both modalities, ../shared/notes/paper-gaps.md). Aerial: the model as it is.
 /// Terrestrial: the upper half, elevations [0, +v/2] (v_center_deg = +v/4, rows halved): rolling,

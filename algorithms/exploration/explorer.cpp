@@ -68,6 +68,25 @@ VehicleCostParams cost_params_of(const vehicle::VehicleParams& p) {
           .yaw_rate_aerial_radps = p.max_yaw_rate_aerial_radps};
 }
 
+// The named planner, configured from the explorer's options and the vehicle (one source for
+// eq. 3-4's vehicle terms, the transition time and the return safety).
+std::unique_ptr<Planner> configured_planner(std::string_view name, std::uint64_t seed,
+                                            const ExplorerOptions& o,
+                                            const vehicle::VehicleParams& vehicle, bool yaw_free) {
+  PlannerOptions p;
+  p.seed = seed;
+  p.common = o.planner;
+  p.common.vehicle = cost_params_of(vehicle);
+  p.common.yaw_free = yaw_free;
+  p.common.switch_time_s = vehicle.transition_time_s();
+  p.common.return_safety = {.factor = o.ret.factor,
+                            .roll_where_possible = o.ret.roll_rollable_flights};
+  p.bm_mcts = o.bm_mcts;
+  p.tsp = o.tsp;
+  p.fuel = o.fuel;
+  return make_planner(name, p);
+}
+
 }  // namespace
 
 const char* to_string(DecidedBy d) {
@@ -113,36 +132,12 @@ std::optional<ReplanTrigger> replan_trigger(const TriggerInputs& in, const Repla
   return std::nullopt;
 }
 
-namespace {
-
-// The named planner, configured from the explorer's options and the vehicle (one source for
-// eq. 3-4's vehicle terms, the transition time and the return safety).
-std::unique_ptr<Planner> configured_planner(std::string_view name, std::uint64_t seed,
-                                            const ExplorerOptions& o,
-                                            const vehicle::VehicleParams& vehicle, bool yaw_free) {
-  PlannerOptions p;
-  p.seed = seed;
-  p.common = o.planner;
-  p.common.vehicle = cost_params_of(vehicle);
-  p.common.yaw_free = yaw_free;
-  p.common.switch_time_s = vehicle.transition_time_s();
-  p.common.return_safety = {.factor = o.ret.factor,
-                            .switch_time_s = vehicle.transition_time_s(),
-                            .roll_where_possible = o.ret.roll_rollable_flights};
-  p.bm_mcts = o.bm_mcts;
-  p.tsp = o.tsp;
-  p.fuel = o.fuel;
-  return make_planner(name, p);
-}
-
-}  // namespace
-
 Explorer::Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& sensor,
                    const Eigen::Vector3d& home_floor, const vehicle::VehicleParams& vehicle,
                    const Budget& total, std::string_view planner, std::uint64_t seed,
                    const ExplorerOptions& options)
     : Explorer(box, sensor, home_floor, vehicle, total,
-               configured_planner(planner, seed, options, vehicle, sensor.h_fov_deg >= 360.0),
+               configured_planner(planner, seed, options, vehicle, vehicle::sees_every_yaw(sensor)),
                planner_traits(planner), options) {}
 
 Explorer::Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& sensor,
@@ -156,7 +151,7 @@ Explorer::Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& s
       // Topo-graph nodes and viewpoints are sensor positions, so paths home end there.
       home_sensor_(home_floor + Eigen::Vector3d(0, 0, vehicle.sensor_height_ground_m)),
       // A 360 deg LiDAR sees the same at every yaw: no turns are planned or charged for it.
-      yaw_free_(sensor.h_fov_deg >= 360.0),
+      yaw_free_(vehicle::sees_every_yaw(sensor)),
       traits_(traits),
       planner_(std::move(planner)) {
   options_.validate();
@@ -176,10 +171,10 @@ ScanIntegration Explorer::assume_known_pad() {
                                   options_.home_pad_clearance_m);
 }
 
-const ScanIntegration& Explorer::observe(const vehicle::Scan& scan, Modality modality) {
-  last_integration_ = stack_->integrate(scan);
+ScanIntegration Explorer::observe(const vehicle::Scan& scan, Modality modality) {
+  ScanIntegration integration = stack_->integrate(scan);
   stack_->record_pose(scan.sensor_pose.translation(), modality);
-  return last_integration_;
+  return integration;
 }
 
 void Explorer::start(const RobotState& robot) { hold_at(robot); }
@@ -387,7 +382,6 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
                                          std::min(slack_s / 2.0, slack_e / (2.0 * p_air)));
     if (r.kind == DecisionKind::kReturnHome) {
       returning_ = true;
-      exit_reason_ = to_string(r.reason);
       reason_ = r.reason;
       plan_home(robot, r);
       out.push_back(std::move(r));

@@ -119,7 +119,7 @@ class Explorer {
   /// The home station is a known pad (ExplorerOptions::home_pad_radius_m); the cells it set.
   ScanIntegration assume_known_pad();
   /// Integrates one scan taken in `modality` and records the pose on the topo-graph.
-  const ScanIntegration& observe(const vehicle::Scan& scan, vehicle::Modality modality);
+  ScanIntegration observe(const vehicle::Scan& scan, vehicle::Modality modality);
   /// The budgets start now (at once, or after a preset path): hold where the robot is.
   void start(const RobotState& robot);
   /// Decides if a trigger fired (Supp. 4); the decisions made (usually none; a goal the
@@ -131,7 +131,7 @@ class Explorer {
   /// A return decision was made (by the planner or the return rule): going home.
   [[nodiscard]] bool returning() const { return returning_; }
   /// Why it returns ("no_clusters", "no_valid_node", "budget_return"); empty while exploring.
-  [[nodiscard]] const std::string& exit_reason() const { return exit_reason_; }
+  [[nodiscard]] std::string exit_reason() const { return returning_ ? to_string(reason_) : ""; }
   /// p_H as the algorithms see it: the sensor position of the robot resting at home.
   [[nodiscard]] const Eigen::Vector3d& home_sensor() const { return home_sensor_; }
   [[nodiscard]] ExplorationStack& stack() { return *stack_; }
@@ -180,7 +180,6 @@ class Explorer {
   double trajectory_t0_ = 0.0;
   TrajectorySample hold_;
   bool returning_ = false;
-  std::string exit_reason_;
   DecisionReason reason_ = DecisionReason::kNoClusters;  ///< of the return decision
   double last_decision_t_ = -1e9;
   double budget_check_t_ = 1e18;                 ///< the next decision must come by then (decide())
@@ -188,7 +187,6 @@ class Explorer {
   std::set<ViewpointKey> blacklist_;             ///< viewpoints the motion planner could not reach
   int home_attempts_ = 0;
   int divergences_ = 0;
-  ScanIntegration last_integration_;
 };
 
 }  // namespace tabv::algorithms

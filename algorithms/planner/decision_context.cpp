@@ -108,9 +108,6 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
 void ReturnSafety::validate() const {
   if (!(factor >= 1.0) || !std::isfinite(factor))
     throw std::invalid_argument("return_safety.factor must be >= 1, got " + std::to_string(factor));
-  if (!(switch_time_s >= 0.0) || !std::isfinite(switch_time_s))
-    throw std::invalid_argument("return_safety.switch_time_s must be >= 0, got " +
-                                std::to_string(switch_time_s));
 }
 
 Cost DecisionContext::return_from(const Eigen::Vector3d& p) const {
@@ -120,8 +117,8 @@ Cost DecisionContext::return_from(const Eigen::Vector3d& p) const {
   auto conservative = [&](Cost c, int flights) {
     c.time_s *= safety.factor;
     c.energy *= safety.factor;
-    c.time_s += 2.0 * flights * safety.switch_time_s;
-    c.energy += model_.energy_for(2.0 * flights * safety.switch_time_s, CostModality::kAerial);
+    c.time_s += 2.0 * flights * options_.switch_time_s;
+    c.energy += model_.energy_for(2.0 * flights * options_.switch_time_s, CostModality::kAerial);
     return c;
   };
   switch (return_model_) {
@@ -133,18 +130,20 @@ Cost DecisionContext::return_from(const Eigen::Vector3d& p) const {
       const Cost recorded = conservative(return_cost(legs, model_), legs.flights);
       const Cost rolled = conservative(return_cost(legs, model_, true), legs.rolled_flights);
       auto strain = [&](const Cost& c) {
-        return std::max(c.energy / std::max(remaining_.energy, 1e-9), c.time_s / std::max(remaining_.time_s, 1e-9));
+        return std::max(c.energy / std::max(remaining_.energy, 1e-9),
+                        c.time_s / std::max(remaining_.time_s, 1e-9));
       };
       return safety.roll_where_possible && strain(rolled) < strain(recorded) ? rolled : recorded;
     }
     case ReturnModel::kAerial:
-      return conservative(model_.move(state_.paths->length(p, state_.home, CostModality::kAerial), 0.0,
-                                      CostModality::kAerial),
+      return conservative(model_.move(state_.paths->length(p, state_.home, CostModality::kAerial),
+                                      0.0, CostModality::kAerial),
                           1);
     case ReturnModel::kTerrestrial:
-      return conservative(model_.move(state_.paths->length(p, state_.home, CostModality::kTerrestrial), 0.0,
-                                      CostModality::kTerrestrial),
-                          0);
+      return conservative(
+          model_.move(state_.paths->length(p, state_.home, CostModality::kTerrestrial), 0.0,
+                      CostModality::kTerrestrial),
+          0);
   }
   return {};
 }

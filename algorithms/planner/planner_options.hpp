@@ -21,13 +21,11 @@ enum class IgSource : std::uint8_t {
 /// numbers). The estimate is a path length at full speed; a real vehicle accelerates, tracks
 /// with a lag, detours around what the topo-graph route cuts, and takes off and lands. The
 /// defaults are the paper's bare formula (eq. 3-4 over the route); the closed-loop episode uses
-/// harness::EpisodeOptions::return_safety (1.25 and 2 s, chosen and measured there).
+/// the explorer's ReturnPolicy (x1.25, the rolled legs; explorer_options.hpp).
 struct ReturnSafety {
-  /// Factor on the estimated time and energy of the route home.
+  /// Factor on the estimated time and energy of the route home. Every flight on the route also
+  /// pays a take-off and a landing of PlannerCommonOptions::switch_time_s each.
   double factor = 1.0;
-  /// A route home with a flown stretch pays one take-off and one landing, this long each at
-  /// P_A, s.
-  double switch_time_s = 0.0;
   /// kRecorded returns: also price the route with its flights over rollable floor rolled, and
   /// take whichever strains the tighter budget less (ReturnLegs). false: the recorded modalities.
   bool roll_where_possible = false;
@@ -41,7 +39,7 @@ struct PlannerCommonOptions {
   NormalizationParams normalization;  ///< N(), Supp. 9.2
   GuidanceOptions guidance;           ///< the guidance TSP, Sec. V-C
   IgSource ig_source = IgSource::kVisibleFrontiers;
-  ReturnSafety return_safety;         ///< E(G_i, p_H), T(G_i, p_H) of Supp. 4 ii
+  ReturnSafety return_safety;  ///< E(G_i, p_H), T(G_i, p_H) of Supp. 4 ii
   /// The sensor sees all around (the 360 deg LiDAR): a viewpoint's yaw does not matter, so
   /// the dyaw / omega_M term of eq. (3) is dropped (every yaw sees the same).
   bool yaw_free = false;
@@ -59,7 +57,8 @@ struct PlannerCommonOptions {
     v("penalty", penalty, "kappa_E, kappa_T (Supp. 9.1)");
     v("normalization", normalization, "N() (Supp. 9.2)");
     v("guidance", guidance, "the guidance TSP (Sec. V-C)");
-    v("ig_source", ig_source, "IG of a viewpoint: visible_frontiers (Sec. V-C) or marginal_gain (Alg. 1)");
+    v("ig_source", ig_source,
+      "IG of a viewpoint: visible_frontiers (Sec. V-C) or marginal_gain (Alg. 1)");
   }
 
   /// Throws std::invalid_argument naming the first bad value.

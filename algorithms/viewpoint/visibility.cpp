@@ -35,15 +35,11 @@ vehicle::SensorModel terrestrial_view(const vehicle::SensorModel& aerial, bool u
   return m;
 }
 
-bool full_circle(const vehicle::SensorModel& sensor) {
-  return sensor.projection == vehicle::Projection::kSpherical && sensor.h_fov_deg >= 360.0;
-}
-
 }  // namespace
 
 FovGeometry::FovGeometry(const vehicle::SensorModel& sensor)
     : pinhole(sensor.projection == vehicle::Projection::kPinhole),
-      all_yaws(full_circle(sensor)),
+      all_yaws(vehicle::sees_every_yaw(sensor)),
       half_h_rad(std::min(kPi, 0.5 * sensor.h_fov_deg * kDegToRad)),
       cos_half_h(std::cos(half_h_rad)),
       tan_up(std::tan((sensor.v_center_deg + 0.5 * sensor.v_fov_deg) * kDegToRad)),
@@ -202,7 +198,7 @@ YawChoice VisibilityEvaluator::choose_yaw(std::span<const YawWindow> windows,
                                           vehicle::Modality modality,
                                           std::span<const std::int32_t> weights,
                                           double reference_yaw_rad) const {
-  if (full_circle(sensor(modality))) {
+  if (vehicle::sees_every_yaw(sensor(modality))) {
     YawChoice choice{wrap_angle(reference_yaw_rad), 0};  // any yaw sees the same: face the cluster
     for (const YawWindow& w : windows) choice.ig += weights[static_cast<std::size_t>(w.target)];
     return choice;
