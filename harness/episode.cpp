@@ -45,6 +45,7 @@ vehicle::Command command_of(const algorithms::TrajectorySample& sp) {
   c.yaw = sp.yaw;
   c.yaw_rate = sp.yaw_rate;
   c.track_position = true;
+  c.backward = sp.backward;
   return c;
 }
 

@@ -51,19 +51,45 @@ struct EpisodeMotionMetrics {
   double ground_turn_s = 0;      ///< rolling slower than that while turning faster than 0.1 rad/s
   double ground_distance_m = 0;  ///< rolled
   double air_distance_m = 0;     ///< flown
+  /// Drives of 3 m or more (a drive: rolling at >= 0.05 m/s without a stop), their length and
+  /// duration: issue 12's "effective speed on drives over 3 m".
+  double long_drive_m = 0, long_drive_s = 0;
 
   /// Accounts one physics step of `dt` s ending in `state`.
   void add(const vehicle::VehicleState& state, double dt) {
     const double speed = state.body.linear_velocity.norm();
     if (state.modality == vehicle::Modality::kAerial) {
       air_distance_m += speed * dt;
+      end_drive();
       return;
     }
-    if (speed >= 0.05)
+    if (speed >= 0.05) {
       ground_drive_s += dt;
-    else if (std::abs(state.body.angular_velocity.z()) > 0.1)
-      ground_turn_s += dt;
+      drive_m_ += speed * dt;
+      drive_s_ += dt;
+    } else {
+      end_drive();
+      if (std::abs(state.body.angular_velocity.z()) > 0.1) ground_turn_s += dt;
+    }
     ground_distance_m += speed * dt;
+  }
+  /// Mean speed over the drives of 3 m or more (the one under way included); 0 if none.
+  [[nodiscard]] double long_drive_speed_mps() const {
+    const bool open = drive_m_ >= kLongDriveM;
+    const double m = long_drive_m + (open ? drive_m_ : 0.0),
+                 s = long_drive_s + (open ? drive_s_ : 0.0);
+    return s > 0 ? m / s : 0.0;
+  }
+
+ private:
+  static constexpr double kLongDriveM = 3.0;
+  double drive_m_ = 0, drive_s_ = 0;  ///< the drive under way
+  void end_drive() {
+    if (drive_m_ >= kLongDriveM) {
+      long_drive_m += drive_m_;
+      long_drive_s += drive_s_;
+    }
+    drive_m_ = drive_s_ = 0;
   }
 };
 

@@ -16,8 +16,9 @@
 //     Terrestrial tracking is nonholonomic (Supp. 2): while the reference moves, the vehicle
 //     heads along the reference velocity and turns at the path's curvature (from velocity and
 //     acceleration); `yaw` and `yaw_rate` only steer it while the reference is at rest (turn
-//     in place). track_position = false: follow `velocity` (terrestrial: its component along
-//     the heading) and `yaw_rate` only.
+//     in place). `backward`: the reference rolls backward (the body faces away from its
+//     velocity; a differential drive rolls both ways). track_position = false: follow `velocity`
+//     (terrestrial: its component along the heading) and `yaw_rate` only.
 //   - Speeds, accelerations and yaw rates above VehicleParams' limits are clipped to them.
 
 #include <Eigen/Core>
@@ -34,6 +35,7 @@ struct Command {
   double yaw = 0.0;                                        ///< rad about world z
   double yaw_rate = 0.0;                                   ///< rad/s (feedforward)
   bool track_position = true;
+  bool backward = false;  ///< terrestrial tracking: drive backward (see above)
 
   /// Hold `position` and `yaw` in `mode`.
   [[nodiscard]] static Command hold(Modality mode, const Eigen::Vector3d& position, double yaw) {

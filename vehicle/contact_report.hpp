@@ -50,8 +50,14 @@ inline constexpr double kCollisionNormalMaxZ = 0.5;
 }
 
 /// A contact the meter counts as a collision (a wall, a ceiling, an edge too high to climb).
-[[nodiscard]] inline bool is_collision_contact(const ContactPoint& c) {
-  return c.normal.z() < kCollisionNormalMaxZ;
+/// Not one at the very bottom of the wheels whose normal points down: nothing can press down
+/// on the wheels' underside, and Bullet reports the floor under a wheel pressed into it (hard
+/// braking into a reversal) with the normal of the floor slab's far face (measured on a flat
+/// floor: n_z = -0.98 at height -wheel_radius).
+[[nodiscard]] inline bool is_collision_contact(const ContactPoint& c, const VehicleParams& p) {
+  const bool floor_seen_from_below =
+      c.height_m < -0.8 * p.wheel_radius_m && c.normal.z() < -kGroundNormalMinZ;
+  return c.normal.z() < kCollisionNormalMaxZ && !floor_seen_from_below;
 }
 
 /// Whether any contact of `report` is a ground contact.

@@ -39,12 +39,15 @@ DriveSetpoint GroundController::update(const Command& command, const RigidState&
     // The reference unicycle: moving, it heads along its velocity and turns at the path's
     // curvature x speed, (v x a)_z / |v|^2, whatever yaw the command carries (a wheeled body
     // cannot look sideways while driving); at rest it turns to the commanded yaw.
+    // Backward: the reference body faces opposite to its motion and its speed is negative.
     const Eigen::Vector2d v = command.velocity.head<2>();
-    const double ref_speed = v.norm();
+    double ref_speed = v.norm();
     double ref_yaw = command.yaw;
     double ref_yaw_rate = command.yaw_rate;
     if (ref_speed > kMovingSpeedMps) {
-      ref_yaw = std::atan2(v.y(), v.x());
+      const double motion = std::atan2(v.y(), v.x());
+      ref_yaw = command.backward ? wrap_angle(motion + 3.14159265358979323846) : motion;
+      if (command.backward) ref_speed = -ref_speed;
       ref_yaw_rate =
           (v.x() * command.acceleration.y() - v.y() * command.acceleration.x()) / v.squaredNorm();
     }
@@ -54,10 +57,11 @@ DriveSetpoint GroundController::update(const Command& command, const RigidState&
     const double e_y = -s * d.x() + c * d.y();
     const double e_psi = wrap_angle(ref_yaw - yaw);
     speed = ref_speed * std::cos(e_psi) + gains_.along_track_per_s * e_x;
-    yaw_rate =
-        ref_yaw_rate +
-        ref_speed * (gains_.cross_track_per_m2 * e_y + gains_.heading_per_m * std::sin(e_psi)) +
-        gains_.heading_at_rest_per_s * std::sin(e_psi);
+    // The heading term takes |v_r|: Kanayama's Lyapunov argument needs its gain positive, so the
+    // law stays stable backward too (the cross-track term keeps the sign of v_r).
+    yaw_rate = ref_yaw_rate + ref_speed * gains_.cross_track_per_m2 * e_y +
+               std::abs(ref_speed) * gains_.heading_per_m * std::sin(e_psi) +
+               gains_.heading_at_rest_per_s * std::sin(e_psi);
   } else {
     speed = command.velocity.x() * c + command.velocity.y() * s;
     yaw_rate = command.yaw_rate;

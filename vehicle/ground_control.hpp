@@ -2,8 +2,9 @@
 // The terrestrial tracking controller: a unicycle trajectory tracker (Kanayama et al. 1990)
 // turning the command into forward-speed and yaw-rate setpoints for the wheels, with the
 // speed, yaw-rate and acceleration limits of VehicleParams (Sec. VII-A, paper-gaps).
-// The reference unicycle heads along the command's velocity (nonholonomic, Supp. 2); the
-// command's yaw steers only a reference at rest (vehicle/command.hpp).
+// The reference unicycle heads along the command's velocity (against it when the command says
+// backward; nonholonomic, Supp. 2); the command's yaw steers only a reference at rest
+// (vehicle/command.hpp).
 
 #include "vehicle/command.hpp"
 #include "vehicle/model.hpp"

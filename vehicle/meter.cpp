@@ -32,6 +32,7 @@ void MeterOptions::validate() const {
 Meter::Meter(const VehicleParams& params, MeterOptions options)
     : power_terrestrial_(params.power_terrestrial),
       power_aerial_(params.power_aerial),
+      params_(params),
       options_(options) {
   params.validate();
   options_.validate();
@@ -51,7 +52,7 @@ void Meter::observe_contacts(const ContactReport& contacts, const Eigen::Vector3
   double approach_mps = -1.0;  // fastest approach over this step's wall/ceiling contacts
   bool wall = false;
   for (const ContactPoint& c : contacts.points) {
-    if (!is_collision_contact(c)) continue;
+    if (!is_collision_contact(c, params_)) continue;
     wall = true;
     approach_mps = std::max(approach_mps, -velocity_before.dot(c.normal));
   }

@@ -79,6 +79,7 @@ class Meter {
  private:
   double power_terrestrial_;
   double power_aerial_;
+  VehicleParams params_;  ///< the wheels' size classifies contacts (is_collision_contact)
   MeterOptions options_;
   MeterReading reading_;
   double last_wall_contact_s_ = -1e300;

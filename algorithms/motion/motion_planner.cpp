@@ -12,6 +12,7 @@
 #include "algorithms/motion/bimodal_search.hpp"
 #include "algorithms/motion/path_shortcut.hpp"
 #include "algorithms/motion/piecewise_trajectory.hpp"
+#include "algorithms/motion/smooth_drive.hpp"
 
 namespace tabv::algorithms {
 namespace {
@@ -75,6 +76,12 @@ void MotionPlannerOptions::validate() const {
   check("goal_snap_m", goal_snap_m, goal_snap_m >= 0.0);
   check("max_expansions", max_expansions, max_expansions >= 0);
   check("heuristic_weight (must be >= 1)", heuristic_weight, heuristic_weight >= 1.0);
+  check("drive_min_corner_radius_m (must be > 0)", drive.min_corner_radius_m,
+        drive.min_corner_radius_m > 0.0);
+  check("drive_corner_radius_m (must be >= drive_min_corner_radius_m)", drive.corner_radius_m,
+        drive.corner_radius_m >= drive.min_corner_radius_m);
+  check("drive_max_corner_turn_rad (must be in [0, pi))", drive.max_corner_turn_rad,
+        drive.max_corner_turn_rad >= 0.0 && drive.max_corner_turn_rad < 3.14159);
 }
 
 BimodalMotionPlanner::BimodalMotionPlanner(const OccupancyGrid& map, const GroundSegments& ground,
@@ -128,16 +135,19 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
     from.cell = snap(map_, under, snap_cells, ground_ok);
     // Rolling where no ground is near (a tread, a patch too small to be ground, a segment
     // the map has since shrunk): the plan starts with a take-off from where the vehicle is.
-    if (from.cell < 0 && under >= 0 && ground_.is_surface(under) && options_.modalities != ModalitySet::kTerrestrialOnly)
+    if (from.cell < 0 && under >= 0 && ground_.is_surface(under) &&
+        options_.modalities != ModalitySet::kTerrestrialOnly)
       from = {search.takeoff_cell(under), Modality::kAerial};
   } else {
     from.cell = snap(map_, index_of(start.position), snap_cells, flyable);
   }
-  if (from.cell < 0 || (options_.modalities == ModalitySet::kTerrestrialOnly && from.modality != Modality::kTerrestrial)) {
+  if (from.cell < 0 || (options_.modalities == ModalitySet::kTerrestrialOnly &&
+                        from.modality != Modality::kTerrestrial)) {
     plan.status = MotionStatus::kStartBlocked;
     return plan;
   }
-  if (options_.modalities == ModalitySet::kTerrestrialOnly && goal.modality != Modality::kTerrestrial) {
+  if (options_.modalities == ModalitySet::kTerrestrialOnly &&
+      goal.modality != Modality::kTerrestrial) {
     plan.status = MotionStatus::kGoalBlocked;
     return plan;
   }
@@ -233,10 +243,36 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
         add(p, yaw, Modality::kTerrestrial, ground_limits, params_.landing_time_s);
     }
 
-    if (m == Modality::kTerrestrial) {
-      // Nonholonomic: turn in place to the piece's heading, then drive straight along it, at
-      // full speed between an acceleration and a braking ramp (a trapezoid, as flights are:
-      // a minimum-jerk drive averages about half the top speed).
+    if (m == Modality::kTerrestrial && options_.smooth_drive) {
+      // One smooth drive (smooth_drive.hpp): arcs at the corners where the map allows, a stop
+      // and a turn in place only where it does not. A first drive keeps the speed the vehicle
+      // already has along its heading (a replan while rolling does not brake to rest).
+      const bool rolling_now = traj->empty() && start.modality == Modality::kTerrestrial;
+      const double forward_speed =
+          rolling_now ? start.velocity.x() * std::cos(yaw) + start.velocity.y() * std::sin(yaw)
+                      : 0.0;
+      const auto curve_ok = [&](const std::vector<Eigen::Vector3d>& pts) {
+        return shortcut.ground_curve_ok(pts);
+      };
+      bool first = true;
+      for (const DriveStep& step :
+           plan_smooth_drive(here, yaw, run.points, options_.drive, curve_ok,
+                             std::abs(forward_speed) / limits.max_yaw_rate_radps)) {
+        if (step.turn_in_place)
+          traj->append_turn(here, yaw, step.yaw, m, limits);
+        else  // the first drive keeps the speed the vehicle has in its direction
+          traj->append_drive(
+              step.elements, m, limits,
+              first ? std::max(0.0, step.reverse ? -forward_speed : forward_speed) : 0.0,
+              step.reverse);
+        first = false;
+        here = traj->end_position();
+        yaw = traj->end_yaw();
+        mode = m;
+      }
+    } else if (m == Modality::kTerrestrial) {
+      // Nonholonomic, the simple way: turn in place to the piece's heading, then drive straight
+      // along it, at full speed between an acceleration and a braking ramp.
       for (const Eigen::Vector3d& p : run.points) {
         const Eigen::Vector3d d = p - here;
         if (d.head<2>().norm() < 0.02) continue;
@@ -295,7 +331,8 @@ double trajectory_energy(const BimodalTrajectory& trajectory, const vehicle::Veh
                          Modality start) {
   const auto* pw = dynamic_cast<const PiecewiseTrajectory*>(&trajectory);
   if (pw == nullptr)
-    throw std::invalid_argument("trajectory_energy: not a trajectory of this planner (PiecewiseTrajectory)");
+    throw std::invalid_argument(
+        "trajectory_energy: not a trajectory of this planner (PiecewiseTrajectory)");
   // By piece, exactly: a landing (the piece that commands the terrestrial modality after an
   // aerial one, or first from the air) is metered aerial, as the vehicle meters it until
   // touchdown (paper-gaps: "take-off and landing ... are metered as aerial").

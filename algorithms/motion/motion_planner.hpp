@@ -11,6 +11,7 @@
 #include <string>
 
 #include "algorithms/cost/modality_set.hpp"
+#include "algorithms/motion/smooth_drive.hpp"
 #include "algorithms/motion/trajectory.hpp"
 #include "vehicle/model.hpp"
 
@@ -94,6 +95,10 @@ struct MotionPlannerOptions {
   /// for a trajectory as long. A take-off plus a landing alone cost ~200 (the cost of ~100 m of
   /// driving), so the bound only lets a needless flight replace a drive of over ~65 m.
   double heuristic_weight = 1.5;
+  /// Terrestrial stretches as one smooth drive (corners rounded by arcs where the map allows,
+  /// smooth_drive.hpp); false: stop, turn in place and drive straight at every vertex.
+  bool smooth_drive = true;
+  SmoothDriveOptions drive;
   /// The modalities the vehicle may use (the planner's, from the registry): kTerrestrialOnly
   /// (`ugv-only`) never takes off and aerial goals are blocked. Not an option: the explorer
   /// sets it from the planner.
@@ -106,12 +111,21 @@ struct MotionPlannerOptions {
   template <class Visitor>
   void visit(Visitor&& v) {
     v("aerial_penalty", aerial_penalty, "Supp. 2 (\"penalties on aerial ones\"; chosen 3)");
-    v("mode_switch_cost_s", mode_switch_cost_s, "chosen: search penalty per take-off or landing, s of P_A");
+    v("mode_switch_cost_s", mode_switch_cost_s,
+      "chosen: search penalty per take-off or landing, s of P_A");
     v("edge_margin_m", edge_margin_m, "Supp. 2, Fig. 4 (margin chosen)");
     v("takeoff_height_m", takeoff_height_m, "chosen: take-off hand-over height");
     v("goal_snap_m", goal_snap_m, "chosen");
     v("max_expansions", max_expansions, "chosen: search budget (expansions, never wall time)");
     v("heuristic_weight", heuristic_weight, "chosen: weighted A* (1.5)");
+    v("smooth_drive", smooth_drive,
+      "Sec. VI back end: one smooth nonholonomic drive per stretch (chosen: lines and arcs)");
+    v("drive_corner_radius_m", drive.corner_radius_m,
+      "chosen: v_T,max / omega_T,max (corners at full speed)");
+    v("drive_min_corner_radius_m", drive.min_corner_radius_m, "chosen");
+    v("drive_reverse", drive.reverse_start, "chosen: a line behind the heading is driven backward");
+    v("drive_max_corner_turn_rad", drive.max_corner_turn_rad,
+      "chosen: 120 deg; sharper corners turn in place");
   }
 };
 
@@ -149,6 +163,7 @@ class BimodalMotionPlanner {
 /// modality the vehicle is in when it starts (a plan from the air may begin with its landing).
 /// Throws std::invalid_argument for a trajectory that is not a PiecewiseTrajectory.
 [[nodiscard]] double trajectory_energy(const BimodalTrajectory& trajectory,
-                                       const vehicle::VehicleParams& params, vehicle::Modality start);
+                                       const vehicle::VehicleParams& params,
+                                       vehicle::Modality start);
 
 }  // namespace tabv::algorithms

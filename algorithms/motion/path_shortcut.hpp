@@ -28,10 +28,22 @@ class PathShortcut {
   /// column the xy segment between their centres passes through holds a drivable cell within
   /// a wheel step of the previous one, ending at b.
   [[nodiscard]] bool ground_line_ok(std::int32_t a, std::int32_t b) const;
+  /// Whether the body can roll through these body-centre points in order (densely sampled: a
+  /// curve): every column between consecutive points holds a drivable cell within a wheel step
+  /// of the previous one, starting at the drivable cell under the first point, and each of these
+  /// cells has a drivable cell on all four sides (a cell of margin beyond the inflation).
+  [[nodiscard]] bool ground_curve_ok(const std::vector<Eigen::Vector3d>& body_points) const;
   /// Whether a straight flight between two cells stays in the aerial view.
   [[nodiscard]] bool air_line_ok(std::int32_t a, std::int32_t b) const;
 
  private:
+  /// The height (cell z) of the drivable cell of column (x, y) nearest z within a wheel step;
+  /// -1 if none.
+  [[nodiscard]] int height_near(int x, int y, int z) const;
+  /// Walks the columns from cell `a` to column (bx, by) on drivable cells within a wheel step of
+  /// each other; the height reached there, or -1 where the walk is blocked.
+  [[nodiscard]] int walk_ground(const Eigen::Vector3i& a, int bx, int by) const;
+
   const OccupancyGrid& map_;
   const GroundSegments& ground_;
   const InflatedViews& views_;

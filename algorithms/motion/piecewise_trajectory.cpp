@@ -11,6 +11,43 @@ namespace {
 constexpr double kPeakVel = 1.875;
 constexpr double kPeakAcc = 5.7735026918962575;  // 10 / sqrt(3)
 
+/// Sets a trapezoid piece's profile over length L from speed v0 to v1, cruising at most at
+/// cap with acceleration a (v0, v1 <= cap and reachable within L).
+void set_profile(TrajectoryPiece& p, double L, double cap, double a) {
+  p.trapezoid = true;
+  p.accel = a;
+  const double d_up = (cap * cap - p.v0 * p.v0) / (2 * a);
+  const double d_down = (cap * cap - p.v1 * p.v1) / (2 * a);
+  if (d_up + d_down <= L) {
+    p.v_peak = cap;
+    p.t_accel = (cap - p.v0) / a;
+    p.t_cruise = (L - d_up - d_down) / cap;
+  } else {
+    p.v_peak = std::sqrt(std::max(0.0, (2 * a * L + p.v0 * p.v0 + p.v1 * p.v1) / 2));
+    p.t_accel = (p.v_peak - p.v0) / a;
+    p.t_cruise = 0.0;
+  }
+  p.duration = std::max(1e-3, p.t_accel + p.t_cruise + (p.v_peak - p.v1) / a);
+}
+
+/// Joint speeds of a chain of segments with lengths `len` and speed caps `cap`: each joint
+/// at most the caps of both sides, then what accelerating forward from the first and braking
+/// backward to the last allow.
+std::vector<double> joint_speeds(const std::vector<double>& len, const std::vector<double>& cap,
+                                 std::vector<double> speed, const std::vector<double>& a) {
+  const std::size_t n = len.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    speed[i] = std::min(speed[i], cap[i]);
+    speed[i + 1] = std::min(speed[i + 1], cap[i]);
+  }
+  for (std::size_t i = 1; i <= n; ++i)
+    speed[i] =
+        std::min(speed[i], std::sqrt(speed[i - 1] * speed[i - 1] + 2 * a[i - 1] * len[i - 1]));
+  for (std::size_t i = n; i-- > 0;)
+    speed[i] = std::min(speed[i], std::sqrt(speed[i + 1] * speed[i + 1] + 2 * a[i] * len[i]));
+  return speed;
+}
+
 }  // namespace
 
 double wrap_pi(double a) {
@@ -62,20 +99,19 @@ void PiecewiseTrajectory::append_run(const Eigen::Vector3d& from,
   // The yaw turns in proportion to distance: turn/total rad per metre, so the speed must stay
   // below yaw_rate x total / |turn|.
   double vmax = limits.max_speed_mps;
-  if (std::abs(turn) > 1e-9) vmax = std::min(vmax, limits.max_yaw_rate_radps * total / std::abs(turn));
+  if (std::abs(turn) > 1e-9)
+    vmax = std::min(vmax, limits.max_yaw_rate_radps * total / std::abs(turn));
   const double a = limits.max_accel_mps2;
   // Vertex speeds: the corner limit, then what accelerating forward and braking backward allow.
   std::vector<double> speed(n + 1, vmax);
   speed[0] = std::clamp(v_start, 0.0, vmax);
   speed[n] = 0.0;
   for (std::size_t i = 1; i < n; ++i) {
-    const double c = std::max(0.0, (v[i] - v[i - 1]).normalized().dot((v[i + 1] - v[i]).normalized()));
+    const double c =
+        std::max(0.0, (v[i] - v[i - 1]).normalized().dot((v[i + 1] - v[i]).normalized()));
     speed[i] = vmax * c * c;
   }
-  for (std::size_t i = 1; i <= n; ++i)
-    speed[i] = std::min(speed[i], std::sqrt(speed[i - 1] * speed[i - 1] + 2 * a * len[i - 1]));
-  for (std::size_t i = n; i-- > 0;)
-    speed[i] = std::min(speed[i], std::sqrt(speed[i + 1] * speed[i + 1] + 2 * a * len[i]));
+  speed = joint_speeds(len, std::vector<double>(n, vmax), speed, std::vector<double>(n, a));
   double done = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     TrajectoryPiece p;
@@ -86,23 +122,52 @@ void PiecewiseTrajectory::append_run(const Eigen::Vector3d& from,
     done += len[i];
     p.yaw1 = y0 + turn * done / total;
     p.modality = modality;
-    p.trapezoid = true;
-    p.accel = a;
     p.v0 = speed[i];
     p.v1 = speed[i + 1];
-    const double L = len[i];
-    const double d_up = (vmax * vmax - p.v0 * p.v0) / (2 * a);
-    const double d_down = (vmax * vmax - p.v1 * p.v1) / (2 * a);
-    if (d_up + d_down <= L) {
-      p.v_peak = vmax;
-      p.t_accel = (vmax - p.v0) / a;
-      p.t_cruise = (L - d_up - d_down) / vmax;
-    } else {
-      p.v_peak = std::sqrt(std::max(0.0, (2 * a * L + p.v0 * p.v0 + p.v1 * p.v1) / 2));
-      p.t_accel = (p.v_peak - p.v0) / a;
-      p.t_cruise = 0.0;
+    set_profile(p, len[i], vmax, a);
+    pieces_.push_back(p);
+  }
+}
+
+void PiecewiseTrajectory::append_drive(const std::vector<DriveElement>& elements,
+                                       vehicle::Modality modality, const PieceLimits& limits,
+                                       double v_start, bool reverse) {
+  const std::size_t n = elements.size();
+  if (n == 0) return;
+  // On an arc the acceleration limit is shared: tangential and centripetal each at most
+  // a / sqrt(2), so their sum stays within a.
+  std::vector<double> len(n), cap(n), accel(n, limits.max_accel_mps2);
+  for (std::size_t i = 0; i < n; ++i) {
+    len[i] = std::max(1e-6, elements[i].length());
+    cap[i] = limits.max_speed_mps;
+    if (elements[i].is_arc()) {
+      accel[i] = limits.max_accel_mps2 / std::numbers::sqrt2;
+      cap[i] = std::min({cap[i], limits.max_yaw_rate_radps * elements[i].radius,
+                         std::sqrt(accel[i] * elements[i].radius)});
     }
-    p.duration = std::max(1e-3, p.t_accel + p.t_cruise + (p.v_peak - p.v1) / a);
+  }
+  std::vector<double> speed(n + 1, limits.max_speed_mps);
+  speed[0] = std::max(0.0, v_start);
+  speed[n] = 0.0;
+  speed = joint_speeds(len, cap, speed, accel);
+  const double facing = reverse ? std::numbers::pi : 0.0;  // body yaw minus heading of motion
+  double yaw = pieces_.empty() ? elements[0].heading(0) + facing : pieces_.back().yaw1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const DriveElement& e = elements[i];
+    TrajectoryPiece p;
+    p.t0 = duration();
+    p.p0 = e.p0;
+    p.p1 = e.p1;
+    p.yaw0 =
+        yaw + wrap_pi(e.heading(0) + facing - yaw);  // unwrapped: continuous with the last piece
+    p.yaw1 = p.yaw0 + (e.is_arc() ? e.sweep : 0.0);
+    yaw = p.yaw1;
+    p.modality = modality;
+    if (e.is_arc()) p.arc = e;
+    p.reverse = reverse;
+    p.v0 = speed[i];
+    p.v1 = speed[i + 1];
+    set_profile(p, len[i], cap[i], accel[i]);
     pieces_.push_back(p);
   }
 }
@@ -177,7 +242,8 @@ TrajectorySample PiecewiseTrajectory::sample(double t) const {
       speed = p.v0 + p.accel * local;
       acc = p.accel;
     } else if (local < p.t_accel + p.t_cruise) {
-      dist = p.v0 * p.t_accel + 0.5 * p.accel * p.t_accel * p.t_accel + p.v_peak * (local - p.t_accel);
+      dist =
+          p.v0 * p.t_accel + 0.5 * p.accel * p.t_accel * p.t_accel + p.v_peak * (local - p.t_accel);
       speed = p.v_peak;
       acc = 0.0;
     } else {
@@ -187,17 +253,34 @@ TrajectorySample PiecewiseTrajectory::sample(double t) const {
       speed = std::max(0.0, p.v_peak - p.accel * b);
       acc = -p.accel;
     }
-    dist = std::clamp(dist, 0.0, L);
-    const double f = L > 0 ? dist / L : 1.0;
-    s.position = p.p0 + f * (p.p1 - p.p0);
-    s.velocity = speed * u;
-    s.acceleration = acc * u;
-    s.yaw = wrap_pi(p.yaw0 + f * (p.yaw1 - p.yaw0));
-    s.yaw_rate = L > 0 ? speed / L * (p.yaw1 - p.yaw0) : 0.0;
-    s.modality = p.modality;
+    if (p.arc.is_arc()) {  // along the arc: heading of motion, centripetal acceleration
+      const double arc_len = p.arc.length();
+      dist = std::clamp(dist, 0.0, arc_len);
+      const double h = p.arc.heading(dist);
+      const Eigen::Vector3d tangent(std::cos(h), std::sin(h), 0.0);
+      const Eigen::Vector3d left(-std::sin(h), std::cos(h), 0.0);
+      const double k = p.arc.curvature();
+      s.position = p.arc.at(dist);
+      s.velocity = speed * tangent;
+      s.velocity.z() = speed * (p.p1.z() - p.p0.z()) / arc_len;
+      s.acceleration = acc * tangent + speed * speed * k * left;
+      s.yaw = wrap_pi(h + (p.reverse ? std::numbers::pi : 0.0));
+      s.yaw_rate = speed * k;
+      s.modality = p.modality;
+    } else {
+      dist = std::clamp(dist, 0.0, L);
+      const double f = L > 0 ? dist / L : 1.0;
+      s.position = p.p0 + f * (p.p1 - p.p0);
+      s.velocity = speed * u;
+      s.acceleration = acc * u;
+      s.yaw = wrap_pi(p.yaw0 + f * (p.yaw1 - p.yaw0));
+      s.yaw_rate = L > 0 ? speed / L * (p.yaw1 - p.yaw0) : 0.0;
+      s.modality = p.modality;
+    }
   } else {
     sample_min_jerk(p, t, s);
   }
+  s.backward = p.reverse;
   if (t >= duration()) {  // at rest at the end
     s.velocity.setZero();
     s.acceleration.setZero();

@@ -17,6 +17,7 @@
 
 #include <vector>
 
+#include "algorithms/motion/drive_element.hpp"
 #include "algorithms/motion/trajectory.hpp"
 
 namespace tabv::algorithms {
@@ -32,6 +33,10 @@ struct TrajectoryPiece {
   bool trapezoid = false;
   double v0 = 0, v1 = 0, v_peak = 0, accel = 0;
   double t_accel = 0, t_cruise = 0;  ///< phase durations (the braking phase is the rest)
+  /// A trapezoid along a circular arc (append_drive) when arc.is_arc(): the position, heading
+  /// and curvature come from it (p0, p1 are its ends).
+  DriveElement arc;
+  bool reverse = false;  ///< a drive backward (append_drive): yaw = heading of motion + pi
 };
 
 /// Limits a piece respects.
@@ -53,9 +58,18 @@ class PiecewiseTrajectory final : public BimodalTrajectory {
   /// starting at speed `v_start` along the first segment (capped so that it can still stop in
   /// time) and ending at rest; the yaw turns from yaw0 to yaw1 in proportion to the distance.
   /// The run's cruise speed is lowered where the turn needs it (yaw-rate limit).
-  void append_run(const Eigen::Vector3d& from, const std::vector<Eigen::Vector3d>& points, double yaw0,
-                  double yaw1, vehicle::Modality modality, const PieceLimits& limits,
+  void append_run(const Eigen::Vector3d& from, const std::vector<Eigen::Vector3d>& points,
+                  double yaw0, double yaw1, vehicle::Modality modality, const PieceLimits& limits,
                   double v_start = 0.0);
+
+  /// Appends one smooth drive through `elements` (lines and arcs whose headings join, from the
+  /// current end), starting at `v_start` along the first and ending at rest: a trapezoidal
+  /// speed profile within the modality's limits, slowed on each arc to what the yaw-rate and
+  /// acceleration limits allow there (omega x r; sqrt(a r / sqrt 2), the centripetal share of a).
+  /// The yaw is the heading of motion.
+  /// `reverse`: the body faces away from the motion (yaw = heading + pi).
+  void append_drive(const std::vector<DriveElement>& elements, vehicle::Modality modality,
+                    const PieceLimits& limits, double v_start = 0.0, bool reverse = false);
 
   /// Appends a turn in place at the current end (or at `at` from `yaw0` for the first piece) to
   /// `yaw1` (the shortest way), at full yaw rate between two yaw-acceleration ramps (a

@@ -17,6 +17,7 @@ struct TrajectorySample {
   double yaw = 0.0;                                        ///< rad
   double yaw_rate = 0.0;                                   ///< rad/s
   vehicle::Modality modality = vehicle::Modality::kTerrestrial;
+  bool backward = false;  ///< rolling backward: the yaw faces away from the velocity
 };
 
 /// Pieces of one modality each; sample(t) is continuous in position across pieces.

@@ -103,7 +103,8 @@ inline ::testing::AssertionResult respects_limits(const Sampled& x,
       const Eigen::Vector2d v = s.velocity.head<2>(), h(std::cos(s.yaw), std::sin(s.yaw));
       const double sideways = std::abs(v.x() * h.y() - v.y() * h.x());
       if (sideways > 1e-6) fail(i, "sideways velocity", sideways, 1e-6);
-      if (v.dot(h) < -1e-6) fail(i, "backward velocity", -v.dot(h), 0.0);
+      if (!s.backward && v.dot(h) < -1e-6) fail(i, "backward velocity", -v.dot(h), 0.0);
+      if (s.backward && v.dot(h) > 1e-6) fail(i, "forward velocity backing up", v.dot(h), 0.0);
     }
     if (i == 0) continue;
     const TrajectorySample& a = x.s[i - 1];
@@ -121,8 +122,11 @@ inline ::testing::AssertionResult respects_limits(const Sampled& x,
       auto across = [&](double yaw) {
         return std::abs(dh.x() * std::sin(yaw) - dh.y() * std::cos(yaw));
       };
+      // A chord of an arc leaves both end headings by half the turn between them: on a
+      // curve the step may be that far off the heading, on a straight line not at all.
       const double side = std::min(across(a.yaw), across(s.yaw));
-      if (side > 1e-6) fail(i, "finite-difference sideways motion", side, 1e-6);
+      const double chord = dh.norm() * std::abs(std::sin(0.5 * angle_diff(s.yaw, a.yaw))) + 1e-6;
+      if (side > chord) fail(i, "finite-difference sideways motion", side, chord);
     }
   }
   if (failures == 0) return ::testing::AssertionSuccess();

@@ -114,8 +114,9 @@ TEST(MotionObjectiveTest, AnyYawGoalEndsWithoutATurn) {
   const auto any = w->planner().plan(start, goal);
   ASSERT_TRUE(facing.ok());
   ASSERT_TRUE(any.ok());
-  EXPECT_EQ(pieces_of(facing).pieces().size(), 3u);  // turn, drive, turn
-  EXPECT_EQ(pieces_of(any).pieces().size(), 2u);     // turn, drive
+  // The start is 2 deg off the line: no turn in place at the start (the tracker takes it out).
+  EXPECT_EQ(pieces_of(facing).pieces().size(), 2u);  // drive, turn
+  EXPECT_EQ(pieces_of(any).pieces().size(), 1u);     // drive
   const Eigen::Vector3d d = w->rest_on({5, 25, 1}) - w->rest_on({10, 15, 1});
   EXPECT_NEAR(angle_diff(pieces_of(any).end_yaw(), std::atan2(d.y(), d.x())), 0.0, 1e-9);
   EXPECT_LT(any.trajectory->duration(), facing.trajectory->duration());

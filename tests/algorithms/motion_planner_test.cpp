@@ -80,10 +80,11 @@ TEST(MotionPartitionTest, GoalOnTheSameSideIsPurelyTerrestrial) {
   EXPECT_TRUE(stays_safe(x, *w, kMargin));
   EXPECT_TRUE(respects_limits(x, w->params()));
   expect_ends_at(x, w->rest_on({5, 25, 1}), -1.0, Modality::kTerrestrial);
-  // A straight, clear line: one turn, one drive, one turn (no detours through cell centres).
+  // A straight, clear line: one drive, one turn to the goal's yaw (no detours through cell
+  // centres; the start heading is 2 deg off the line: the tracker takes that out, no turn).
   const auto* pw = dynamic_cast<const algorithms::PiecewiseTrajectory*>(plan.trajectory.get());
   ASSERT_NE(pw, nullptr);
-  EXPECT_EQ(pw->pieces().size(), 3u);
+  EXPECT_EQ(pw->pieces().size(), 2u);
 }
 
 TEST(MotionPartitionTest, DoorInTheWallIsDrivenThroughInsteadOfFlown) {
@@ -158,7 +159,7 @@ TEST(MotionStairTest, GoingDownTakesOffBeforeThePlatformEdge) {
   ASSERT_TRUE(x.any(Modality::kAerial));
   const int up = first_in(x, Modality::kAerial);
   const Eigen::Vector3d takeoff = x.s[up].position;
-  EXPECT_NEAR(takeoff.z(), 1.2, 1e-6);  // still on the platform
+  EXPECT_NEAR(takeoff.z(), 1.2, 1e-4);  // still on the platform (first aerial sample: a 10 ms climb)
   const std::int32_t cell = stand_cell(*w, takeoff);
   ASSERT_GE(cell, 0);
   EXPECT_GE(w->ground().edge_distance(cell), kMargin);

@@ -56,7 +56,7 @@ TEST_P(TightEnergy, VehicleReturnsHomeWithEnergyRemaining) {
   expect_energy_identity(r);
 }
 
-INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(60.0, 80.0, 120.0));
+INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(60.0, 80.0, 100.0));
 
 // The other budget exit, Supp. 4 i (`no_valid_node`: every cluster pruned by Sec. V-E, none
 // can be visited with enough left to return), comes first for some budgets in this range

@@ -128,7 +128,7 @@ TEST(BodyTest, ReportsAWallContactWithAHorizontalNormal) {
     body.apply_force(Eigen::Vector3d(0, 0, p.mass_kg * 9.81));  // hover: cancel gravity
     body.step();
     for (const ContactPoint& c : body.contacts().points) {
-      if (!is_collision_contact(c)) continue;
+      if (!is_collision_contact(c, p)) continue;
       seen = true;
       EXPECT_NEAR(c.normal.x(), -1.0, 1e-3);  // from the wall at x = 18 into the body
       EXPECT_NEAR(c.position.x(), 18.0, 0.01);

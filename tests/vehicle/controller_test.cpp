@@ -190,6 +190,35 @@ TEST(GroundDriveTest, TracksACircleNonholonomically) {
   EXPECT_LT(worst, 0.05);
 }
 
+TEST(GroundDriveTest, DrivesBackwardWhenTheCommandFacesAwayFromItsMotion) {
+  // The reference moves along -x while facing +x (yaw 0): the vehicle rolls backward on its
+  // wheels without turning round.
+  scenarios::World world(test::long_room());
+  Tabv tabv(world, Tabv::on_ground({8, 0, 0}, 0.0));
+  const double v = 0.4;
+  double worst_yaw = 0.0, worst_y = 0.0;
+  follow(
+      tabv,
+      [&](double t) {
+        Command c;
+        c.mode = Modality::kTerrestrial;
+        c.position = Eigen::Vector3d(8 - v * t, 0, 0.1);
+        c.velocity = Eigen::Vector3d(-v, 0, 0);
+        c.yaw = 0.0;
+        c.backward = true;
+        return c;
+      },
+      10.0,
+      [&](const Tabv& t) {
+        worst_yaw = std::max(worst_yaw, std::abs(t.state().body.yaw()));
+        worst_y = std::max(worst_y, std::abs(t.state().body.position.y()));
+      });
+  EXPECT_NEAR(tabv.state().body.position.x(), 8 - v * 10, 0.02);  // below v_max: no lag left
+  EXPECT_LT(worst_yaw, 0.02);
+  EXPECT_LT(worst_y, 0.01);
+  EXPECT_EQ(tabv.meter().collisions, 0);
+}
+
 class GroundWallTest : public ::testing::TestWithParam<double> {};
 
 TEST_P(GroundWallTest, StopsAtTheWallWithoutCrossingIt) {

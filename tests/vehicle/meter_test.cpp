@@ -73,6 +73,24 @@ TEST(MeterTest, CountsOneCollisionPerImpactAndNoneForSlowContact) {
   EXPECT_EQ(m.reading().collisions, 2);
 }
 
+TEST(MeterTest, AFloorContactUnderTheWheelsWithADownwardNormalIsNoCollision) {
+  // Bullet's floor under a wheel pressed into it while braking hard (measured n_z = -0.98 at
+  // the wheels' bottom) is not a wall; a ceiling (downward normal at the top) is.
+  const VehicleParams p;
+  Meter m(p);
+  ContactReport floor;
+  ContactPoint c;
+  c.normal = Eigen::Vector3d(0.12, -0.16, -0.98).normalized();
+  c.height_m = -p.wheel_radius_m;
+  floor.points.push_back(c);
+  m.observe_contacts(floor, Eigen::Vector3d(-0.5, 0, -0.1), 1.0);
+  EXPECT_EQ(m.reading().collisions, 0);
+  ContactReport ceiling = floor;
+  ceiling.points[0].height_m = p.wheel_radius_m;
+  m.observe_contacts(ceiling, Eigen::Vector3d(0, 0, 0.5), 3.0);
+  EXPECT_EQ(m.reading().collisions, 1);
+}
+
 TEST(MeterTest, TheFirstFailureSticks) {
   Meter m({});
   EXPECT_TRUE(m.reading().ok());
