@@ -139,7 +139,18 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
         options_.modalities != ModalitySet::kTerrestrialOnly)
       from = {search.takeoff_cell(under), Modality::kAerial};
   } else {
-    from.cell = snap(map_, index_of(start.position), snap_cells, flyable);
+    // A vehicle pushed into the inflation (tracking error near a wall and a door's lintel) is
+    // still in known free space: the nearest flyable cell is within the inflation radius of
+    // it, so such a start may snap that much farther than a goal (else every plan from there,
+    // the way home included, fails and the vehicle hovers until the budget is gone). A start
+    // in an occupied or unknown cell keeps the goal's snap.
+    const std::int32_t here_cell = index_of(start.position);
+    const bool in_free = here_cell >= 0 && map_.state(here_cell) == CellState::kFree;
+    const int start_snap =
+        snap_cells +
+        (in_free ? static_cast<int>(std::ceil(views_.options().aerial_radius_m / map_.resolution()))
+                 : 0);
+    from.cell = snap(map_, here_cell, start_snap, flyable);
   }
   if (from.cell < 0 || (options_.modalities == ModalitySet::kTerrestrialOnly &&
                         from.modality != Modality::kTerrestrial)) {

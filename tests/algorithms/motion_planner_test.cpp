@@ -119,7 +119,8 @@ TEST(MotionPartitionTest, AnAerialOnlyVehicleTakesOffAtOnceAndLandsOnlyOnTheGoal
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (x.s[i].modality != Modality::kTerrestrial) continue;
     // Rolling only before the take-off (still at the start) and after the landing (at the goal).
-    const Eigen::Vector3d at = static_cast<int>(i) < up ? w->rest_on({10, 5, 1}) : w->rest_on({30, 5, 1});
+    const Eigen::Vector3d at =
+        static_cast<int>(i) < up ? w->rest_on({10, 5, 1}) : w->rest_on({30, 5, 1});
     EXPECT_TRUE(static_cast<int>(i) < up || static_cast<int>(i) > down) << "t=" << x.t[i];
     EXPECT_LT((x.s[i].position - at).head<2>().norm(), 0.05) << "rolled at t=" << x.t[i];
   }
@@ -159,7 +160,8 @@ TEST(MotionStairTest, GoingDownTakesOffBeforeThePlatformEdge) {
   ASSERT_TRUE(x.any(Modality::kAerial));
   const int up = first_in(x, Modality::kAerial);
   const Eigen::Vector3d takeoff = x.s[up].position;
-  EXPECT_NEAR(takeoff.z(), 1.2, 1e-4);  // still on the platform (first aerial sample: a 10 ms climb)
+  EXPECT_NEAR(takeoff.z(), 1.2,
+              1e-4);  // still on the platform (first aerial sample: a 10 ms climb)
   const std::int32_t cell = stand_cell(*w, takeoff);
   ASSERT_GE(cell, 0);
   EXPECT_GE(w->ground().edge_distance(cell), kMargin);
@@ -232,6 +234,19 @@ TEST(MotionAerialTest, AerialTargetFromTheGroundTakesOffThenOnlyFlies) {
   MotionStart off = w->rolling({10, 15, 1}, -2.5);
   off.position += Eigen::Vector3d(-0.03, 0.04, 0.0);
   expect_aerial_only_after_takeoff(*w, off, goal);
+}
+
+// A vehicle pushed into the inflation (tracking error in a corner: wall and floor) is in free
+// space but on no flyable cell within the goal snap (0.3 m; the nearest is 0.3 m from both
+// surfaces, 0.42 m away): the plan still starts, and leads out, instead of failing
+// start_blocked every time, the way home included.
+TEST(MotionAerialTest, AStartInsideTheInflationInACornerStillPlans) {
+  const auto w = partition_world();  // the wall: x 2.0-2.1 m, up to 1.1 m; the floor below 0.1 m
+  const auto start = w->flying({1.95, 1.5, 0.15}, 0.0);
+  const auto plan = w->planner().plan(start, w->air_goal({0.8, 1.5, 1.0}, 0.0));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kAerial);
+  EXPECT_TRUE(respects_limits(x, w->params()));
 }
 
 TEST(MotionAerialTest, AerialTargetFromTheAirNeverTouchesDown) {

@@ -4,7 +4,9 @@
 
 #include <map>
 
+#include "scenarios/layout.hpp"
 #include "scenarios/scene_loader.hpp"
+#include "scenarios/spec.hpp"
 #include "spec_fixtures.hpp"
 
 namespace tabv::scenarios {
@@ -117,7 +119,7 @@ TEST(BuildingTest, PlatformsElevatedRegionsAndExtentsAreSolidWhereTheySayTheyAre
       "[[floors]]\nheight = 2.0\nextent = { min = [0.0, 3.0], max = [6.0, 6.0] }\n",
       "t.toml", 1);
   const auto solid = building_boxes(partial);
-  EXPECT_TRUE(inside_any(solid, {3.0, 1.0, 3.0}));   // outside floor 1's extent: solid
+  EXPECT_TRUE(inside_any(solid, {3.0, 1.0, 3.0}));  // outside floor 1's extent: solid
   EXPECT_TRUE(inside_any(solid, {3.0, 1.0, 2.1}));
   EXPECT_FALSE(inside_any(solid, {3.0, 1.0, 1.9}));  // floor 0 below it is a room
   EXPECT_FALSE(inside_any(solid, {3.0, 4.0, 3.0}));  // inside the extent
@@ -162,6 +164,37 @@ TEST(BuildingTest, BuiltInScenesHaveNoDegenerateFacesAndFaceOutward) {
     }
     EXPECT_GT(signed_volume(scene.mesh), 0.0) << name;
   }
+}
+
+// Every door of every built-in scene is a real opening of its whole width: no other wall,
+// step or tall piece stands in it or right behind it (a wall that ends inside a door splits it
+// into gaps the vehicle cannot pass; issue 12). Checked at half the door's height (above an
+// elevated room's raised floor, whose doors open above it by design) on lines across the door
+// at 5 cm steps, from 0.2 m before the wall to 0.2 m after it, over several seeds (door
+// positions vary with the seed).
+TEST(BuildingTest, BuiltInScenesHaveNoDoorBlockedOrSplitByAnotherWall) {
+  for (const auto& name : builtin_scene_names())
+    for (const std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
+      const SceneSpec spec = read_scene_spec(builtin_spec_dir() / (name + ".toml"), seed);
+      const std::vector<Box> boxes = building_boxes(spec);
+      for (const WallSpec& w : spec.walls)
+        for (std::size_t d = 0; d < w.doors.size(); ++d) {
+          const DoorSpec& door = w.doors[d];
+          const Eigen::Vector2d dir = (w.to - w.from).normalized(), across(-dir.y(), dir.x());
+          const double z = spec.floors[w.floor].z_m + 0.5 * door.height_m;
+          const double reach = 0.5 * w.thickness_m + 0.2;
+          int blocked = 0;
+          for (double u = -0.5 * door.width_m + 0.05; u <= 0.5 * door.width_m - 0.05 + 1e-9;
+               u += 0.05)
+            for (double v = -reach; v <= reach + 1e-9; v += 0.05) {
+              const Eigen::Vector2d xy = w.from + (door.at_m + u) * dir + v * across;
+              blocked += inside_any(boxes, Eigen::Vector3d(xy.x(), xy.y(), z)) ? 1 : 0;
+            }
+          EXPECT_EQ(blocked, 0) << name << " seed " << seed << ": " << w.key << ".doors[" << d
+                                << "] at " << (w.from + door.at_m * dir).transpose()
+                                << " has solid points in its opening";
+        }
+    }
 }
 
 }  // namespace
