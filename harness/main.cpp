@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <tuple>
 
+#include "harness/ceiling.hpp"
 #include "harness/regress.hpp"
 #include "harness/report.hpp"
 #include "harness/reproduce.hpp"
@@ -25,6 +26,18 @@ namespace {
 
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
+
+void add_ceiling_command(CLI::App& app, tabv::harness::CeilingCommandOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "ceiling", "A scene's ceiling for a budget: the best preset route's coverage, home to home");
+  cmd->add_option("--scene", o.scene, "Built-in scene name or path to a scene spec (.toml)")
+      ->required();
+  cmd->add_option("--scene-seed", o.scene_seed, "Seed for the spec's variable parts")
+      ->capture_default_str();
+  cmd->add_option("--energy", o.energy, "Energy budget E")->capture_default_str();
+  cmd->add_option("--time", o.time, "Time budget T, s")->capture_default_str();
+  cmd->add_option("--sensor", o.sensor, "depth, lidar or livox (default: the scene's)");
+}
 
 void add_scene_command(CLI::App& app, tabv::harness::SceneCommandOptions& o) {
   CLI::App* cmd = app.add_subcommand("scene", "Generate a scene: scene.obj, scene.json, scene.png");
@@ -164,6 +177,8 @@ int tabvbench_main(int argc, char** argv) {
   add_reproduce_command(app, reproduce_options);
   tabv::harness::RegressOptions regress_options;
   add_regress_command(app, regress_options);
+  tabv::harness::CeilingCommandOptions ceiling_options;
+  add_ceiling_command(app, ceiling_options);
 
   try {
     app.parse(argc, argv);
@@ -197,6 +212,7 @@ int tabvbench_main(int argc, char** argv) {
       return tabv::harness::run_reproduce(reproduce_options);
     }
     if (app.got_subcommand("regress")) return tabv::harness::run_regress(regress_options);
+    if (app.got_subcommand("ceiling")) return tabv::harness::run_ceiling_command(ceiling_options);
   } catch (const tabv::scenarios::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

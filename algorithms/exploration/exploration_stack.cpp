@@ -36,23 +36,28 @@ ExplorationStack::ExplorationStack(const Eigen::AlignedBox3d& box,
       topo_(map_, options.topo),
       paths_(views_, topo_, with_home(options.paths, home)) {}
 
+vehicle::Scan pushed_beyond_surface(vehicle::Scan scan, double push_m) {
+  // Each hit a hair beyond the surface, along its ray: a floor or wall lying exactly on a
+  // voxel boundary (every built-in scene's floors do) is then always discretized into the
+  // solid's voxel, instead of into whichever side float rounding picks, ray by ray. Too deep a
+  // push lets grazing rays carve the floor's voxels (see GroundSegments::bridged).
+  if (push_m <= 0.0) return scan;
+  const Eigen::Vector3f origin = scan.sensor_pose.translation().cast<float>();
+  const auto push = static_cast<float>(push_m);
+  for (std::size_t i = 0; i < scan.size(); ++i)
+    if (scan.hit[i]) {
+      const Eigen::Vector3f d = scan.endpoints[i] - origin;
+      const float n = d.norm();
+      if (n > 0.0f) scan.endpoints[i] += d * (push / n);
+    }
+  return scan;
+}
+
 ScanIntegration ExplorationStack::integrate(const vehicle::Scan& scan) {
   ScanIntegration out;
   auto t0 = Clock::now();
   if (options_.hit_push_m > 0.0) {
-    // Each hit a hair beyond the surface, along its ray: a floor or wall lying exactly on a
-    // voxel boundary (every built-in scene's floors do) is then always discretized into the
-    // solid's voxel, instead of into whichever side float rounding picks, ray by ray. Too
-    // deep a push lets grazing rays carve the floor's voxels (see GroundSegments::bridged).
-    pushed_ = scan;
-    const Eigen::Vector3f origin = scan.sensor_pose.translation().cast<float>();
-    const auto push = static_cast<float>(options_.hit_push_m);
-    for (std::size_t i = 0; i < pushed_.size(); ++i)
-      if (pushed_.hit[i]) {
-        const Eigen::Vector3f d = pushed_.endpoints[i] - origin;
-        const float n = d.norm();
-        if (n > 0.0f) pushed_.endpoints[i] += d * (push / n);
-      }
+    pushed_ = pushed_beyond_surface(scan, options_.hit_push_m);
     out.map = map_.update(pushed_);
   } else {
     out.map = map_.update(scan);

@@ -56,6 +56,10 @@ struct StackStageTimes {
 };
 
 /// What one scan changed, for the episode's bookkeeping and logs.
+/// The scan with each hit moved `push_m` beyond the surface along its ray (the stack's
+/// integrate() does this with ExplorationStackOptions::hit_push_m; harness/ceiling too).
+[[nodiscard]] vehicle::Scan pushed_beyond_surface(vehicle::Scan scan, double push_m);
+
 struct ScanIntegration {
   MapUpdate map;  ///< cells whose state changed (coverage counts from these)
   std::vector<int> removed_clusters;
