@@ -125,24 +125,34 @@ Ceiling compute_ceiling(const std::string& scene_name, std::uint64_t scene_seed,
   return c;
 }
 
+std::string ceiling_csv_header() {
+  return "scene,scene_seed,energy_budget,time_budget,route,coverage,length_m,time_s,energy\n";
+}
+
+std::string ceiling_csv_rows(const std::string& scene, std::uint64_t scene_seed, double energy,
+                             double time_s, const Ceiling& c) {
+  std::string out;
+  const auto line = [&](const char* name, const CeilingResult& r) {
+    out += csv_line({scene, std::to_string(scene_seed), csv_number(energy), csv_number(time_s),
+                     name, csv_number(r.coverage), csv_number(r.length_m), csv_number(r.time_s),
+                     csv_number(r.energy)}) +
+           "\n";
+  };
+  line("aerial", c.aerial);
+  line("terrestrial", c.terrestrial);
+  line("bimodal", c.bimodal);
+  line("ceiling", c.best());
+  return out;
+}
+
 int run_ceiling_command(const CeilingCommandOptions& o) {
   if (!(o.energy > 0) || !std::isfinite(o.energy))
     throw scenarios::InputError("command line", "--energy", "must be a finite number > 0");
   if (!(o.time > 0) || !std::isfinite(o.time))
     throw scenarios::InputError("command line", "--time", "must be a finite number > 0");
   const Ceiling c = compute_ceiling(o.scene, o.scene_seed, o.energy, o.time, o.sensor);
-  std::printf("scene,scene_seed,energy_budget,time_budget,route,coverage,length_m,time_s,energy\n");
-  const auto line = [&](const char* name, const CeilingResult& r) {
-    std::printf("%s\n",
-                csv_line({o.scene, std::to_string(o.scene_seed), csv_number(o.energy),
-                          csv_number(o.time), name, csv_number(r.coverage), csv_number(r.length_m),
-                          csv_number(r.time_s), csv_number(r.energy)})
-                    .c_str());
-  };
-  line("aerial", c.aerial);
-  line("terrestrial", c.terrestrial);
-  line("bimodal", c.bimodal);
-  line("ceiling", c.best());
+  std::printf("%s%s", ceiling_csv_header().c_str(),
+              ceiling_csv_rows(o.scene, o.scene_seed, o.energy, o.time, c).c_str());
   return 0;
 }
 

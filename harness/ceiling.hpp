@@ -45,6 +45,13 @@ struct Ceiling {
                                       double energy, double time_s, const std::string& sensor = "",
                                       const RunOptions& options = {});
 
+/// ceiling.csv's header and rows for one cell (scene, seed, budgets): the flown, rolled, bimodal
+/// routes and the best ("ceiling"), columns scene,scene_seed,energy_budget,time_budget,route,
+/// coverage,length_m,time_s,energy.
+[[nodiscard]] std::string ceiling_csv_header();
+[[nodiscard]] std::string ceiling_csv_rows(const std::string& scene, std::uint64_t scene_seed,
+                                           double energy, double time_s, const Ceiling& c);
+
 struct CeilingCommandOptions {
   std::string scene;
   std::uint64_t scene_seed = 1;

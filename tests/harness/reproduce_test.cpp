@@ -2,6 +2,8 @@
 // over hand-made report folders (the paper's numbers next to chosen ones, trends as checks), and
 // the real command: an unknown target, and one small experiment end to end.
 
+#include "harness/reproduce.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -12,7 +14,6 @@
 #include "harness/atomic_file.hpp"
 #include "harness/experiment_spec.hpp"
 #include "harness/paper_comparison.hpp"
-#include "harness/reproduce.hpp"
 #include "harness/summary_row.hpp"
 #include "harness/sweep.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -32,8 +33,8 @@ struct Result {
 
 Result run_tabvbench(const std::string& args, const fs::path& dir) {
   const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string(TABV_BINARY_DIR) + "/tabvbench " + args + " >" + out.string() +
-                          " 2>" + err.string();
+  const std::string cmd = std::string(TABV_BINARY_DIR) + "/tabvbench " + args + " >" +
+                          out.string() + " 2>" + err.string();
   const int raw = std::system(cmd.c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -48,7 +49,9 @@ std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+bool contains(const std::string& text, const std::string& what) {
+  return text.find(what) != std::string::npos;
+}
 
 TEST(ReproduceTest, UnknownTargetExitsTwoWithOneLineNamingTheIdsAndWritesNothing) {
   TempDir dir;
@@ -68,7 +71,8 @@ TEST(ReproduceTest, SpecsAreFoundFromTheBuildFolder) {
 
 TEST(ReproduceTest, EveryIdHasAFullAndAQuickSpecThatParseAndNameKnownScenesAndPlanners) {
   const auto vocabulary = default_vocabulary();
-  const std::set<std::string> scenes(vocabulary.builtin_scenes.begin(), vocabulary.builtin_scenes.end());
+  const std::set<std::string> scenes(vocabulary.builtin_scenes.begin(),
+                                     vocabulary.builtin_scenes.end());
   for (const auto& id : reproduce_ids()) {
     if (id == "s8.3-compute") continue;  // the decision-time benchmark, no spec
     std::size_t full_runs = 0;
@@ -78,8 +82,10 @@ TEST(ReproduceTest, EveryIdHasAFullAndAQuickSpecThatParseAndNameKnownScenesAndPl
       ASSERT_NO_THROW(spec = load_experiment_spec(file, vocabulary)) << file;
       EXPECT_TRUE(spec.name.starts_with(id)) << file;
       for (const auto& s : spec.scenes) EXPECT_TRUE(scenes.contains(s)) << file << ": " << s;
-      if (!quick) full_runs = spec.expand().size();
-      else EXPECT_LT(spec.expand().size(), full_runs) << id << ": the quick variant is not smaller";
+      if (!quick)
+        full_runs = spec.expand().size();
+      else
+        EXPECT_LT(spec.expand().size(), full_runs) << id << ": the quick variant is not smaller";
     }
   }
 }
@@ -91,7 +97,8 @@ TEST(ReproduceTest, FullSpecsHaveThePapersBudgetsAndRunCounts) {
   EXPECT_EQ(table.planners.size(), 5u);
   EXPECT_EQ(table.energies, (std::vector<double>{300, 800}));
   EXPECT_EQ(table.times, (std::vector<double>{400, 100}));
-  const auto iters = load_experiment_spec(reproduce_spec(kExperiments, "fig8-iterations", false), v);
+  const auto iters =
+      load_experiment_spec(reproduce_spec(kExperiments, "fig8-iterations", false), v);
   EXPECT_EQ(iters.iterations, (std::vector<int>{1, 10, 100, 1000}));
   EXPECT_EQ(iters.seeds.size(), 10u);
   const auto budgets = load_experiment_spec(reproduce_spec(kExperiments, "fig8-budgets", false), v);
@@ -106,7 +113,8 @@ TEST(ReproduceTest, FullSpecsHaveThePapersBudgetsAndRunCounts) {
 }
 
 // A report folder by hand: cells.csv with the columns paper.md reads, summary.csv from rows.
-void write_cells(const fs::path& dir, const std::string& header, const std::vector<std::string>& rows) {
+void write_cells(const fs::path& dir, const std::string& header,
+                 const std::vector<std::string>& rows) {
   fs::create_directories(dir);
   std::string text = header + "\n";
   for (const auto& r : rows) text += r + "\n";
@@ -116,7 +124,8 @@ void write_cells(const fs::path& dir, const std::string& header, const std::vect
 TEST(PaperMarkdownTest, TablesOneAndTwoShowThePapersNumbersNextToOurs) {
   TempDir dir;
   const std::string header =
-      "scene,planner,energy,time,iterations,expected,ok,failed,timeout,missing,coverage_n,coverage_mean,"
+      "scene,planner,energy,time,iterations,expected,ok,failed,timeout,missing,coverage_n,coverage_"
+      "mean,"
       "energy_used_n,energy_used_mean,time_used_n,time_used_mean";
   write_cells(dir.path(), header,
               {"large_two_story,bm-mcts,300,400,0,1,1,0,0,0,1,0.877,1,290,1,51",
@@ -127,10 +136,35 @@ TEST(PaperMarkdownTest, TablesOneAndTwoShowThePapersNumbersNextToOurs) {
   for (const char* paper : {"93.2", "282*", "48", "65.1", "300*", "92.1", "236*", "94.6", "460",
                             "94*", "61.5", "66.4", "58.4", "95.4", "energy shortage"})
     EXPECT_TRUE(contains(md, paper)) << paper << "\n" << md;
-  EXPECT_TRUE(contains(md, "87.7")) << md;   // ours, as a percentage
-  EXPECT_TRUE(contains(md, "290*")) << md;   // >= 95% of E = 300 used
+  EXPECT_TRUE(contains(md, "87.7")) << md;  // ours, as a percentage
+  EXPECT_TRUE(contains(md, "290*")) << md;  // >= 95% of E = 300 used
   EXPECT_TRUE(contains(md, "not run")) << md;
   EXPECT_TRUE(contains(md, "| holds |")) << md;  // case 1: 87.7 >= 50 (the one rival that ran)
+}
+
+TEST(PaperMarkdownTest, TheCeilingSitsBesideTheTableWithThePapersNumbersAboveIt) {
+  TempDir dir;
+  const std::string header =
+      "scene,planner,energy,time,iterations,expected,ok,failed,timeout,missing,coverage_n,coverage_"
+      "mean";
+  write_cells(dir.path(), header,
+              {"large_two_story,bm-mcts,300,400,0,1,1,0,0,0,1,0.25",
+               "large_two_story,ugv-only,300,400,0,1,1,0,0,0,1,0.20"});
+  write_file_atomically(dir.path() / "summary.csv", summary_csv({}));
+  const std::string none = paper_markdown("table1-2", dir.path(), "table1-2.toml");
+  EXPECT_FALSE(contains(none, "## Ceiling")) << "no ceiling.csv, no section";
+  write_file_atomically(
+      dir.path() / "ceiling.csv",
+      "scene,scene_seed,energy_budget,time_budget,route,coverage,length_m,time_s,energy\n"
+      "large_two_story,1,300,400,aerial,0.25,40,42,294\n"
+      "large_two_story,1,300,400,terrestrial,0.5,129,258,258\n"
+      "large_two_story,1,300,400,bimodal,0.4,100,200,226\n"
+      "large_two_story,1,300,400,ceiling,0.5,129,258,258\n");
+  const std::string md = paper_markdown("table1-2", dir.path(), "table1-2.toml");
+  EXPECT_TRUE(contains(md, "| large_two_story | E300, T400 | 25.0 | 50.0 | 40.0 | 50.0 |")) << md;
+  // Ours as a share of the ceiling; the paper's 93.2 % is 1.86x the ceiling, 61.5 % 1.23x.
+  EXPECT_TRUE(contains(md, "| bm-mcts | 25.0 | 0.50 | 93.2 | yes, 1.86x |")) << md;
+  EXPECT_TRUE(contains(md, "| ugv-only | 20.0 | 0.40 | 61.5 | yes, 1.23x |")) << md;
 }
 
 TEST(PaperMarkdownTest, BudgetTrendsAreEvaluatedAsChecks) {
@@ -138,7 +172,8 @@ TEST(PaperMarkdownTest, BudgetTrendsAreEvaluatedAsChecks) {
   // Ratio rises with T (holds), but not as E shrinks (does not hold); E left rises with T.
   const std::string header =
       "scene,planner,energy,time,iterations,expected,ok,failed,timeout,missing,modality_ratio_n,"
-      "modality_ratio_mean,energy_remaining_n,energy_remaining_mean,time_remaining_n,time_remaining_mean";
+      "modality_ratio_mean,energy_remaining_n,energy_remaining_mean,time_remaining_n,time_"
+      "remaining_mean";
   write_cells(dir.path(), header,
               {"office_partition,bm-mcts,200,100,0,2,2,0,0,0,2,1.0,2,10,2,5",
                "office_partition,bm-mcts,200,400,0,2,2,0,0,0,2,3.0,2,40,2,50",
@@ -197,19 +232,22 @@ TEST(PaperMarkdownTest, ComputeTimeComesFromTheBenchmarksJson) {
 TEST(ReproduceTest, QuickExtremeBudgetRunsEndToEndWithReportAndPaperComparison) {
   TempDir dir;
   const auto out = dir.path() / "out";
-  const auto r = run_tabvbench("reproduce s6-extreme --quick --jobs 2 --out " + out.string(), dir.path());
+  const auto r =
+      run_tabvbench("reproduce s6-extreme --quick --jobs 2 --out " + out.string(), dir.path());
   ASSERT_EQ(r.status, 0) << r.stderr_text;
   const auto exp = out / "s6-extreme";
   EXPECT_TRUE(fs::exists(exp / "summary.csv"));
   EXPECT_TRUE(fs::exists(exp / "manifest.json"));
-  for (const char* f : {"report.md", "cells.csv", "summary.csv"}) EXPECT_TRUE(fs::exists(exp / "report" / f)) << f;
+  for (const char* f : {"report.md", "cells.csv", "summary.csv"})
+    EXPECT_TRUE(fs::exists(exp / "report" / f)) << f;
   const std::string md = slurp(exp / "paper.md");
   EXPECT_TRUE(contains(md, "| paper | 25 | 30 | 5 | 10 | yes |")) << md;
   EXPECT_TRUE(contains(md, "ours: two_story_house_bm-mcts_e25_t30_s1")) << md;
   EXPECT_TRUE(contains(r.stdout_text, "paper.md")) << r.stdout_text;
   EXPECT_FALSE(fs::exists(out / "index.md"));  // only for `all`
   // Again into the same folder: every run is complete, nothing re-runs, same exit status.
-  const auto again = run_tabvbench("reproduce s6-extreme --quick --jobs 2 --out " + out.string(), dir.path());
+  const auto again =
+      run_tabvbench("reproduce s6-extreme --quick --jobs 2 --out " + out.string(), dir.path());
   EXPECT_EQ(again.status, 0) << again.stderr_text;
   EXPECT_TRUE(contains(again.stderr_text, "already complete")) << again.stderr_text;
 }
