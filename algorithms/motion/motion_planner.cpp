@@ -268,7 +268,8 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
       bool first = true;
       for (const DriveStep& step :
            plan_smooth_drive(here, yaw, run.points, options_.drive, curve_ok,
-                             std::abs(forward_speed) / limits.max_yaw_rate_radps)) {
+                             DriveStartMotion{std::abs(forward_speed), limits.max_yaw_rate_radps,
+                                              limits.max_accel_mps2})) {
         if (step.turn_in_place)
           traj->append_turn(here, yaw, step.yaw, m, limits);
         else  // the first drive keeps the speed the vehicle has in its direction

@@ -95,7 +95,7 @@ std::vector<DriveStep> plan_smooth_drive(const Eigen::Vector3d& start, double st
                                          const std::vector<Eigen::Vector3d>& vertices,
                                          const SmoothDriveOptions& o,
                                          const DriveCurveCheck& curve_ok,
-                                         double min_start_radius_m) {
+                                         const DriveStartMotion& motion) {
   std::vector<Eigen::Vector3d> pts{start};
   for (const Eigen::Vector3d& v : vertices)
     if ((v - pts.back()).head<2>().norm() >= kMinMoveM) pts.push_back(v);
@@ -133,15 +133,25 @@ std::vector<DriveStep> plan_smooth_drive(const Eigen::Vector3d& start, double st
       start_error <= o.straight_start_rad &&
       (start_error < 1e-3 || curve_ok(sample_element(line(start, pts[1]), kSampleM)));
   if (!drive_out) {
-    std::optional<DriveElement> arc;
+    std::optional<DriveElement> arc, lead;
+    const Eigen::Vector3d h(std::cos(heading), std::sin(heading), 0.0);
+    const double v = motion.speed_mps, a = motion.max_accel_mps2;
     for (const double r : tried) {
-      if (r < min_start_radius_m) break;
-      arc = start_arc(start, heading, pts[1], r, o.max_corner_turn_rad);
+      const double v_arc =
+          std::min(motion.max_yaw_rate_radps * r, std::sqrt(a / std::numbers::sqrt2 * r));
+      const double lead_m = v > v_arc ? (v * v - v_arc * v_arc) / (2 * a) : 0.0;
+      lead.reset();
+      if (lead_m > 1e-6) {
+        lead = line(start, start + lead_m * h);
+        if (!curve_ok(sample_element(*lead, kSampleM))) continue;
+      }
+      arc = start_arc(lead ? lead->p1 : start, heading, pts[1], r, o.max_corner_turn_rad);
       // The line from the arc's end to the first vertex is new too (not on the checked path).
       if (arc && arc_ok(*arc) && curve_ok(sample_element(line(arc->p1, pts[1]), kSampleM))) break;
       arc.reset();
     }
     if (arc) {
+      if (lead) drive.elements.push_back(*lead);
       drive.elements.push_back(*arc);
       cursor = arc->p1;
     } else if (start_error > 1e-9) {  // face along the line (backward when reversing), drive it

@@ -50,15 +50,21 @@ using DriveCurveCheck = std::function<bool(const std::vector<Eigen::Vector3d>&)>
 
 /// The drive from `start` (heading `start_yaw`) through `vertices` (body centres, each straight
 /// line between them already known to be drivable). Arcs are sampled every 2 cm and accepted
-/// only where `curve_ok` holds. Moves shorter than 2 cm are dropped. A start arc is no tighter
-/// than `min_start_radius_m` (a vehicle already rolling cannot slow into a tighter one at once:
-/// its speed / omega_T,max).
+/// only where `curve_ok` holds. Moves shorter than 2 cm are dropped. A vehicle already rolling
+/// cannot slow into a tight start arc at once: where the arc's speed (omega r, sqrt(a r /
+/// sqrt 2)) is below its speed, the arc begins after a straight braking lead-in along its
+/// heading, (v^2 - v_arc^2) / 2a long, where that is drivable too.
+struct DriveStartMotion {
+  double speed_mps = 0.0;
+  double max_yaw_rate_radps = 1.0;
+  double max_accel_mps2 = 1.0;
+};
 [[nodiscard]] std::vector<DriveStep> plan_smooth_drive(const Eigen::Vector3d& start,
                                                        double start_yaw,
                                                        const std::vector<Eigen::Vector3d>& vertices,
                                                        const SmoothDriveOptions& options,
                                                        const DriveCurveCheck& curve_ok,
-                                                       double min_start_radius_m = 0.0);
+                                                       const DriveStartMotion& motion = {});
 
 /// Points every `spacing_m` along an element, both ends included.
 [[nodiscard]] std::vector<Eigen::Vector3d> sample_element(const DriveElement& e, double spacing_m);

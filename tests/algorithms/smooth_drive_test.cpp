@@ -109,6 +109,32 @@ TEST(SmoothDriveTest, AStartOffTheLineArcsIntoALineTangentToItThatEndsOnTheTarge
   EXPECT_LT(angle_diff(std::atan2(d.y(), d.x()), e[0].heading(e[0].length())), 1e-9);
 }
 
+TEST(SmoothDriveTest, ARollingStartBrakesAlongItsHeadingBeforeATightArc) {
+  // At 0.45 m/s toward +x, the first line 60 deg to the left and close: an arc of 0.5 m does not
+  // reach the target's line (it is inside the circle), so a smaller one is needed, whose speed
+  // (omega r) is below 0.45: first a straight lead-in of (v^2 - v_arc^2) / 2a.
+  const DriveStartMotion moving{0.45, 1.0, 1.0};
+  const Eigen::Vector3d target(0.45, 0.6, 0);
+  const auto steps =
+      plan_smooth_drive({0, 0, 0}, 0.0, {target}, SmoothDriveOptions{}, kOpen, moving);
+  ASSERT_EQ(steps.size(), 1u);
+  const auto& e = steps[0].elements;
+  ASSERT_GE(e.size(), 2u);
+  ASSERT_FALSE(e[0].is_arc());
+  ASSERT_TRUE(e[1].is_arc());
+  const double v_arc =
+      std::min(1.0 * e[1].radius, std::sqrt(1.0 / std::numbers::sqrt2 * e[1].radius));
+  ASSERT_LT(v_arc, 0.45);
+  EXPECT_NEAR(e[0].length(), (0.45 * 0.45 - v_arc * v_arc) / 2.0, 1e-9);
+  EXPECT_NEAR(e[0].heading(0), 0.0, 1e-9);  // along the vehicle's heading
+  expect_continuous(e);
+  EXPECT_LT((e.back().p1 - target).norm(), 1e-9);
+  // At rest the same start needs no lead-in.
+  const auto still = plan_smooth_drive({0, 0, 0}, 0.0, {target}, SmoothDriveOptions{}, kOpen);
+  ASSERT_FALSE(still.empty());
+  EXPECT_TRUE(still[0].elements.front().is_arc());
+}
+
 TEST(SmoothDriveTest, ALineBehindTheVehicleIsDrivenBackwardWithoutATurn) {
   const auto steps = plan_smooth_drive({0, 0, 0}, 0.0, {{-3, 0, 0}}, SmoothDriveOptions{}, kOpen);
   ASSERT_EQ(steps.size(), 1u);
