@@ -94,22 +94,27 @@ Ceiling compute_ceiling(const std::string& scene_name, std::uint64_t scene_seed,
       r.waypoint_spacing_m = spacing;
     }
   }
-  // Bimodal: roll home's floor with a share of the budget (back home), then fly the rest.
+  // Bimodal: roll home's floor with a share of the budget (back home), then fly the rest, each
+  // part on the lattice that did best for its modality alone (4.5 m where that found nothing).
+  const double ground_spacing =
+      c.terrestrial.waypoint_spacing_m > 0 ? c.terrestrial.waypoint_spacing_m : 4.5;
+  const double air_spacing = c.aerial.waypoint_spacing_m > 0 ? c.aerial.waypoint_spacing_m : 4.5;
   const double vt = p.max_speed_terrestrial_mps, va = p.max_speed_aerial_mps;
   c.bimodal.modality = Modality::kAerial;
   for (const double share : {0.3, 0.5, 0.7}) {
     const CeilingRoute ground =
         budget_ceiling_route(scene, truth, Modality::kTerrestrial, p,
                              vt * share * std::min(time_s, energy / p.power_terrestrial),
-                             CeilingRouteOptions{.waypoint_spacing_m = 4.5});
+                             CeilingRouteOptions{.waypoint_spacing_m = ground_spacing});
     if (ground.points.size() < 2) continue;
     const double t_ground = ground.length_m() / vt, e_ground = p.power_terrestrial * t_ground;
     const double air_length =
         va *
         (std::min(time_s - t_ground, (energy - e_ground) / p.power_aerial) - p.transition_time_s());
     if (air_length <= 0) continue;
-    const CeilingRoute air = budget_ceiling_route(scene, truth, Modality::kAerial, p, air_length,
-                                                  CeilingRouteOptions{.waypoint_spacing_m = 6.0});
+    const CeilingRoute air =
+        budget_ceiling_route(scene, truth, Modality::kAerial, p, air_length,
+                             CeilingRouteOptions{.waypoint_spacing_m = air_spacing});
     if (air.points.size() < 2) continue;
     const double cov =
         route_coverage({{&ground, vt}, {&air, va}}, truth, scene, *engine, choice.model, o);

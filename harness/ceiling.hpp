@@ -30,7 +30,8 @@ struct CeilingResult {
 struct Ceiling {
   CeilingResult aerial, terrestrial;
   /// Rolled on home's floor with a share of the budget (0.3, 0.5 or 0.7; the best), back home,
-  /// then flown with the rest: a bound for bimodal planners where rolling pays.
+  /// then flown with the rest (each on the lattice best for its modality alone): a bound for
+  /// bimodal planners where rolling pays.
   CeilingResult bimodal;
   [[nodiscard]] const CeilingResult& best() const {
     const CeilingResult& single = aerial.coverage >= terrestrial.coverage ? aerial : terrestrial;
