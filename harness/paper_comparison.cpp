@@ -10,8 +10,8 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <tuple>
 
+#include "harness/ceiling_markdown.hpp"
 #include "harness/csv.hpp"
 #include "harness/paper_figures.hpp"
 #include "harness/summary_row.hpp"
@@ -467,60 +467,6 @@ void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) 
 
 }  // namespace
 
-namespace {
-
-// The scene's ceiling beside the table (issue 12): report_dir/ceiling.csv, written by
-// `reproduce` (harness/ceiling.hpp), per scene and budget; each planner's coverage as a share
-// of it, and the paper's numbers (Tables 1-2) that are above it.
-void ceiling_section(std::ostringstream& md, const fs::path& report_dir,
-                     const std::vector<CellView>& cells) {
-  if (!fs::exists(report_dir / "ceiling.csv")) return;
-  const auto t = parse_csv(slurp(report_dir / "ceiling.csv"));
-  const int scene = t.column("scene"), e = t.column("energy_budget"), tm = t.column("time_budget"),
-            route = t.column("route"), cov = t.column("coverage");
-  if (scene < 0 || e < 0 || tm < 0 || route < 0 || cov < 0) return;
-  std::map<std::tuple<std::string, double, double>, std::map<std::string, double>> ceil;
-  for (const auto& r : t.rows)
-    ceil[{r[scene], std::stod(r[e]), std::stod(r[tm])}][r[route]] = std::stod(r[cov]);
-  md << "\n## Ceiling: the best preset route within the same budget\n\n"
-        "`tabvbench ceiling` (README): the best of a flown tour, a rolled tour of home's floor and "
-        "the two in turn, home to home, swept at full speed with the robot's sensor and map. A "
-        "planner that does not come home (fuel: it explores until a resource is used up, as the "
-        "paper's FUEL) can go beyond this home-to-home bound.\n\n"
-        "| scene | budget | flown | rolled | rolled, then flown | ceiling "
-        "|\n|---|---|---|---|---|---|\n";
-  for (const auto& [k, v] : ceil) {
-    const auto get = [&](const char* n) {
-      return v.contains(n) ? f(100 * v.at(n)) : std::string("-");
-    };
-    md << "| " << std::get<0>(k) << " | E" << f(std::get<1>(k), 0) << ", T" << f(std::get<2>(k), 0)
-       << " | " << get("aerial") << " | " << get("terrestrial") << " | " << get("bimodal") << " | "
-       << get("ceiling") << " |\n";
-  }
-  md << "\n| scene | budget | planner | coverage % (ours) | ours / ceiling | paper % | paper above "
-        "the ceiling |\n|---|---|---|---|---|---|---|\n";
-  for (const auto& c : cells) {
-    const auto it = ceil.find({c.p("scene"), c.num("energy"), c.num("time")});
-    if (it == ceil.end() || !it->second.contains("ceiling")) continue;
-    const double top = it->second.at("ceiling");
-    std::string paper = "-", above = "-";
-    for (const auto& pe : paper_tables_1_2())
-      if (pe.planner == c.p("planner") && same(pe.energy_budget, c.num("energy")) &&
-          same(pe.time_budget, c.num("time"))) {
-        paper = f(pe.coverage_pct);
-        above = pe.coverage_pct / 100.0 > top
-                    ? "yes, " + f(pe.coverage_pct / (100.0 * top), 2) + "x"
-                    : "no";
-      }
-    md << "| " << c.p("scene") << " | E" << f(c.num("energy"), 0) << ", T" << f(c.num("time"), 0)
-       << " | " << c.p("planner") << " | " << f(100 * c.m("coverage")) << " | "
-       << (top > 0 ? f(c.m("coverage") / top, 2) : std::string("-")) << " | " << paper << " | "
-       << above << " |\n";
-  }
-}
-
-}  // namespace
-
 std::string paper_markdown(const std::string& id, const fs::path& report_dir,
                            const std::string& spec_label) {
   const auto cells = read_cells(report_dir / "cells.csv");
@@ -556,7 +502,7 @@ std::string paper_markdown(const std::string& id, const fs::path& report_dir,
     s8_3_decision(md, rows);
   else
     throw std::invalid_argument("paper_markdown: no comparison for experiment '" + id + "'");
-  ceiling_section(md, report_dir, cells);
+  md << ceiling_markdown(report_dir);
   if (failed + timeout + missing > 0)
     md << "\nFailed, timed-out and missing runs are left out of every figure and check above; "
           "report.md lists them per cell.\n";
