@@ -232,7 +232,9 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
   in.goal_covered_fraction = goal_covered_fraction();
   in.since_decision_s = since;
   in.budget_check_due = t >= budget_check_t_;
-  if (auto trigger = replan_trigger(in, options_.replan)) {
+  ReplanOptions rule = options_.replan;
+  if (traits_.tour_follower) rule.goal_covered_min_s = rule.tour_goal_covered_min_s;
+  if (auto trigger = replan_trigger(in, rule)) {
     if (last_decision_t_ < -1e8) trigger = ReplanTrigger::kStart;
     decide(robot, *trigger, out);
   }
@@ -337,6 +339,8 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     state.home = home_sensor_;
     state.paths = &stack_->paths();
     state.total = total_;
+    // A finished trajectory reached its goal: nothing is under way to be kept.
+    if (trigger != ReplanTrigger::kTrajectoryFinished) state.current_goal = current_goal_;
     Budget budget = robot.remaining;
     budget.energy -= reserve_s * p_air;
     budget.time_s -= reserve_s;
@@ -400,6 +404,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     out.push_back(std::move(r));
     if (plan.ok()) {
       follow(std::move(plan.trajectory), robot.t);
+      current_goal_ = goal.viewpoint;
       const auto* cluster = stack_->frontiers().find(goal.cluster_id);
       goal_cluster_ = cluster ? std::optional(*cluster) : std::nullopt;
       return;
@@ -410,6 +415,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     blacklist_.insert(viewpoint_key(goal.cluster_id, goal.strategy, goal.viewpoint));
   }
   hold_at(robot);  // every try failed: hold still and let the map grow
+  current_goal_.reset();
 }
 
 }  // namespace tabv::algorithms

@@ -184,6 +184,7 @@ class Explorer {
   double last_decision_t_ = -1e9;
   double budget_check_t_ = 1e18;                 ///< the next decision must come by then (decide())
   std::optional<FrontierCluster> goal_cluster_;  ///< as it was at the decision (trigger i)
+  std::optional<Viewpoint> current_goal_;        ///< the goal under way (ExplorationState)
   std::set<ViewpointKey> blacklist_;             ///< viewpoints the motion planner could not reach
   int home_attempts_ = 0;
   int divergences_ = 0;

@@ -19,14 +19,18 @@ struct ReplanOptions {
   /// i) "more than half of the goal cluster is covered": the fraction of the goal cluster's
   /// cells (at the decision) that are no longer frontier cells.
   double goal_covered_fraction = 0.5;
-  /// ... counted only this long after the decision, sim s (not in the paper; FUEL's
-  /// replan_thresh2 is 0.5 s). Default 0, the paper's rule. Measured 2026-12-16: with the 360 deg
-  /// LiDAR the trigger fires every 0.1-0.2 s and abandons 50-73% of bm-mcts's goals on
-  /// large_two_story; 2 s raised bm-mcts's coverage by +0.038 (95% CI +-0.036, 12 seed pairs
-  /// over four scene/budget cells) but cost fuel 0.12 on large_two_story (0.387 -> 0.266 at
-  /// E300/T400, 0.651 -> 0.544 at E800/T100), so it is no shared default: each planner should
-  /// replan by its own method's rule (FUEL's FSM), which the explorer does not have yet.
-  double goal_covered_min_s = 0.0;
+  /// ... counted only this long after the decision, sim s (not in the paper, which gives no
+  /// hold-off; FUEL's replan_thresh2 is 0.5 s). With the 360 deg LiDAR a goal cluster at the
+  /// range limit is a shell one voxel thick, "covered" 0.1-0.2 s after the decision: without a
+  /// hold-off bm-mcts decided every 0.1-0.2 s and abandoned 54-71% of its goals on
+  /// large_two_story. Chosen: 2 s, with BmMctsOptions::goal_keep_margin 0.5; measured together
+  /// in the README's chosen parameters (issue 12, 5 seeds per cell).
+  double goal_covered_min_s = 2.0;
+  /// The same for a planner that follows a global tour (PlannerTraits::tour_follower: fuel).
+  /// Chosen: 0 s, as before. FUEL's own 0.5 s measured worse here (large_two_story E800/T100:
+  /// 0.597 against 0.649 at 0 s, 5 seeds; fuel is deterministic over planner seeds), and 2 s
+  /// cost it 0.11-0.12 (2026-12-16): a tour recomputed each time needs no goal memory.
+  double tour_goal_covered_min_s = 0.0;
   /// iii) "a predefined time interval" (not given): replan at least this often, sim s
   /// (chosen: 3 s, a few decisions per room at v_A = 1 m/s).
   double interval_s = 3.0;
@@ -46,7 +50,8 @@ struct ReplanOptions {
   template <class Visitor>
   void visit(Visitor&& v) {
     v("goal_covered_fraction", goal_covered_fraction, "Supp. 4 i (\"more than half\")");
-    v("goal_covered_min_s", goal_covered_min_s, "FUEL's replan_thresh2 (not in the paper): trigger i) only after this, s");
+    v("goal_covered_min_s", goal_covered_min_s, "chosen (issue 12; not in the paper): trigger i) only after this, s");
+    v("tour_goal_covered_min_s", tour_goal_covered_min_s, "chosen: the same for fuel (a global tour), s");
     v("interval_s", interval_s, "Supp. 4 iii (interval not given; chosen 3 s)");
     v("retry_interval_s", retry_interval_s, "chosen: retry after a decision without trajectory");
     v("divergence_m", divergence_m, "chosen: replan when tracking diverges (issue 5)");

@@ -18,6 +18,14 @@ void BmMctsOptions::validate() const {
     throw std::invalid_argument("bm-mcts gamma_ig must be in (0, 1], got " +
                                 std::to_string(gamma_ig));
   }
+  if (!(goal_keep_margin >= 0.0) || !std::isfinite(goal_keep_margin)) {
+    throw std::invalid_argument("bm-mcts goal_keep_margin must be finite and >= 0, got " +
+                                std::to_string(goal_keep_margin));
+  }
+  if (!(goal_keep_radius_m >= 0.0) || !std::isfinite(goal_keep_radius_m)) {
+    throw std::invalid_argument("bm-mcts goal_keep_radius_m must be finite and >= 0, got " +
+                                std::to_string(goal_keep_radius_m));
+  }
   if (!(child_distance_m > 0.0)) {
     throw std::invalid_argument("bm-mcts child_distance_m must be > 0, got " +
                                 std::to_string(child_distance_m));
@@ -274,11 +282,24 @@ std::vector<double> BmMctsTree::child_scores(int parent) const {
   return g;
 }
 
+bool BmMctsTree::continues_goal(int node) const {
+  const auto& goal = ctx_.state().current_goal;
+  if (!goal) return false;
+  const Viewpoint& v = *ctx_.candidates()[nodes_[node].candidate].viewpoint;
+  return v.modality == goal->modality &&
+         (v.position - goal->position).norm() <= options_.goal_keep_radius_m;
+}
+
 // The decision (paper-gaps): the child with the smallest G, no exploration term; ties go to
-// the more visited child, then to the earlier one.
+// the more visited child, then to the earlier one. At the root, a child continuing the current
+// goal wins unless another is better by goal_keep_margin (BmMctsOptions).
 int BmMctsTree::best_child(int parent) const {
   const TreeNode& n = nodes_[parent];
-  const std::vector<double> g = child_scores(parent);
+  std::vector<double> g = child_scores(parent);
+  if (parent == 0 && options_.goal_keep_margin > 0.0) {
+    for (std::size_t k = 0; k < g.size(); ++k)
+      if (continues_goal(n.children[k])) g[k] -= options_.goal_keep_margin;
+  }
   int best = -1;
   for (std::size_t k = 0; k < n.children.size(); ++k) {
     const int c = n.children[k];

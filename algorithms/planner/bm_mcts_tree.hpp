@@ -34,6 +34,16 @@ struct BmMctsOptions {
   double gamma_ig = 0.8;          ///< gamma_IG (Sec. V-A, Alg. 2)
   double child_distance_m = 6.0;  ///< potential-children threshold (paper-gaps), m
   BackpropagationRule backpropagation = BackpropagationRule::kAlgorithm2;
+  /// Goal hysteresis (not in the paper; issue 12): at the decision, a root child that continues
+  /// the robot's current goal (ExplorationState::current_goal: same modality, viewpoint within
+  /// goal_keep_radius_m) has its G of eq. (6b) lowered by this margin, so the robot turns away
+  /// only for a goal better by more than the margin. 0: the paper's literal choice. Chosen in
+  /// units of N(R_p), whose range is [0.05, 1]: 0.5, measured with
+  /// ReplanOptions::goal_covered_min_s in the README's chosen parameters.
+  double goal_keep_margin = 0.5;
+  /// A viewpoint this close to the current goal continues it, m (the goal's cluster is regrown
+  /// under new ids as its cells are seen, and its viewpoints move with it; chosen).
+  double goal_keep_radius_m = 1.5;
 
   /// Throws std::invalid_argument naming a value out of range.
   void validate() const;
@@ -44,6 +54,8 @@ struct BmMctsOptions {
     v("gamma_ig", gamma_ig, "gamma_IG (Sec. V-A, Alg. 2)");
     v("child_distance_m", child_distance_m, "potential-children threshold (paper-gaps), m");
     v("backpropagation", backpropagation, "Alg. 2 (algorithm2: literal; discounted_leaf)");
+    v("goal_keep_margin", goal_keep_margin, "chosen (issue 12): G margin that keeps the current goal");
+    v("goal_keep_radius_m", goal_keep_radius_m, "chosen (issue 12): a viewpoint this close continues the goal, m");
   }
 };
 
@@ -89,6 +101,8 @@ class BmMctsTree {
   [[nodiscard]] std::vector<double> child_scores(int parent) const;
   /// The child with the smallest G, ties broken by more visits; -1 without children.
   [[nodiscard]] int best_child(int parent) const;
+  /// True when the node's viewpoint continues ExplorationState::current_goal (BmMctsOptions).
+  [[nodiscard]] bool continues_goal(int node) const;
   /// Best children from the root down (the bimodal path of Sec. V).
   [[nodiscard]] std::vector<int> best_branch() const;
   /// Fig. 7(e): mean -G of the root's aerial children minus that of its terrestrial ones.

@@ -3,6 +3,7 @@
 // the remaining budget, decide the next goal or the return home.
 
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -22,6 +23,9 @@ struct ExplorationState {
   Eigen::Vector3d home = Eigen::Vector3d::Zero();  ///< p_H (the estimator's home, too)
   const PathEstimator* paths = nullptr;            ///< the path-estimate service (required)
   Budget total;                                    ///< E_all and T_all (Sec. III)
+  /// The goal the robot is on its way to (the previous decision's), if it has not reached it:
+  /// a planner may keep it rather than turn away for a marginally better one (issue 12).
+  std::optional<Viewpoint> current_goal;
 
   /// Throws std::invalid_argument for a missing estimator or non-positive total budgets.
   void validate() const;

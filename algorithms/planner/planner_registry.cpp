@@ -53,7 +53,7 @@ constexpr Registration kPlanners[] = {
        return std::make_unique<UgvCrossPlanner>(o.common, o.bm_mcts, o.seed);
      }},
     {"fuel",
-     {ModalitySet::kAerialOnly, false},
+     {ModalitySet::kAerialOnly, false, true},
      [](const PlannerOptions& o) -> std::unique_ptr<Planner> {
        return std::make_unique<FuelPlanner>(o.common, o.fuel);
      }},

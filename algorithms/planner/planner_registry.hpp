@@ -40,6 +40,10 @@ struct PlannerTraits {
   /// until a resource is used up: 300* and 100* in Table 1): the explorer's return rule leaves
   /// it alone and the episode ends when either budget is spent.
   bool budget_aware = true;
+  /// Whether it follows a global tour recomputed at every decision (FUEL, Supp. 8.2): its own
+  /// FSM replans as soon as the goal's frontier is covered, so the explorer applies
+  /// ReplanOptions::tour_goal_covered_min_s to it instead of goal_covered_min_s.
+  bool tour_follower = false;
 };
 
 /// The named planner's traits. Throws std::invalid_argument for an unknown name.

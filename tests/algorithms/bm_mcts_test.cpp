@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -255,6 +256,42 @@ TEST(BmMctsTest, RestrictedModalitySetsStayInTheirModality) {
       EXPECT_EQ(s.travel_modality, vehicle::Modality::kTerrestrial);
       EXPECT_EQ(s.viewpoint.modality, vehicle::Modality::kTerrestrial);
     }
+  }
+}
+
+// Goal hysteresis (BmMctsOptions::goal_keep_margin). Two aerial groups 4 m either side of
+// the robot at identical cost, one with twice the IG; with two groups the tree is complete
+// after a few iterations and symmetric, so the kappas of eq. (5b) are equal and N of
+// Supp. 9.2 maps the two children to eps = 0.05 and 1: G differs by exactly 0.95. A margin
+// keeps the poorer group only when it continues the current goal (same modality, within
+// goal_keep_radius_m) and the margin exceeds 0.95.
+TEST(BmMctsTest, TheCurrentGoalIsKeptOnlyWithinTheMargin) {
+  const std::vector<ViewpointGroup> groups = {
+      group(1, {aerial(-4, 0, 1.5, 100)}, {}),
+      group(2, {aerial(4, 0, 1.5, 200)}, {}),
+  };
+  const EuclideanPathEstimator paths;
+  auto chosen = [&](double margin, std::optional<Viewpoint> goal, std::uint64_t seed) {
+    BmMctsOptions o;
+    o.iterations = 50;
+    o.goal_keep_margin = margin;
+    BmMctsPlanner planner("bm-mcts", PlannerCommonOptions{}, o, ModalitySet::kBimodal, seed);
+    ExplorationState state = test::state_of(groups, paths, ViewPose{}, {500, 600});
+    state.current_goal = goal;
+    const Decision d = planner.decide(state, {500, 600});
+    EXPECT_TRUE(d.is_goto());
+    return d.is_goto() ? d.goal().cluster_id : -1;
+  };
+  const Viewpoint near_poor = aerial(-3.5, 0.5, 1.5, 100);  // 0.71 m from group 1's viewpoint
+  Viewpoint rolled = near_poor;
+  rolled.modality = vehicle::Modality::kTerrestrial;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    EXPECT_EQ(chosen(0.0, near_poor, seed), 2) << "no margin: the richer group";
+    EXPECT_EQ(chosen(0.9, near_poor, seed), 2) << "a margin under 0.95 does not keep it";
+    EXPECT_EQ(chosen(1.0, near_poor, seed), 1) << "a margin over 0.95 keeps the goal";
+    EXPECT_EQ(chosen(1.0, std::nullopt, seed), 2) << "no goal under way";
+    EXPECT_EQ(chosen(1.0, rolled, seed), 2) << "another modality does not continue it";
+    EXPECT_EQ(chosen(1.0, aerial(-2.0, 0, 1.5, 100), seed), 2) << "2 m off does not either";
   }
 }
 
