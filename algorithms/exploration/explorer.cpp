@@ -13,6 +13,10 @@ namespace {
 using vehicle::Modality;
 using Clock = std::chrono::steady_clock;
 
+// A landing that outlasts its trajectory's landing hold is waited for this much longer, sim s
+// (the vehicle settles on its wheels; chosen). A way home that lands must hold it back.
+constexpr double kLandingWaitS = 3.0;
+
 // Wall time, for the decision records only: nothing decides by it (determinism).
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -194,7 +198,7 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
   const bool finished =
       !trajectory_ || (t - trajectory_t0_ >= trajectory_->duration() &&
                        (trajectory_->sample(trajectory_->duration()).modality == robot.modality ||
-                        t - trajectory_t0_ >= trajectory_->duration() + 3.0));
+                        t - trajectory_t0_ >= trajectory_->duration() + kLandingWaitS));
   const std::optional<TrajectorySample> sp =
       trajectory_ && !finished ? std::optional(trajectory_->sample(t - trajectory_t0_))
                                : std::nullopt;
@@ -313,8 +317,12 @@ std::optional<std::pair<double, double>> Explorer::planned_home_slack(
   for (const auto objective : {motion_->options().objective, MotionObjective::kTime}) {
     const WayHome way = way_home(robot, objective);
     if (!way.plan.ok()) continue;
-    const double ws = left.time_s - (r.margin_factor * way.time_s + r.margin_s);
-    const double we = left.energy - (r.margin_factor * way.energy + r.margin_s * p_air);
+    // From the air, the way home lands: its landing may take kLandingWaitS longer, at P_A
+    // (office_partition E200/T600 ran dry 0.5 m from home after a 5 s landing, 2026-12-16).
+    const double landing_s = robot.modality == Modality::kAerial ? kLandingWaitS : 0.0;
+    const double ws = left.time_s - (r.margin_factor * way.time_s + r.margin_s + landing_s);
+    const double we =
+        left.energy - (r.margin_factor * way.energy + (r.margin_s + landing_s) * p_air);
     if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air))
       best = {ws, we};
     if (ws > 0.0 && we > 0.0) break;  // the least-energy way fits: no need for the fastest
@@ -326,10 +334,16 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
                       std::vector<DecisionRecord>& out) {
   last_decision_t_ = robot.t;
   const double p_air = vehicle_.power_aerial;
-  // Eq. (3)-(4) price no take-off or landing: the planner decides with one of each held back.
-  const double reserve_s = options_.ret.reserve_transitions && traits_.budget_aware
+  // Eq. (3)-(4) price no take-off or landing: a robot that flies, or is about to, decides with
+  // one of each held back. A robot on the ground that keeps rolling needs no such reserve (its
+  // way home prices every flight on it with both), so the first try from the ground decides
+  // with the whole budget and is repeated with the reserve only if it chose to fly.
+  // A robot that can never take off (ugv-only) needs none.
+  const bool can_fly = traits_.modalities != ModalitySet::kTerrestrialOnly;
+  const double reserve_s = options_.ret.reserve_transitions && traits_.budget_aware && can_fly
                                ? vehicle_.takeoff_time_s + vehicle_.landing_time_s
                                : 0.0;
+  const bool airborne = robot.modality == Modality::kAerial;
   for (int attempt = 0; attempt < options_.replan.max_motion_failures; ++attempt) {
     const auto groups = without_blacklisted(stack_->groups(), blacklist_);
     ExplorationState state;
@@ -341,11 +355,23 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     state.total = total_;
     // A finished trajectory reached its goal: nothing is under way to be kept.
     if (trigger != ReplanTrigger::kTrajectoryFinished) state.current_goal = current_goal_;
-    Budget budget = robot.remaining;
-    budget.energy -= reserve_s * p_air;
-    budget.time_s -= reserve_s;
+    auto reserved = [&](bool hold_back) {
+      Budget b = robot.remaining;
+      if (hold_back) {
+        b.energy -= reserve_s * p_air;
+        b.time_s -= reserve_s;
+      }
+      return b;
+    };
+    const bool keep_reserve = airborne || !options_.ret.reserve_only_to_fly;
+    Budget budget = reserved(keep_reserve);
     const auto t0 = Clock::now();
-    const Decision d = planner_->decide(state, budget);
+    Decision d = planner_->decide(state, budget);
+    if (!keep_reserve && reserve_s > 0.0 && d.is_goto() &&
+        d.goal().travel_modality == Modality::kAerial) {
+      budget = reserved(true);
+      d = planner_->decide(state, budget);
+    }
     DecisionRecord r;
     r.plan_ms = ms_since(t0);
     r.t = robot.t;

@@ -76,6 +76,11 @@ struct ReturnPolicy {
   /// flight started with its bare cost in hand cannot land again (chosen: without it two_rooms
   /// at E = 150 ran dry in the air 1 m from home).
   bool reserve_transitions = true;
+  /// ... held back only when the robot flies or the decision would take off (chosen, issue
+  /// 12 item 4: a rolling robot's way home already prices each flight on it with a take-off
+  /// and a landing, and the fixed 4 s reserve, 28 energy at P_A, kept s6-extreme's robot,
+  /// E = 25, on its pad). false: held back at every decision.
+  bool reserve_only_to_fly = true;
   /// Near the end (the planner's estimated slack home below this, s, or this many seconds of
   /// P_A in energy) every decision also plans the real ways home (least energy and fastest) and
   /// returns when neither fits what is left with the margin below. Chosen: the estimate alone
@@ -100,6 +105,7 @@ struct ReturnPolicy {
     v("roll_rollable_flights", roll_rollable_flights, "Supp. 4 ii: legs flown over rollable floor priced rolled (chosen)");
     v("reserve_transitions", reserve_transitions,
       "chosen: eq. (3)-(4) price no take-off or landing");
+    v("reserve_only_to_fly", reserve_only_to_fly, "chosen (issue 12): the reserve only when flying or taking off");
     v("exact_home_window_s", exact_home_window_s, "chosen: plan the real way home near the end");
     v("min_budget_check_s", min_budget_check_s, "chosen: the return check's shortest interval");
     v("margin_factor", margin_factor, "chosen: tracking margin on a planned way home");

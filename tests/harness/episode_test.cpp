@@ -3,9 +3,12 @@
 // and a vehicle that never flies never crosses the partition it cannot roll over.
 
 #include "harness/episode.hpp"
+#include "harness/run_options.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace tabv::harness {
@@ -52,11 +55,47 @@ TEST_P(TightEnergy, VehicleReturnsHomeWithEnergyRemaining) {
   EXPECT_TRUE(r.exit_reason == "budget_return" || r.exit_reason == "no_valid_node") << r.exit_reason;
   EXPECT_TRUE(r.returned_home);
   EXPECT_GE(r.energy_remaining, 0.0);
-  EXPECT_LT(r.coverage, 0.95);  // the budget really was tight
+  // The budget really was tight: with an ample one the scene ends no_clusters at >= 0.998
+  // (the test above); a rolling robot holds no take-off reserve back, so E = 100 reaches 0.95.
+  EXPECT_LT(r.coverage, 0.99);
   expect_energy_identity(r);
 }
 
 INSTANTIATE_TEST_SUITE_P(TwoRooms, TightEnergy, ::testing::Values(60.0, 80.0, 100.0));
+
+// Supp. 6's extreme budget (E = 25, T = 30): the paper's robot leaves, explores a little and
+// comes back with E_r 5, T_r 10. A rolling robot holds no take-off reserve back (4 s at P_A =
+// 28 > E), so it leaves; with the reserve held back at every decision it never does.
+double farthest_from_home(const EpisodeResult& e) {
+  double d = 0.0;
+  for (const auto& row : e.trajectory)
+    d = std::max(d, std::hypot(row.x - e.trajectory.front().x, row.y - e.trajectory.front().y));
+  return d;
+}
+
+TEST(EpisodeTest, AnExtremeBudgetLeavesHomeAndComesBackWithSomeLeft) {
+  const EpisodeResult e = run("two_rooms.toml", "bm-mcts", 25, 30);
+  const SummaryRow& r = e.summary;
+  ASSERT_EQ(r.status, "ok") << r.error;
+  ASSERT_FALSE(e.trajectory.empty());
+  EXPECT_GE(farthest_from_home(e), 1.0);
+  EXPECT_TRUE(r.returned_home);
+  EXPECT_GT(r.energy_remaining, 0.0);
+  EXPECT_GT(r.time_remaining, 0.0);
+  EXPECT_GT(r.coverage, 0.3);
+  expect_energy_identity(r);
+
+  EpisodeOptions held;
+  held.params.scene = kScenes + "two_rooms.toml";
+  held.params.planner = "bm-mcts";
+  held.params.energy = 25;
+  held.params.time = 30;
+  held.params.options =
+      apply_options(held.options, {{"return.reserve_only_to_fly", "false"}}, "test");
+  const EpisodeResult h = run_episode(held);
+  EXPECT_LT(h.trajectory.empty() ? 0.0 : farthest_from_home(h), 0.5);
+  EXPECT_LT(h.summary.coverage, r.coverage);
+}
 
 // The other budget exit, Supp. 4 i (`no_valid_node`: every cluster pruned by Sec. V-E, none
 // can be visited with enough left to return), comes first for some budgets in this range
