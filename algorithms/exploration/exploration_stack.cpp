@@ -25,13 +25,14 @@ PathEstimateOptions with_home(PathEstimateOptions o, const Eigen::Vector3d& home
 
 ExplorationStack::ExplorationStack(const Eigen::AlignedBox3d& box,
                                    const vehicle::SensorModel& sensor, const Eigen::Vector3d& home,
-                                   const ExplorationStackOptions& options)
+                                   const ExplorationStackOptions& options,
+                                   double ground_edge_margin_m)
     : options_(options),
       map_(box, options.map),
       frontiers_(map_, options.frontier),
       ground_(map_, options.ground),
       views_(map_, ground_, options.inflation),
-      viewpoint_world_(ground_, views_),
+      viewpoint_world_(ground_, views_, ground_edge_margin_m),
       generator_(map_, viewpoint_world_, sensor, options.viewpoints),
       topo_(map_, options.topo),
       paths_(views_, topo_, with_home(options.paths, home)) {}

@@ -68,9 +68,12 @@ struct ScanIntegration {
 class ExplorationStack {
  public:
   /// `box`: the exploration box (metres); `sensor`: the sensor as mounted in flight; `home`:
-  /// the home station p_H (a point on the floor).
+  /// the home station p_H (a point on the floor); `ground_edge_margin_m`: rolling viewpoints
+  /// stand this far inside their ground segment (GroundViewpointWorld; the explorer passes
+  /// its motion planner's edge margin, one source).
   ExplorationStack(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& sensor,
-                   const Eigen::Vector3d& home, const ExplorationStackOptions& options = {});
+                   const Eigen::Vector3d& home, const ExplorationStackOptions& options = {},
+                   double ground_edge_margin_m = 0.0);
   ExplorationStack(const ExplorationStack&) = delete;
   ExplorationStack& operator=(const ExplorationStack&) = delete;
 

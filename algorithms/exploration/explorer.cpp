@@ -161,7 +161,8 @@ Explorer::Explorer(const Eigen::AlignedBox3d& box, const vehicle::SensorModel& s
   options_.validate();
   vehicle_.validate();
   if (!planner_) throw std::invalid_argument("Explorer: no planner");
-  stack_ = std::make_unique<ExplorationStack>(box, sensor, home_sensor_, options_.stack);
+  stack_ = std::make_unique<ExplorationStack>(box, sensor, home_sensor_, options_.stack,
+                                              options_.motion.edge_margin_m);
   MotionPlannerOptions motion = options_.motion;
   motion.modalities = traits.modalities;
   motion_ = std::make_unique<BimodalMotionPlanner>(stack_->map(), stack_->ground(), stack_->views(),

@@ -14,16 +14,22 @@ namespace tabv::algorithms {
 /// segments' sensor height (plus a cell) below the sensor.
 class GroundViewpointWorld final : public ViewpointWorld {
  public:
-  /// Both must outlive this object (and be kept up to date by their owner).
-  GroundViewpointWorld(const GroundSegments& ground, const InflatedViews& views)
-      : ground_(ground), views_(views) {}
+  /// Both must outlive this object (and be kept up to date by their owner). Rolling
+  /// viewpoints stand at least `edge_margin_m` from their segment's edge (ground ESDF): pass
+  /// the motion planner's MotionPlannerOptions::edge_margin_m, so that every rolling viewpoint
+  /// offered is one the vehicle may drive to (a viewpoint on the margin was goal_blocked: 3-4
+  /// of bm-mcts's first decisions on large_two_story, which then took off, 2026-12-16).
+  GroundViewpointWorld(const GroundSegments& ground, const InflatedViews& views,
+                       double edge_margin_m = 0.0)
+      : ground_(ground), views_(views), edge_margin_m_(edge_margin_m) {}
 
   /// Ground cells of valid segments that are traversable (InflatedViews::traversable: the
-  /// vehicle standing there is clear of inflated obstacles of the terrestrial view).
+  /// vehicle standing there is clear of inflated obstacles of the terrestrial view) and
+  /// edge_margin_m inside their segment.
   void ground_cells_in(const Eigen::AlignedBox3d& box,
                        std::vector<std::int32_t>& out) const override {
     ground_.for_each_ground_cell(box, [&](std::int32_t index) {
-      if (views_.traversable(index)) out.push_back(index);
+      if (standable(index)) out.push_back(index);
     });
   }
   /// The bottom face of the ground cell, where the wheels touch (GroundSegments).
@@ -38,12 +44,18 @@ class GroundViewpointWorld final : public ViewpointWorld {
   /// defined for the cell the vehicle stands on, not for the sensor's own cell.
   [[nodiscard]] bool terrestrial_blocked(const Eigen::Vector3d& p) const override {
     const auto cell = ground_.ground_cell_below(p);
-    return !cell || !views_.traversable(*cell);
+    return !cell || !standable(*cell);
   }
 
  private:
+  [[nodiscard]] bool standable(std::int32_t index) const {
+    return views_.traversable(index) &&
+           (edge_margin_m_ <= 0.0 || ground_.edge_distance(index) >= edge_margin_m_);
+  }
+
   const GroundSegments& ground_;
   const InflatedViews& views_;
+  double edge_margin_m_ = 0.0;
 };
 
 }  // namespace tabv::algorithms

@@ -125,5 +125,36 @@ TEST(ViewpointCacheTest, FollowsTheFrontierFinderThroughAScanSequence) {
   EXPECT_GT(checked, 5u);
 }
 
+// Rolling viewpoints stand where the motion planner may drive: with an edge margin the world
+// offers exactly the traversable ground cells at least that far inside their segment (the
+// motion planner's drivable cells), and the margin does drop cells of a scanned room.
+TEST(GroundViewpointWorldTest, AnEdgeMarginOffersOnlyCellsThatFarInsideTheirSegment) {
+  const test::BoxWorld office = test::small_office();
+  OccupancyGrid grid(Eigen::AlignedBox3d(Vector3d(-0.2, -0.2, -0.2), Vector3d(6.2, 5.2, 2.6)));
+  GroundSegments ground(grid);
+  InflatedViews views(grid, ground);
+  const vehicle::SensorModel depth = vehicle::sensor_by_name("depth");
+  for (const auto& [position, yaw] : std::vector<std::pair<Vector3d, double>>{
+           {{1.0, 1.0, 1.0}, 0.4}, {{1.5, 2.5, 0.35}, 1.2}, {{4.5, 1.0, 1.0}, 2.0}}) {
+    const MapUpdate update = grid.update(office.scan(test::sensor_pose(position, yaw), depth));
+    views.update(update, ground.update(update));
+  }
+  const Eigen::AlignedBox3d all(Vector3d(-0.2, -0.2, -0.2), Vector3d(6.2, 5.2, 2.6));
+  std::vector<std::int32_t> loose, strict;
+  GroundViewpointWorld(ground, views).ground_cells_in(all, loose);
+  GroundViewpointWorld(ground, views, 0.15).ground_cells_in(all, strict);
+  ASSERT_FALSE(strict.empty());
+  EXPECT_LT(strict.size(), loose.size());
+  const std::set<std::int32_t> strict_set(strict.begin(), strict.end());
+  for (std::int32_t c : loose) {
+    EXPECT_TRUE(views.traversable(c));
+    EXPECT_EQ(strict_set.count(c) == 1, ground.edge_distance(c) >= 0.15) << "cell " << c;
+  }
+  // A rolling sensor over a dropped cell is blocked; over a kept one it is not.
+  const GroundViewpointWorld world(ground, views, 0.15);
+  for (std::int32_t c : loose)
+    EXPECT_EQ(world.terrestrial_blocked(ground.sensor_position(c)), strict_set.count(c) == 0);
+}
+
 }  // namespace
 }  // namespace tabv::algorithms
