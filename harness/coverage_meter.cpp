@@ -1,7 +1,5 @@
 #include "harness/coverage_meter.hpp"
 
-#include <cmath>
-
 namespace tabv::harness {
 
 CoverageMeter::CoverageMeter(const scenarios::GroundTruth& truth,
@@ -35,29 +33,6 @@ void CoverageMeter::add(const algorithms::MapUpdate& update, const algorithms::O
 
 double CoverageMeter::coverage() const {
   return total_ > 0 ? static_cast<double>(observed_) / static_cast<double>(total_) : 0.0;
-}
-
-double CoverageMeter::local_coverage(const Eigen::Vector3d& p, double radius_m,
-                                     const algorithms::OccupancyGrid& map) const {
-  const double res = map.resolution();
-  const int n = static_cast<int>(std::ceil(radius_m / res));
-  const auto centre = map.coord_to_index(p);
-  if (!centre) return 1.0;
-  const Eigen::Vector3i c = map.index_to_cell(*centre);
-  const Eigen::Vector3d pc = map.index_to_coord(*centre);
-  std::int64_t all = 0, seen = 0;
-  for (int dz = -n; dz <= n; ++dz)
-    for (int dy = -n; dy <= n; ++dy)
-      for (int dx = -n; dx <= n; ++dx) {
-        const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
-        if (!map.contains_cell(q)) continue;
-        // Cell centres within the radius of p (the offset of p inside its own cell included).
-        if ((pc + res * Eigen::Vector3d(dx, dy, dz) - p).norm() > radius_m) continue;
-        const auto i = static_cast<std::size_t>(map.cell_to_index(q));
-        all += weight_[i];
-        if (counted_[i]) seen += weight_[i];
-      }
-  return all > 0 ? static_cast<double>(seen) / static_cast<double>(all) : 1.0;
 }
 
 }  // namespace tabv::harness

@@ -23,11 +23,6 @@ class CoverageMeter {
   /// Observed explorable voxels / all explorable voxels, in [0, 1].
   [[nodiscard]] double coverage() const;
   [[nodiscard]] std::int64_t observed_voxels() const { return observed_; }
-  /// The same fraction over the map cells whose centre lies within `radius_m` of `p` (issue
-  /// 12's "time in covered rooms", without a room segmentation: the space around the robot);
-  /// 1 where that ball holds no explorable voxel. `map` must be the meter's.
-  [[nodiscard]] double local_coverage(const Eigen::Vector3d& p, double radius_m,
-                                      const algorithms::OccupancyGrid& map) const;
 
  private:
   std::vector<std::uint16_t> weight_;  ///< per map cell: explorable truth voxels in it

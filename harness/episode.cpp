@@ -22,13 +22,6 @@ namespace {
 using vehicle::Modality;
 using Clock = std::chrono::steady_clock;
 
-// "Lingering" (issue 12 item 3, measurement only): a trajectory sample counts as time in
-// covered space when >= 90% of the explorable voxels within 2 m of the body are observed. No
-// room segmentation is needed, so it holds for any scene; 2 m is about half a room of the
-// built-in scenes (a ball that reaches through a wall mixes in the next room's voxels).
-constexpr double kCoveredRadiusM = 2.0;
-constexpr double kCoveredFraction = 0.9;
-
 double yaw_of(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d x = pose.rotation().col(0);
   return std::atan2(x.y(), x.x());
@@ -215,13 +208,6 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     const auto rem = remaining();
     if (step % traj_every == 0) {
       const auto s = tabv.state();
-      if (budget_running && !explorer.returning()) {
-        const double sample_s = static_cast<double>(traj_every) * dt;
-        result.motion.exploring_s += sample_s;
-        if (coverage.local_coverage(s.body.position, kCoveredRadiusM, explorer.stack().map()) >=
-            kCoveredFraction)
-          result.motion.in_covered_space_s += sample_s;
-      }
       result.trajectory.push_back(
           {tabv.time_s(), s.body.position.x(), s.body.position.y(), s.body.position.z(),
            yaw_of(s.body.pose()), s.modality, rem.energy, rem.time_s, coverage.coverage(),

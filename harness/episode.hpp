@@ -54,10 +54,6 @@ struct EpisodeMotionMetrics {
   /// Drives of 3 m or more (a drive: rolling at >= 0.05 m/s without a stop), their length and
   /// duration: issue 12's "effective speed on drives over 3 m".
   double long_drive_m = 0, long_drive_s = 0;
-  /// Exploring time (the budgets running, before the return home), sampled at the trajectory
-  /// interval, and the part of it spent where the space around the robot was already covered
-  /// (issue 12's "time in rooms already >= 90% covered"; episode.cpp's kCoveredRadiusM).
-  double exploring_s = 0, in_covered_space_s = 0;
 
   /// Accounts one physics step of `dt` s ending in `state`.
   void add(const vehicle::VehicleState& state, double dt) {
