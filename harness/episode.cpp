@@ -171,6 +171,10 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
   };
 
   if (budget_running) explorer.start(robot());
+  // The current window of EpisodeMotionMetrics' gain measure (t0 < 0: none open yet).
+  double gain_window_t0 = -1.0;
+  std::int64_t gain_window_voxels = 0;
+  const double voxel_m3 = truth.resolution_m * truth.resolution_m * truth.resolution_m;
   long step = 0;
   bool returned_home = false;
   std::string end_reason, error;  // set when the world ends the episode
@@ -208,6 +212,21 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     const auto rem = remaining();
     if (step % traj_every == 0) {
       const auto s = tabv.state();
+      if (budget_running && !explorer.returning()) {
+        const double now = tabv.time_s();
+        if (gain_window_t0 < 0.0) {
+          gain_window_t0 = now;
+          gain_window_voxels = coverage.observed_voxels();
+        } else if (now - gain_window_t0 >= EpisodeMotionMetrics::kGainWindowS - 1e-9) {
+          const double gained_m3 =
+              static_cast<double>(coverage.observed_voxels() - gain_window_voxels) * voxel_m3;
+          result.motion.exploring_s += now - gain_window_t0;
+          if (gained_m3 < EpisodeMotionMetrics::kLowGainM3)
+            result.motion.low_gain_s += now - gain_window_t0;
+          gain_window_t0 = now;
+          gain_window_voxels = coverage.observed_voxels();
+        }
+      }
       result.trajectory.push_back(
           {tabv.time_s(), s.body.position.x(), s.body.position.y(), s.body.position.z(),
            yaw_of(s.body.pose()), s.modality, rem.energy, rem.time_s, coverage.coverage(),

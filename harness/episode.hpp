@@ -54,6 +54,16 @@ struct EpisodeMotionMetrics {
   /// Drives of 3 m or more (a drive: rolling at >= 0.05 m/s without a stop), their length and
   /// duration: issue 12's "effective speed on drives over 3 m".
   double long_drive_m = 0, long_drive_s = 0;
+  /// Exploring time (the budgets running, before the return home) in consecutive windows of
+  /// kGainWindowS, and the windows among them in which the observed explorable volume grew by
+  /// less than kLowGainM3 (issue 12 item 3's lingering, measured by what the time bought, so
+  /// it needs no room segmentation and holds for any scene and sensor).
+  double exploring_s = 0, low_gain_s = 0;
+  static constexpr double kGainWindowS = 2.0;
+  /// 0.25 m^3/s, under 2% of what a 4.5 m LiDAR can see flying at 1 m/s (~17 m^3/s,
+  /// ../shared/notes/exploration-diagnosis.md) and under 10% of rolling at 0.45 m/s: time that
+  /// bought next to nothing (chosen).
+  static constexpr double kLowGainM3 = 0.5;
 
   /// Accounts one physics step of `dt` s ending in `state`.
   void add(const vehicle::VehicleState& state, double dt) {

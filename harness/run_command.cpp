@@ -73,7 +73,8 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
 // metrics.csv: how the robot decided and moved (beyond CONTRACTS.md): the goal-abandon rate
 // (a planner goto that leaves the previous goal while it is still > 1 m away, for one > 2 m
 // away), the median time between decisions, rolling speed (while moving; over drives of 3 m or
-// more, from start to stop) and turning in place.
+// more, from start to stop), turning in place, and the share of exploring time whose 2 s
+// windows observed under 0.5 m^3 of new explorable space (EpisodeMotionMetrics).
 std::string metrics_csv(const EpisodeResult& r) {
   int gotos = 0, changes = 0, abandoned = 0;  // changes: gotos after the first
   const Eigen::Vector3d* previous_goal = nullptr;
@@ -104,7 +105,9 @@ std::string metrics_csv(const EpisodeResult& r) {
       {"ground_drive_speed_mps",
        m.ground_drive_s > 0 ? m.ground_distance_m / m.ground_drive_s : 0.0},
       {"ground_long_drive_speed_mps", m.long_drive_speed_mps()},
-      {"ground_turn_in_place_share", ground > 0 ? m.ground_turn_s / ground : 0.0}};
+      {"ground_turn_in_place_share", ground > 0 ? m.ground_turn_s / ground : 0.0},
+      {"exploring_s", m.exploring_s},
+      {"low_gain_share", m.exploring_s > 0 ? m.low_gain_s / m.exploring_s : 0.0}};
   std::string s = "metric,value\n";
   for (const auto& [name, v] : rows) s += csv_line({name, csv_number(v)}) + "\n";
   return s;

@@ -41,6 +41,14 @@ TEST(EpisodeTest, TwoRoomsWithAmpleBudgetIsExploredAndTheVehicleEndsHome) {
   EXPECT_EQ(r.exit_reason, "no_clusters");
   EXPECT_GT(r.energy_remaining, 0.0);
   expect_energy_identity(r);
+  // The gain measure (metrics.csv low_gain_share): whole 2 s windows of exploring time, within
+  // the episode; the last windows, with the scene covered, buy nothing, the first ones much.
+  const auto& m = e.motion;
+  EXPECT_GT(m.exploring_s, 2.0);
+  EXPECT_LE(m.exploring_s, r.time_used + 1e-9);
+  EXPECT_NEAR(std::fmod(m.exploring_s + 1e-6, EpisodeMotionMetrics::kGainWindowS), 0.0, 0.2);
+  EXPECT_GT(m.low_gain_s, 0.0);
+  EXPECT_LT(m.low_gain_s, m.exploring_s);
 }
 
 // A tight energy budget: a budget exit brings it home with energy to spare, Supp. 4 ii's
