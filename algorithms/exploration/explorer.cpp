@@ -345,6 +345,14 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
                                ? vehicle_.takeoff_time_s + vehicle_.landing_time_s
                                : 0.0;
   const bool airborne = robot.modality == Modality::kAerial;
+  // A goal reached (its trajectory finished within reached_goal_m of it) has been seen from;
+  // if its cluster is still there, that viewpoint cannot see the rest (FUEL moves such
+  // frontiers to its dormant list): choosing it again would hold the robot there, deciding
+  // every 0.1 s (fuel on two_story_house hovered 130 s on one, 2026-12-16).
+  if (options_.replan.drop_reached_goals && trigger == ReplanTrigger::kTrajectoryFinished &&
+      current_goal_ && current_goal_key_ &&
+      (robot.sensor_position - current_goal_->position).norm() <= options_.replan.reached_goal_m)
+    blacklist_.insert(*current_goal_key_);
   for (int attempt = 0; attempt < options_.replan.max_motion_failures; ++attempt) {
     const auto groups = without_blacklisted(stack_->groups(), blacklist_);
     ExplorationState state;
@@ -432,6 +440,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     if (plan.ok()) {
       follow(std::move(plan.trajectory), robot.t);
       current_goal_ = goal.viewpoint;
+      current_goal_key_ = viewpoint_key(goal.cluster_id, goal.strategy, goal.viewpoint);
       const auto* cluster = stack_->frontiers().find(goal.cluster_id);
       goal_cluster_ = cluster ? std::optional(*cluster) : std::nullopt;
       return;
@@ -443,6 +452,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
   }
   hold_at(robot);  // every try failed: hold still and let the map grow
   current_goal_.reset();
+  current_goal_key_.reset();
 }
 
 }  // namespace tabv::algorithms

@@ -23,6 +23,7 @@ void ReplanOptions::validate() const {
         goal_covered_fraction >= 0.0 && goal_covered_fraction <= 1.0);
   check("goal_covered_min_s", goal_covered_min_s, goal_covered_min_s >= 0.0);
   check("tour_goal_covered_min_s", tour_goal_covered_min_s, tour_goal_covered_min_s >= 0.0);
+  check("reached_goal_m", reached_goal_m, reached_goal_m >= 0.0);
   check("interval_s", interval_s, interval_s > 0.0);
   check("retry_interval_s", retry_interval_s, retry_interval_s > 0.0);
   check("divergence_m", divergence_m, divergence_m > 0.0);

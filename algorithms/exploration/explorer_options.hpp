@@ -44,6 +44,11 @@ struct ReplanOptions {
   /// Goals the motion planner could not reach, tried per decision before holding still and
   /// waiting for the map (chosen). A failed goal's viewpoint is never chosen again.
   int max_motion_failures = 4;
+  /// A goal the robot reached (within reached_goal_m, sensor to viewpoint, when its trajectory
+  /// finished) is never offered again (chosen, issue 12: FUEL's dormant frontiers; without it a
+  /// viewpoint whose cluster it cannot see is chosen again and again).
+  bool drop_reached_goals = true;
+  double reached_goal_m = 0.3;
 
   void validate() const;
 
@@ -56,6 +61,8 @@ struct ReplanOptions {
     v("retry_interval_s", retry_interval_s, "chosen: retry after a decision without trajectory");
     v("divergence_m", divergence_m, "chosen: replan when tracking diverges (issue 5)");
     v("max_motion_failures", max_motion_failures, "chosen: unreachable goals tried per decision");
+    v("drop_reached_goals", drop_reached_goals, "chosen (issue 12): a goal reached is never offered again");
+    v("reached_goal_m", reached_goal_m, "chosen: a goal this close when its trajectory ends is reached, m");
   }
 };
 

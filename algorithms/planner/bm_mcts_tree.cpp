@@ -140,7 +140,9 @@ int BmMctsTree::expand(int node) {
     const CostModality here = nodes_[node].candidate < 0
                                   ? to_cost_modality(ctx_.state().robot_modality)
                                   : candidates[nodes_[node].candidate].travel;
-    const Cost move = ctx_.move(nodes_[node].pose, cand) + ctx_.switch_cost(here, cand.travel);
+    const Cost move = options_.price_switches
+                          ? ctx_.move(nodes_[node].pose, cand) + ctx_.switch_cost(here, cand.travel)
+                          : ctx_.move(nodes_[node].pose, cand);
     const double energy = nodes_[node].energy_at_arrival - move.energy;
     const double time = nodes_[node].time_at_arrival_s - move.time_s;
     if (energy - ctx_.group_return(cand.group).energy < 0.0) {  // eq. (9)

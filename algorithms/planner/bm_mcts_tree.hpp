@@ -44,6 +44,13 @@ struct BmMctsOptions {
   /// A viewpoint this close to the current goal continues it, m (the goal's cluster is regrown
   /// under new ids as its cells are seen, and its viewpoints move with it; chosen).
   double goal_keep_radius_m = 1.5;
+  /// Whether an expansion's E_R, T_R (eq. 7) also pay a take-off or landing where the child's
+  /// modality differs from its parent's (DecisionContext::switch_cost). Eq. (7) prices the move
+  /// alone, in the child's modality; the switch makes the modality the vehicle is in the cheaper
+  /// one for the next step, and a branch is only a viewpoint or two deep, so the tree's choice of
+  /// modality follows the vehicle's (issue 12). The return rule and the exact home check price
+  /// every switch either way.
+  bool price_switches = true;
 
   /// Throws std::invalid_argument naming a value out of range.
   void validate() const;
@@ -56,6 +63,7 @@ struct BmMctsOptions {
     v("backpropagation", backpropagation, "Alg. 2 (algorithm2: literal; discounted_leaf)");
     v("goal_keep_margin", goal_keep_margin, "chosen (issue 12): G margin that keeps the current goal");
     v("goal_keep_radius_m", goal_keep_radius_m, "chosen (issue 12): a viewpoint this close continues the goal, m");
+    v("price_switches", price_switches, "eq. (7) plus a take-off/landing where the modality changes (chosen)");
   }
 };
 

@@ -303,5 +303,66 @@ TEST(ExplorerTest, AGoalTheMotionCannotReachIsGivenUpAndNeverOfferedAgain) {
   for (const auto& [t, n] : per_tick) EXPECT_LE(n, o.replan.max_motion_failures) << "at t = " << t;
 }
 
+// A goal reached whose cluster is still there is not chosen again (drop_reached_goals). The
+// planner takes the first aerial viewpoint offered but faces the depth camera away from its
+// cluster, so reaching it sees nothing of the cluster; without the rule the same viewpoint of
+// the same cluster is taken again at once (checked below with the rule off).
+class LookAwayPlanner : public Planner {
+ public:
+  std::string_view name() const override { return "look-away"; }
+  Decision decide(const ExplorationState& state, const Budget&) override {
+    Decision d;
+    for (std::size_t g = 0; g < state.groups.size() && d.branch.empty(); ++g) {
+      const auto& group = state.groups[g];
+      if (group.as.empty()) continue;
+      PlannedStep step;
+      step.group_index = static_cast<int>(g);
+      step.cluster_id = group.cluster_id;
+      step.strategy = Strategy::kAerial;
+      step.viewpoint_index = 0;
+      step.viewpoint = group.as[0];
+      step.viewpoint.yaw_rad += M_PI;
+      d.branch = {step};
+    }
+    d.kind = d.branch.empty() ? DecisionKind::kReturnHome : DecisionKind::kGoto;
+    d.reason = d.branch.empty() ? DecisionReason::kNoValidNode : DecisionReason::kExplore;
+    return d;
+  }
+};
+
+int goals_chosen_again(bool drop_reached_goals, int* reached) {
+  const auto world = test::small_office();
+  const auto sensor = vehicle::sensor_by_name("depth");
+  const vehicle::VehicleParams vp;
+  const Budget total{3000, 900};
+  ExplorerOptions o;
+  o.replan.drop_reached_goals = drop_reached_goals;
+  Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total,
+                    std::make_unique<LookAwayPlanner>(),
+                    PlannerTraits{.modalities = ModalitySet::kAerialOnly}, o);
+  const ScriptedRun run = run_scripted(explorer, world, sensor, vp, total, 60);
+  int again = 0;
+  *reached = 0;
+  const DecisionRecord* previous = nullptr;
+  for (const auto& d : run.decisions) {
+    if (d.kind != DecisionKind::kGoto || !d.goal) continue;
+    if (previous && d.trigger == ReplanTrigger::kTrajectoryFinished &&
+        (d.robot_position - previous->goal->position).norm() <= o.replan.reached_goal_m) {
+      ++*reached;
+      again += d.cluster_id == previous->cluster_id &&
+               (d.goal->position - previous->goal->position).norm() < 1e-3;
+    }
+    previous = &d;
+  }
+  return again;
+}
+
+TEST(ExplorerTest, AGoalReachedIsNotChosenAgain) {
+  int reached = 0;
+  EXPECT_EQ(goals_chosen_again(true, &reached), 0);
+  EXPECT_GE(reached, 1) << "no goal was reached: the test saw nothing";
+  EXPECT_GE(goals_chosen_again(false, &reached), 1) << "without the rule the goal is taken again";
+}
+
 }  // namespace
 }  // namespace tabv::algorithms
