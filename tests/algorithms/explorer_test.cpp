@@ -238,31 +238,46 @@ TEST(ExplorerTest, ABudgetUnawarePlannerIsNotBroughtHomeByTheReturnRule) {
   EXPECT_LT(run.remaining.time_s, 0.0);
 }
 
+// A decision to go to the i-th aerial viewpoint of state group g (test planners below).
+Decision aerial_goto(const ExplorationState& state, std::size_t g, std::size_t i) {
+  const auto& group = state.groups[g];
+  PlannedStep step;
+  step.group_index = static_cast<int>(g);
+  step.cluster_id = group.cluster_id;
+  step.strategy = Strategy::kAerial;
+  step.viewpoint_index = static_cast<int>(i);
+  step.viewpoint = group.as[i];
+  Decision d;
+  d.kind = DecisionKind::kGoto;
+  d.reason = DecisionReason::kExplore;
+  d.branch = {step};
+  return d;
+}
+
+Decision no_valid_node() {
+  Decision d;
+  d.kind = DecisionKind::kReturnHome;
+  d.reason = DecisionReason::kNoValidNode;
+  return d;
+}
+
 // A planner that always picks an aerial viewpoint when one is offered, for a vehicle whose
 // motion may only roll: every aerial goal is blocked for the motion planner.
 class AerialFirstPlanner : public Planner {
  public:
   std::string_view name() const override { return "aerial-first"; }
   Decision decide(const ExplorationState& state, const Budget&) override {
-    Decision d;
-    for (std::size_t g = 0; g < state.groups.size() && d.branch.empty(); ++g) {
+    Decision d = no_valid_node();
+    for (std::size_t g = 0; g < state.groups.size() && !d.is_goto(); ++g) {
       const auto& group = state.groups[g];
       for (std::size_t i = 0; i < group.as.size(); ++i) {
         offered.insert(key(group.cluster_id, group.as[i]));
-        if (d.branch.empty()) {
-          PlannedStep step;
-          step.group_index = static_cast<int>(g);
-          step.cluster_id = group.cluster_id;
-          step.strategy = Strategy::kAerial;
-          step.viewpoint_index = static_cast<int>(i);
-          step.viewpoint = group.as[i];
-          d.branch = {step};
+        if (!d.is_goto()) {
+          d = aerial_goto(state, g, i);
           chosen.push_back(key(group.cluster_id, group.as[i]));
         }
       }
     }
-    d.kind = d.branch.empty() ? DecisionKind::kReturnHome : DecisionKind::kGoto;
-    d.reason = d.branch.empty() ? DecisionReason::kNoValidNode : DecisionReason::kExplore;
     return d;
   }
   using Key = std::tuple<int, long, long, long>;
@@ -311,22 +326,13 @@ class LookAwayPlanner : public Planner {
  public:
   std::string_view name() const override { return "look-away"; }
   Decision decide(const ExplorationState& state, const Budget&) override {
-    Decision d;
-    for (std::size_t g = 0; g < state.groups.size() && d.branch.empty(); ++g) {
-      const auto& group = state.groups[g];
-      if (group.as.empty()) continue;
-      PlannedStep step;
-      step.group_index = static_cast<int>(g);
-      step.cluster_id = group.cluster_id;
-      step.strategy = Strategy::kAerial;
-      step.viewpoint_index = 0;
-      step.viewpoint = group.as[0];
-      step.viewpoint.yaw_rad += M_PI;
-      d.branch = {step};
+    for (std::size_t g = 0; g < state.groups.size(); ++g) {
+      if (state.groups[g].as.empty()) continue;
+      Decision d = aerial_goto(state, g, 0);
+      d.branch.front().viewpoint.yaw_rad += M_PI;
+      return d;
     }
-    d.kind = d.branch.empty() ? DecisionKind::kReturnHome : DecisionKind::kGoto;
-    d.reason = d.branch.empty() ? DecisionReason::kNoValidNode : DecisionReason::kExplore;
-    return d;
+    return no_valid_node();
   }
 };
 
