@@ -350,9 +350,19 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
   // frontiers to its dormant list): choosing it again would hold the robot there, deciding
   // every 0.1 s (fuel on two_story_house hovered 130 s on one, 2026-12-16).
   if (options_.replan.drop_reached_goals && trigger == ReplanTrigger::kTrajectoryFinished &&
-      current_goal_ && current_goal_key_ &&
-      (robot.sensor_position - current_goal_->position).norm() <= options_.replan.reached_goal_m)
-    blacklist_.insert(*current_goal_key_);
+      current_goal_ &&
+      (robot.sensor_position - current_goal_->viewpoint.position).norm() <=
+          options_.replan.reached_goal_m)
+    blacklist_.insert(current_goal_->key);
+  auto reserved = [&](bool hold_back) {
+    Budget b = robot.remaining;
+    if (hold_back) {
+      b.energy -= reserve_s * p_air;
+      b.time_s -= reserve_s;
+    }
+    return b;
+  };
+  const bool keep_reserve = airborne || !options_.ret.reserve_only_to_fly;
   for (int attempt = 0; attempt < options_.replan.max_motion_failures; ++attempt) {
     const auto groups = without_blacklisted(stack_->groups(), blacklist_);
     ExplorationState state;
@@ -363,16 +373,8 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     state.paths = &stack_->paths();
     state.total = total_;
     // A finished trajectory reached its goal: nothing is under way to be kept.
-    if (trigger != ReplanTrigger::kTrajectoryFinished) state.current_goal = current_goal_;
-    auto reserved = [&](bool hold_back) {
-      Budget b = robot.remaining;
-      if (hold_back) {
-        b.energy -= reserve_s * p_air;
-        b.time_s -= reserve_s;
-      }
-      return b;
-    };
-    const bool keep_reserve = airborne || !options_.ret.reserve_only_to_fly;
+    if (trigger != ReplanTrigger::kTrajectoryFinished && current_goal_)
+      state.current_goal = current_goal_->viewpoint;
     Budget budget = reserved(keep_reserve);
     const auto t0 = Clock::now();
     Decision d = planner_->decide(state, budget);
@@ -439,8 +441,8 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     out.push_back(std::move(r));
     if (plan.ok()) {
       follow(std::move(plan.trajectory), robot.t);
-      current_goal_ = goal.viewpoint;
-      current_goal_key_ = viewpoint_key(goal.cluster_id, goal.strategy, goal.viewpoint);
+      current_goal_ = {goal.viewpoint,
+                       viewpoint_key(goal.cluster_id, goal.strategy, goal.viewpoint)};
       const auto* cluster = stack_->frontiers().find(goal.cluster_id);
       goal_cluster_ = cluster ? std::optional(*cluster) : std::nullopt;
       return;
@@ -452,7 +454,6 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
   }
   hold_at(robot);  // every try failed: hold still and let the map grow
   current_goal_.reset();
-  current_goal_key_.reset();
 }
 
 }  // namespace tabv::algorithms

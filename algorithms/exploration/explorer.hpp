@@ -184,11 +184,15 @@ class Explorer {
   double last_decision_t_ = -1e9;
   double budget_check_t_ = 1e18;                 ///< the next decision must come by then (decide())
   std::optional<FrontierCluster> goal_cluster_;  ///< as it was at the decision (trigger i)
-  std::optional<Viewpoint> current_goal_;        ///< the goal under way (ExplorationState)
   /// Viewpoints never offered again: the motion planner could not reach them, or the robot
   /// reached them and their cluster was still there (ReplanOptions::drop_reached_goals).
   std::set<ViewpointKey> blacklist_;
-  std::optional<ViewpointKey> current_goal_key_;  ///< blacklist_'s key of current_goal_
+  /// The goal under way (ExplorationState::current_goal) and its blacklist_ key.
+  struct GoalUnderWay {
+    Viewpoint viewpoint;
+    ViewpointKey key;
+  };
+  std::optional<GoalUnderWay> current_goal_;
   int home_attempts_ = 0;
   int divergences_ = 0;
 };
