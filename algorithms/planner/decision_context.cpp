@@ -76,6 +76,7 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
     const ViewpointGroup& group = state.groups[g];
     if (!group.empty()) no_clusters_ = false;
     members.clear();
+    const std::size_t first_candidate = candidates_.size();
     for (Strategy s : {Strategy::kAerial, Strategy::kHybrid}) {
       if (set == ModalitySet::kAerialOnly && s != Strategy::kAerial) continue;
       if (set == ModalitySet::kTerrestrialOnly && s != Strategy::kHybrid) continue;
@@ -98,9 +99,14 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
       }
     }
     if (members.empty()) continue;
-    active_.push_back(g);
     group_pose_[g] = mean_pose(members);
-    group_return_[g] = return_from(group_pose_[g].position);
+    bool reachable = true;
+    group_return_[g] = return_from(group_pose_[g].position, reachable);
+    if (!reachable && options.skip_unreachable_groups) {
+      candidates_.resize(first_candidate);
+      continue;
+    }
+    active_.push_back(g);
   }
   robot_return_ = return_from(state.robot.position);
 }
@@ -111,6 +117,11 @@ void ReturnSafety::validate() const {
 }
 
 Cost DecisionContext::return_from(const Eigen::Vector3d& p) const {
+  bool feasible = true;
+  return return_from(p, feasible);
+}
+
+Cost DecisionContext::return_from(const Eigen::Vector3d& p, bool& feasible) const {
   const ReturnSafety& safety = options_.return_safety;
   // Supp. 4 ii: a conservative estimate (ReturnSafety): a factor on the route, and a take-off
   // and a landing for every flight on it.
@@ -124,6 +135,7 @@ Cost DecisionContext::return_from(const Eigen::Vector3d& p) const {
   switch (return_model_) {
     case ReturnModel::kRecorded: {
       const ReturnLegs legs = state_.paths->return_home(p);
+      feasible = legs.feasible;
       if (!legs.feasible) return conservative(return_cost(legs, model_), 1);
       // Each leg in the cheapest feasible modality: the recorded route, or the one that rolls
       // the flights over rollable floor, whichever leaves more of the tighter budget.
@@ -135,15 +147,16 @@ Cost DecisionContext::return_from(const Eigen::Vector3d& p) const {
       };
       return safety.roll_where_possible && strain(rolled) < strain(recorded) ? rolled : recorded;
     }
-    case ReturnModel::kAerial:
-      return conservative(model_.move(state_.paths->length(p, state_.home, CostModality::kAerial),
-                                      0.0, CostModality::kAerial),
-                          1);
-    case ReturnModel::kTerrestrial:
-      return conservative(
-          model_.move(state_.paths->length(p, state_.home, CostModality::kTerrestrial), 0.0,
-                      CostModality::kTerrestrial),
-          0);
+    case ReturnModel::kAerial: {
+      const double length = state_.paths->length(p, state_.home, CostModality::kAerial);
+      feasible = is_feasible_length(length);
+      return conservative(model_.move(length, 0.0, CostModality::kAerial), 1);
+    }
+    case ReturnModel::kTerrestrial: {
+      const double length = state_.paths->length(p, state_.home, CostModality::kTerrestrial);
+      feasible = is_feasible_length(length);
+      return conservative(model_.move(length, 0.0, CostModality::kTerrestrial), 0);
+    }
   }
   return {};
 }

@@ -45,7 +45,9 @@ class DecisionContext {
   [[nodiscard]] ModalitySet modality_set() const { return set_; }
 
   [[nodiscard]] std::span<const CandidateViewpoint> candidates() const { return candidates_; }
-  /// Groups (indices into state().groups) with at least one candidate, ascending.
+  /// Groups (indices into state().groups) with at least one candidate, ascending. With
+  /// PlannerCommonOptions::skip_unreachable_groups, a group without a feasible way home has
+  /// neither candidates nor a place here.
   [[nodiscard]] std::span<const int> active_groups() const { return active_; }
   /// True when the state holds no group with any viewpoint ("no frontier clusters").
   [[nodiscard]] bool no_clusters() const { return no_clusters_; }
@@ -58,6 +60,8 @@ class DecisionContext {
   [[nodiscard]] const Cost& robot_return() const { return robot_return_; }
   /// The conservative cost home from any point, per the return model.
   [[nodiscard]] Cost return_from(const Eigen::Vector3d& p) const;
+  /// As return_from; `feasible` says whether a way home is known at all.
+  [[nodiscard]] Cost return_from(const Eigen::Vector3d& p, bool& feasible) const;
 
   /// Eq. (3)-(4) for a move from `from` into candidate `to` in the candidate's modality.
   [[nodiscard]] Cost move(const ViewPose& from, const CandidateViewpoint& to) const;

@@ -47,6 +47,13 @@ struct PlannerCommonOptions {
   /// the one before it (the robot's, or the parent node's). 0: eq. (3)-(4) as in the paper,
   /// which prices none; the closed-loop episode sets the vehicle's real transition time.
   double switch_time_s = 0.0;
+  /// Leave out of the decision every group the robot could not come home from in the planner's
+  /// modalities (an infeasible E(G_i, p_H), Supp. 4 ii: e.g. a ground cluster behind a door the
+  /// wheels do not fit through, for a planner that only rolls). Eq. (9) prunes each of its
+  /// viewpoints anyway; left in, it is one more stop of every guidance path (Sec. V-C), whose
+  /// infeasible legs (~1e6 s) saturate kappa_E and kappa_T for every child alike, so that G ties
+  /// and the decision falls to the tie-break. false: every group with a viewpoint takes part.
+  bool skip_unreachable_groups = true;
 
   /// The options a run may set (`tabvbench options`). Not listed: `vehicle` (from
   /// vehicle::VehicleParams), `return_safety` (the explorer's ReturnPolicy and the vehicle's
@@ -59,6 +66,8 @@ struct PlannerCommonOptions {
     v("guidance", guidance, "the guidance TSP (Sec. V-C)");
     v("ig_source", ig_source,
       "IG of a viewpoint: visible_frontiers (Sec. V-C) or marginal_gain (Alg. 1)");
+    v("skip_unreachable_groups", skip_unreachable_groups,
+      "chosen (issue 12): groups with no feasible way home take no part in a decision");
   }
 
   /// Throws std::invalid_argument naming the first bad value.

@@ -295,6 +295,53 @@ TEST(BmMctsTest, TheCurrentGoalIsKeptOnlyWithinTheMargin) {
   }
 }
 
+// A ground cluster the wheels cannot reach (inside a region closed to the terrestrial modality,
+// e.g. behind a door too narrow for the vehicle) and two reachable ones, one with twice the IG.
+// For a planner that only rolls, the unreachable group has no feasible way home: it takes no
+// part in the decision (PlannerCommonOptions::skip_unreachable_groups), which is then exactly
+// the decision without it. Left in, its infeasible legs are part of every guidance path and
+// saturate kappa_E for every child: no branch is expected to get home.
+TEST(BmMctsTest, AGroupWithNoWayHomeTakesNoPartInTheDecision) {
+  const std::vector<ViewpointGroup> reachable = {
+      group(1, {}, {ground(-4, 0, 100)}),
+      group(2, {}, {ground(4, 0, 200)}),
+  };
+  std::vector<ViewpointGroup> with_closed = reachable;
+  with_closed.push_back(group(3, {}, {ground(0, 10, 150)}));
+  EuclideanPathOptions po;
+  po.terrestrial_blocked.emplace_back(Eigen::Vector2d(-1, 9), Eigen::Vector2d(1, 11));
+  const EuclideanPathEstimator paths(po);
+  auto decide = [&](const std::vector<ViewpointGroup>& groups, bool skip, std::uint64_t seed) {
+    PlannerCommonOptions common;
+    common.skip_unreachable_groups = skip;
+    BmMctsOptions o;
+    o.iterations = 50;
+    BmMctsPlanner planner("ugv-only", common, o, ModalitySet::kTerrestrialOnly, seed);
+    return planner.decide(test::state_of(groups, paths, ViewPose{}, {300, 400}), {300, 400});
+  };
+  const ExplorationState state = test::state_of(with_closed, paths, ViewPose{}, {300, 400});
+  const DecisionContext ctx(state, {300, 400}, PlannerCommonOptions{},
+                            ModalitySet::kTerrestrialOnly, ReturnModel::kTerrestrial);
+  ASSERT_EQ(ctx.active_groups().size(), 2u);
+  for (const CandidateViewpoint& c : ctx.candidates()) EXPECT_NE(c.group, 2);
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Decision with = decide(with_closed, true, seed);
+    const Decision without = decide(reachable, true, seed);
+    ASSERT_TRUE(with.is_goto());
+    ASSERT_TRUE(without.is_goto());
+    EXPECT_EQ(with.goal().cluster_id, 2) << "the richer reachable group";
+    ASSERT_EQ(with.branch.size(), without.branch.size());
+    for (std::size_t k = 0; k < with.branch.size(); ++k)
+      EXPECT_EQ(with.branch[k].cluster_id, without.branch[k].cluster_id);
+    EXPECT_DOUBLE_EQ(with.diagnostics.expected_energy_remaining,
+                     without.diagnostics.expected_energy_remaining);
+    const Decision poisoned = decide(with_closed, false, seed);
+    ASSERT_TRUE(poisoned.is_goto());
+    EXPECT_LT(poisoned.diagnostics.expected_energy_remaining, -1e5)
+        << "the guidance path over the closed group is infeasible";
+  }
+}
+
 TEST(BmMctsTest, SameSeedSameDecision) {
   std::vector<ViewpointGroup> groups;
   std::mt19937_64 gen(5);
