@@ -102,6 +102,12 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
     group_pose_[g] = mean_pose(members);
     bool reachable = true;
     group_return_[g] = return_from(group_pose_[g].position, reachable);
+    // Also out of reach: no path from the robot in the guidance path's modality (a ground
+    // cluster behind a narrow door for a decision that only rolls but may fly home).
+    if (reachable && options.skip_unreachable_groups) {
+      reachable = is_feasible_length(
+          state.paths->length(state.robot.position, group_pose_[g].position, guidance_modality()));
+    }
     if (!reachable && options.skip_unreachable_groups) {
       candidates_.resize(first_candidate);
       continue;

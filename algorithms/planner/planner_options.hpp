@@ -49,8 +49,9 @@ struct PlannerCommonOptions {
   double switch_time_s = 0.0;
   /// Leave out of the decision every group the robot could not come home from in the planner's
   /// modalities (an infeasible E(G_i, p_H), Supp. 4 ii: e.g. a ground cluster behind a door the
-  /// wheels do not fit through, for a planner that only rolls). Eq. (9) prunes each of its
-  /// viewpoints anyway; left in, it is one more stop of every guidance path (Sec. V-C), whose
+  /// wheels do not fit through, for a planner that only rolls), or not reach from where it is in
+  /// the guidance path's modality. Eq. (9) prunes each of its viewpoints anyway (an infeasible
+  /// move or way home); left in, it is one more stop of every guidance path (Sec. V-C), whose
   /// infeasible legs (~1e6 s) saturate kappa_E and kappa_T for every child alike, so that G ties
   /// and the decision falls to the tie-break. false: every group with a viewpoint takes part.
   bool skip_unreachable_groups = true;

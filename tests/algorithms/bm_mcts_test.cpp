@@ -297,8 +297,8 @@ TEST(BmMctsTest, TheCurrentGoalIsKeptOnlyWithinTheMargin) {
 
 // A ground cluster the wheels cannot reach (inside a region closed to the terrestrial modality,
 // e.g. behind a door too narrow for the vehicle) and two reachable ones, one with twice the IG.
-// For a planner that only rolls, the unreachable group has no feasible way home: it takes no
-// part in the decision (PlannerCommonOptions::skip_unreachable_groups), which is then exactly
+// For a planner that only rolls, the unreachable group has no feasible way home (nor a path
+// from the robot in the guidance path's modality): it takes no part in the decision (PlannerCommonOptions::skip_unreachable_groups), which is then exactly
 // the decision without it. Left in, its infeasible legs are part of every guidance path and
 // saturate kappa_E for every child: no branch is expected to get home.
 TEST(BmMctsTest, AGroupWithNoWayHomeTakesNoPartInTheDecision) {
@@ -324,6 +324,14 @@ TEST(BmMctsTest, AGroupWithNoWayHomeTakesNoPartInTheDecision) {
                             ModalitySet::kTerrestrialOnly, ReturnModel::kTerrestrial);
   ASSERT_EQ(ctx.active_groups().size(), 2u);
   for (const CandidateViewpoint& c : ctx.candidates()) EXPECT_NE(c.group, 2);
+  // ugv-cross's ground decision may fly home (the recorded return flies the closed stretch),
+  // but cannot roll there: out as well. A bimodal decision can fly there: in.
+  const DecisionContext rolled_flown_home(state, {300, 400}, PlannerCommonOptions{},
+                                          ModalitySet::kTerrestrialOnly, ReturnModel::kRecorded);
+  EXPECT_EQ(rolled_flown_home.active_groups().size(), 2u);
+  const DecisionContext bimodal(state, {300, 400}, PlannerCommonOptions{}, ModalitySet::kBimodal,
+                                ReturnModel::kRecorded);
+  EXPECT_EQ(bimodal.active_groups().size(), 3u);
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const Decision with = decide(with_closed, true, seed);
     const Decision without = decide(reachable, true, seed);
