@@ -11,7 +11,10 @@
 #include <sstream>
 
 #include "harness/csv.hpp"
+#include "harness/input_limits.hpp"
 #include "scenarios/input_error.hpp"
+#include "scenarios/input_file.hpp"
+#include "scenarios/spec.hpp"
 
 namespace tabv::harness {
 namespace {
@@ -137,9 +140,8 @@ std::vector<RunParams> ExperimentSpec::expand() const {
 ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
                                     const ExperimentVocabulary& vocabulary) {
   const std::string fname = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fname, "(file)", "cannot be read");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string text = scenarios::read_input_file(file, "(file)", scenarios::kMaxSpecBytes);
+  scenarios::check_toml_nesting(text, fname);
   toml::table root;
   try {
     root = toml::parse(text, fname);
@@ -227,6 +229,9 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
   if (seeds->is_integer()) {
     const auto n = *seeds->value<std::int64_t>();
     if (n < 1) r.fail("grid.seeds", "count must be at least 1, got " + std::to_string(n));
+    if (n > kMaxGridRuns)
+      r.fail("grid.seeds", "count must be at most " + std::to_string(kMaxGridRuns) + ", got " +
+                               std::to_string(n));
     for (long long s = 1; s <= n; ++s) spec.seeds.push_back(s);
   } else {
     spec.seeds = r.list<long long>(*grid, "grid.", "seeds", true);
@@ -238,8 +243,11 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
   for (std::size_t i = 0; i < spec.scenes.size(); ++i) {
     const auto& s = spec.scenes[i];
     const std::string key = "grid.scene[" + std::to_string(i) + "]";
-    if (s.ends_with(".toml") || s.ends_with(".obj")) {
+    if (s.ends_with(".toml")) {
       if (!std::filesystem::exists(file.parent_path() / s)) r.fail(key, "no such scene spec: " + s);
+    } else if (s.ends_with(".obj")) {
+      r.fail(key, "'" + s + "' is a mesh: a scene is a built-in name or a .toml spec (which may "
+                  "import a mesh with mesh = \"...\")");
     } else if (!in_vocab(vocabulary.builtin_scenes, s)) {
       r.fail(key, "unknown scene '" + s + "' (a built-in name or a .toml path)");
     }
@@ -249,14 +257,20 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
       r.fail("grid.planner[" + std::to_string(i) + "]",
              "unknown planner '" + spec.planners[i] + "'");
   for (std::size_t i = 0; i < spec.energies.size(); ++i)
-    if (!(spec.energies[i] > 0))
-      r.fail("grid.energy[" + std::to_string(i) + "]", "budget must be positive");
+    require_positive_at_most(spec.energies[i], kMaxBudget, fname,
+                             "grid.energy[" + std::to_string(i) + "]");
   for (std::size_t i = 0; i < spec.times.size(); ++i)
-    if (!(spec.times[i] > 0))
-      r.fail("grid.time[" + std::to_string(i) + "]", "budget must be positive");
-  for (std::size_t i = 0; i < spec.iterations.size(); ++i)
+    require_positive_at_most(spec.times[i], kMaxBudget, fname,
+                             "grid.time[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < spec.scene_seeds.size(); ++i)
+    require_seed(spec.scene_seeds[i], fname, "grid.scene_seed[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < spec.iterations.size(); ++i) {
     if (spec.iterations[i] < 1 && !(spec.iterations.size() == 1 && spec.iterations[0] == 0))
       r.fail("grid.iterations[" + std::to_string(i) + "]", "must be at least 1");
+    if (spec.iterations[i] > kMaxIterations)
+      r.fail("grid.iterations[" + std::to_string(i) + "]",
+             "must be at most " + std::to_string(kMaxIterations));
+  }
   for (std::size_t i = 0; i < spec.sensors.size(); ++i)
     if (!spec.sensors[i].empty() && !in_vocab(vocabulary.sensors, spec.sensors[i]))
       r.fail("grid.sensor[" + std::to_string(i) + "]", "unknown sensor '" + spec.sensors[i] + "'");
@@ -266,7 +280,35 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
       r.fail("grid.sensor_engine[" + std::to_string(i) + "]",
              "unknown engine '" + spec.sensor_engines[i] + "'");
   for (std::size_t i = 0; i < spec.seeds.size(); ++i)
-    if (spec.seeds[i] < 0) r.fail("grid.seeds[" + std::to_string(i) + "]", "must not be negative");
+    require_seed(spec.seeds[i], fname, "grid.seeds[" + std::to_string(i) + "]");
+  // The grid's size, before any list is multiplied out (each factor is at least 1 here).
+  {
+    long double runs = 1;
+    for (std::size_t n : {spec.scenes.size(), spec.planners.size(), spec.energies.size(),
+                          spec.times.size(), spec.scene_seeds.size(), spec.iterations.size(),
+                          spec.sensors.size(), spec.sensor_engines.size(), spec.seeds.size(),
+                          spec.option_cells.size()})
+      runs *= static_cast<long double>(std::max<std::size_t>(n, 1));
+    if (runs > static_cast<long double>(kMaxGridRuns))
+      r.fail("grid", "the grid has " + std::to_string(static_cast<double>(runs)) +
+                         " runs, over the limit of " + std::to_string(kMaxGridRuns));
+  }
+  // Every scene spec read once, with every scene seed, before anything is written: an
+  // unknown key or a bad value in it is this spec's bad input too.
+  for (const auto& s : spec.scenes) {
+    if (!s.ends_with(".toml")) continue;
+    for (const long long k : spec.scene_seeds) {
+      const scenarios::SceneSpec scene =
+          scenarios::read_scene_spec(file.parent_path() / s, static_cast<std::uint64_t>(k));
+      if (!scene.mesh) continue;
+      try {
+        (void)scenarios::check_input_file(*scene.mesh, "mesh", scenarios::kMaxMeshBytes);
+      } catch (const scenarios::InputError& e) {
+        throw scenarios::InputError((file.parent_path() / s).string(), "mesh",
+                                    scene.mesh->string() + " " + e.problem());
+      }
+    }
+  }
   check_unique(r, spec.scenes, "grid.scene");
   check_unique(r, spec.planners, "grid.planner");
   check_unique(r, spec.energies, "grid.energy");
@@ -276,13 +318,15 @@ ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
   if (const auto* limits = root.get_as<toml::table>("limits")) {
     r.reject_unknown(*limits, "limits.", {"run_wall_s", "run_memory_mb"});
     if (const auto* w = limits->get("run_wall_s")) {
-      if (!w->is_number() || !(*w->value<double>() > 0))
-        r.fail("limits.run_wall_s", "must be a positive number");
+      if (!w->is_number()) r.fail("limits.run_wall_s", "must be a positive number");
+      require_positive_at_most(*w->value<double>(), kMaxRunWallS, fname, "limits.run_wall_s");
       spec.limits.run_wall_s = *w->value<double>();
     }
     if (const auto* m = limits->get("run_memory_mb")) {
-      if (!m->is_integer() || *m->value<std::int64_t>() < 64)
-        r.fail("limits.run_memory_mb", "must be an integer >= 64");
+      if (!m->is_integer() || *m->value<std::int64_t>() < 64 ||
+          *m->value<std::int64_t>() > kMaxRunMemoryMb)
+        r.fail("limits.run_memory_mb",
+               "must be an integer in [64, " + std::to_string(kMaxRunMemoryMb) + "]");
       spec.limits.run_memory_mb = *m->value<std::int64_t>();
     }
   } else if (root.get("limits")) {

@@ -160,7 +160,8 @@ int tabvbench_main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tabvbench ") + TABV_GIT_COMMIT);
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
 
   tabv::harness::SceneCommandOptions scene_options;
   add_scene_command(app, scene_options);
@@ -189,6 +190,24 @@ int tabvbench_main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // No subcommand recognised: name the word the user gave instead of CLI11's "A subcommand is
+    // required" (the first argument that is neither an option nor --log-level's value).
+    if (app.get_subcommands().empty()) {
+      for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--log-level") {
+          ++i;
+          continue;
+        }
+        if (a.starts_with("-")) continue;
+        std::string names;
+        for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+          names += (names.empty() ? "" : ", ") + sub->get_name();
+        std::fprintf(stderr, "command line: unknown command '%s' (one of %s)\n", a.c_str(),
+                     names.c_str());
+        return kExitBadInput;
+      }
+    }
     std::fprintf(stderr, "command line: %s\n", e.what());
     return kExitBadInput;
   }

@@ -12,6 +12,7 @@
 #include "harness/plot.hpp"
 #include "harness/report.hpp"
 #include "harness/stats.hpp"
+#include "scenarios/input_error.hpp"
 
 namespace tabv::harness {
 namespace {
@@ -60,6 +61,7 @@ RegressResult compare_sweeps(const RegressOptions& o) {
       result.unpaired.push_back(e.run_id);
       continue;
     }
+    ++result.paired;
     const auto b = base_rows.find(e.run_id);
     const auto c = cur_rows.find(e.run_id);
     const bool b_ok = b != base_rows.end() && b->second.status == "ok";
@@ -113,6 +115,13 @@ RegressResult compare_sweeps(const RegressOptions& o) {
 
 int run_regress(const RegressOptions& options) {
   const auto r = compare_sweeps(options);
+  if (r.paired == 0) {
+    throw scenarios::InputError(
+        "command line", "--current",
+        "no run of " + options.current.string() + " pairs with one of " +
+            options.baseline.string() + " (" + std::to_string(r.unpaired.size()) +
+            " unpaired runs): nothing was compared");
+  }
   const fs::path out = options.out.empty() ? options.current / "regress.md" : options.out;
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   std::ostringstream md;

@@ -44,6 +44,7 @@ struct RegressResult {
   std::vector<std::string> fixed_failures;  ///< failed in baseline, ok now
   std::vector<std::string> changed_runs;    ///< tripwire: any deterministic column differs
   std::vector<std::string> unpaired;        ///< run ids present in only one sweep
+  int paired = 0;                           ///< run ids present in both sweeps
   [[nodiscard]] bool regressed() const;
 };
 
@@ -51,6 +52,7 @@ struct RegressResult {
 [[nodiscard]] RegressResult compare_sweeps(const RegressOptions& options);
 
 /// Writes the Markdown report (and its plots beside it). Returns 1 on regression, else 0.
+/// Throws scenarios::InputError (exit 2, nothing written) when no run pairs: nothing compared.
 int run_regress(const RegressOptions& options);
 
 }  // namespace tabv::harness

@@ -13,6 +13,7 @@
 #include "harness/csv.hpp"
 #include "harness/manifest.hpp"
 #include "harness/report_plots.hpp"
+#include "harness/input_limits.hpp"
 #include "scenarios/input_error.hpp"
 
 namespace tabv::harness {
@@ -163,10 +164,11 @@ std::vector<Cell> build_cells(const std::vector<ExpectedRun>& expected,
 int run_report(const ReportOptions& options) {
   if (options.folders.empty())
     throw scenarios::InputError("command line", "DIR", "name at least one sweep folder");
+  const fs::path out = options.out.empty() ? options.folders.front() / "report" : options.out;
+  require_output_folder(out, "--out");
   auto expected = expected_runs(options.folders);
   const auto rows = read_rows(expected);
   const auto cells = build_cells(expected, rows);
-  const fs::path out = options.out.empty() ? options.folders.front() / "report" : options.out;
   fs::create_directories(out);
 
   std::vector<std::string> param_cols = {"scene", "scene_seed", "planner", "energy",

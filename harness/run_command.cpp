@@ -12,6 +12,7 @@
 #include "harness/csv.hpp"
 #include "harness/experiment_spec.hpp"
 #include "harness/final_picture.hpp"
+#include "harness/input_limits.hpp"
 
 namespace tabv::harness {
 namespace {
@@ -172,6 +173,8 @@ void write_episode_files(const EpisodeResult& result, const std::filesystem::pat
 }
 
 int run_run_command(const RunCommandOptions& options) {
+  options.params.validate("command line", "--");
+  require_output_folder(options.out, "--out");
   const auto t0 = std::chrono::steady_clock::now();
   const EpisodeOptions episode = episode_options(options);
   EpisodeResult result = run_episode(episode);

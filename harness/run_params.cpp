@@ -7,6 +7,8 @@
 #include <type_traits>
 
 #include "harness/csv.hpp"
+#include "harness/input_limits.hpp"
+#include "scenarios/input_error.hpp"
 
 namespace tabv::harness {
 namespace {
@@ -38,6 +40,23 @@ std::string text_of(const T& v) {
 }
 
 }  // namespace
+
+void RunParams::validate(const std::string& file, const std::string& prefix) const {
+  require_positive_at_most(energy, kMaxBudget, file, prefix + "energy");
+  require_positive_at_most(time, kMaxBudget, file, prefix + "time");
+  require_seed(seed, file, prefix + "seed");
+  require_seed(scene_seed, file, prefix + (prefix == "--" ? "scene-seed" : "scene_seed"));
+  if (iterations < 0 || iterations > kMaxIterations) {
+    throw scenarios::InputError(file, prefix + "iterations",
+                                "must be in [0, " + std::to_string(kMaxIterations) + "], got " +
+                                    std::to_string(iterations));
+  }
+  // 0 is "the default"; anything else (negative, nan, infinite) must be a real limit.
+  if (sim_time_limit_s != 0.0) {
+    require_positive_at_most(sim_time_limit_s, kMaxSimTimeLimitS, file,
+                             prefix + (prefix == "--" ? "sim-time-limit" : "sim_time_limit"));
+  }
+}
 
 std::string RunParams::canonical() const {
   std::ostringstream s;

@@ -47,6 +47,11 @@ struct RunParams {
       "Sim-time limit in s (default 2 x time budget + 300)");
   }
 
+  /// Throws scenarios::InputError(file, key, ...) for a value outside the input limits
+  /// (harness/input_limits.hpp); `file` names where the value came from ("command line" or the
+  /// experiment spec), `prefix` goes before each key ("--" or "grid.").
+  void validate(const std::string& file, const std::string& prefix) const;
+
   /// The run's id: the given one, else derived from the parameters alone (not from the grid
   /// position or the machine), so a re-run of the same spec finds its finished runs:
   /// <scene>_<planner>_e<E>_t<T>_s<seed>_<hash>.

@@ -8,6 +8,7 @@
 
 #include "harness/atomic_file.hpp"
 #include "harness/render.hpp"
+#include "harness/input_limits.hpp"
 #include "scenarios/input_error.hpp"
 #include "scenarios/mesh_io.hpp"
 #include "scenarios/scene_loader.hpp"
@@ -44,8 +45,9 @@ nlohmann::json scene_summary_json(const scenarios::Scene& scene,
 }
 
 int run_scene_command(const SceneCommandOptions& options) {
-  if (!(options.resolution_m > 0.0))
-    throw scenarios::InputError("command line", "--resolution", "must be positive");
+  if (!(options.resolution_m > 0.0) || !(options.resolution_m <= 10.0))
+    throw scenarios::InputError("command line", "--resolution", "must be in (0, 10] m");
+  require_output_folder(options.out, "--out");
   // Everything that can reject the input happens before the output folder is touched.
   const auto t0 = std::chrono::steady_clock::now();
   const scenarios::Scene scene = scenarios::load_scene(options.scene, options.seed);

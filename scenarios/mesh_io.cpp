@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scenarios/input_error.hpp"
+#include "scenarios/input_file.hpp"
 
 namespace tabv::scenarios {
 namespace {
@@ -133,11 +134,15 @@ void write_obj(const TriangleMesh& mesh, std::ostream& out) {
 }
 
 TriangleMesh read_obj(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "mesh", "cannot read the mesh file");
+  const std::string text = read_input_file(file, "mesh", kMaxMeshBytes);
   ObjParser parser(file);
-  std::string text;
-  while (std::getline(in, text)) parser.line(text);
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    parser.line(std::string(text, begin, end - begin));
+    begin = end + 1;
+  }
   return parser.finish();
 }
 

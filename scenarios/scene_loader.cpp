@@ -6,6 +6,7 @@
 
 #include "scenarios/building.hpp"
 #include "scenarios/input_error.hpp"
+#include "scenarios/input_file.hpp"
 #include "scenarios/layout.hpp"
 #include "scenarios/mesh_io.hpp"
 #include "scenarios/spec.hpp"
@@ -30,8 +31,7 @@ std::filesystem::path resolve_spec_path(const std::string& scene) {
   }
   const std::filesystem::path path(scene);
   if (path.extension() == ".toml") {
-    if (!std::filesystem::is_regular_file(path))
-      throw InputError(scene, "scene", "spec file not found");
+    (void)check_input_file(path, "scene", kMaxSpecBytes);  // exists, a file, not too large
     return path;
   }
   std::string list;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "scenarios/input_error.hpp"
+#include "scenarios/input_file.hpp"
 #include "scenarios/spec_reader.hpp"
 
 namespace tabv::scenarios {
@@ -186,6 +187,7 @@ const std::vector<std::string>& known_sensor_names() {
 
 SceneSpec parse_scene_spec(std::string_view toml_text, const std::string& file, std::uint64_t seed,
                            const std::filesystem::path& base_dir) {
+  check_toml_nesting(toml_text, file);
   toml::table doc;
   try {
     doc = toml::parse(toml_text, file);
@@ -225,11 +227,8 @@ SceneSpec parse_scene_spec(std::string_view toml_text, const std::string& file, 
 }
 
 SceneSpec read_scene_spec(const std::filesystem::path& file, std::uint64_t seed) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "scene", "cannot read the spec file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scene_spec(text.str(), file.string(), seed, file.parent_path());
+  const std::string text = read_input_file(file, "scene", kMaxSpecBytes);
+  return parse_scene_spec(text, file.string(), seed, file.parent_path());
 }
 
 }  // namespace tabv::scenarios

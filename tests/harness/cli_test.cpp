@@ -2,7 +2,6 @@
 // input, nothing written to the output folder; --help lists the options and exits 0.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -12,33 +11,11 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/tabvbench_cli.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace tabv::test {
 namespace {
-
-struct Result {
-  int status = -1;
-  std::string stderr_text;
-};
-
-Result run_tabvbench(const std::string& args, const std::filesystem::path& dir) {
-  const auto err = dir / "stderr.txt";
-  const std::string cmd =
-      std::string(TABV_BINARY_DIR) + "/tabvbench " + args + " >/dev/null 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err);
-  r.stderr_text.assign(std::istreambuf_iterator<char>(in), {});
-  return r;
-}
-
-int line_count(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 TEST(CliTest, HelpExitsZero) {
   TempDir dir;

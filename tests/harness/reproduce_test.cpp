@@ -5,7 +5,6 @@
 #include "harness/reproduce.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <fstream>
 #include <set>
@@ -16,6 +15,7 @@
 #include "harness/paper_comparison.hpp"
 #include "harness/summary_row.hpp"
 #include "harness/sweep.hpp"
+#include "tests/support/tabvbench_cli.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace tabv::harness {
@@ -26,23 +26,7 @@ using test::TempDir;
 
 const fs::path kExperiments = fs::path(TABV_SOURCE_DIR) / "harness" / "experiments";
 
-struct Result {
-  int status = -1;
-  std::string stdout_text, stderr_text;
-};
-
-Result run_tabvbench(const std::string& args, const fs::path& dir) {
-  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string(TABV_BINARY_DIR) + "/tabvbench " + args + " >" +
-                          out.string() + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream o(out), e(err);
-  r.stdout_text.assign(std::istreambuf_iterator<char>(o), {});
-  r.stderr_text.assign(std::istreambuf_iterator<char>(e), {});
-  return r;
-}
+using test::run_tabvbench;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);

@@ -82,7 +82,7 @@ TEST(MeshIoTest, RejectsBrokenFilesNamingTheLine) {
   rejected("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 0 2\n", "bad vertex index");
   rejected("v 0 0 0\n", "no triangles");
   test::expect_input_error([&] { (void)read_obj(dir.path() / "missing.obj"); }, "mesh",
-                           "cannot read");
+                           "no such file");
 }
 
 }  // namespace

@@ -96,7 +96,7 @@ TEST(SceneLoaderTest, SameSeedSameBytesOtherSeedOtherBuildingSameTopology) {
 TEST(SceneLoaderTest, RejectsUnknownScenes) {
   test::expect_input_error([] { (void)load_scene("castle", 1); }, "scene", "not a built-in");
   test::expect_input_error([] { (void)load_scene("/nonexistent/x.toml", 1); }, "scene",
-                           "not found");
+                           "no such file");
 }
 
 TEST(SceneLoaderTest, ReadsBuiltInsFromTheSpecDirEnvironmentVariable) {
@@ -149,7 +149,7 @@ TEST(SceneLoaderTest, ImportsClosedMeshesAndRefusesOpenOnes) {
 
   const auto missing =
       write_text(dir.path() / "missing.toml", "mesh = \"nope.obj\"\nhome = [2.5, 2.0, 0.0]\n");
-  test::expect_input_error([&] { (void)load_scene(missing.string(), 1); }, "mesh", "cannot read");
+  test::expect_input_error([&] { (void)load_scene(missing.string(), 1); }, "mesh", "no such file");
 }
 
 }  // namespace
