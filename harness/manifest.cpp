@@ -9,13 +9,18 @@
 #include <thread>
 
 #include "harness/atomic_file.hpp"
+#include "harness/run_folder.hpp"
 #include "harness/sweep.hpp"
 #include "scenarios/input_error.hpp"
+#include "scenarios/input_file.hpp"
 
 namespace tabv::harness {
 namespace {
 
 namespace fs = std::filesystem;
+
+// A manifest lists every run of a grid of at most kMaxGridRuns (about 200 bytes each).
+constexpr std::size_t kMaxManifestBytes = std::size_t{512} << 20;
 
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
@@ -32,13 +37,45 @@ std::string host_name() {
   return buf;
 }
 
+// The shape every reader relies on: an object whose "experiment" is a string and whose "runs"
+// lists objects with string "run_id" (a plain folder name) and "params"; "build", when present,
+// an object of strings. Anything else is a damaged or foreign file: bad input naming the key.
+void check_shape(const nlohmann::json& j, const fs::path& p) {
+  auto fail = [&](const std::string& key, const std::string& what) {
+    throw scenarios::InputError(p.string(), key, what);
+  };
+  if (!j.is_object()) fail("(file)", "not a manifest: expected a JSON object");
+  if (!j.contains("experiment") || !j["experiment"].is_string())
+    fail("experiment", "expected a string");
+  if (!j.contains("runs") || !j["runs"].is_array()) fail("runs", "expected an array");
+  for (std::size_t i = 0; i < j["runs"].size(); ++i) {
+    const auto& r = j["runs"][i];
+    const std::string key = "runs[" + std::to_string(i) + "]";
+    if (!r.is_object()) fail(key, "expected an object");
+    if (!r.contains("run_id") || !r["run_id"].is_string()) fail(key + ".run_id", "expected a string");
+    if (!is_safe_run_id(r["run_id"].get<std::string>()))
+      fail(key + ".run_id", "'" + r["run_id"].get<std::string>() + "' is not a folder name");
+    if (!r.contains("params") || !r["params"].is_string()) fail(key + ".params", "expected a string");
+  }
+  if (j.contains("build")) {
+    const auto& b = j["build"];
+    if (!b.is_object()) fail("build", "expected an object");
+    for (const char* k : {"commit", "build_type"})
+      if (b.contains(k) && !b[k].is_string()) fail(std::string("build.") + k, "expected a string");
+  }
+  if (j.contains("spec") && !j["spec"].is_string()) fail("spec", "expected a string");
+}
+
 nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
+  const std::string text = scenarios::read_input_file(p, "(file)", kMaxManifestBytes);
+  nlohmann::json j;
   try {
-    return nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw scenarios::InputError(p.string(), "(file)", std::string("not a manifest: ") + e.what());
   }
+  check_shape(j, p);
+  return j;
 }
 
 }  // namespace
@@ -105,10 +142,15 @@ void check_resumable(const fs::path& out, const ExperimentSpec& spec, const Buil
     throw scenarios::InputError(out.string(), "--out", "exists and is not a folder");
   for (const auto& m : read_manifests(out)) {
     const std::string where = (out / manifest_file_name(shard_k, shard_n)).string();
-    if (m.value("experiment", "") != spec.name || m.value("spec", "") != spec.text)
+    if (m.value("experiment", "") != spec.name)
       throw scenarios::InputError(out.string(), "--out",
                                   "holds a different experiment ('" + m.value("experiment", "") +
                                       "'); choose another folder");
+    if (m.value("spec", "") != spec.text)
+      throw scenarios::InputError(out.string(), "--out",
+                                  "holds experiment '" + spec.name +
+                                      "' from another version of its spec (grid, options or "
+                                      "limits differ); choose another folder");
     const auto commit = m["build"].value("commit", "");
     const auto type = m["build"].value("build_type", "");
     if (!allow_mixed_builds && (commit != build.commit || type != build.build_type))

@@ -14,6 +14,7 @@
 #include "harness/manifest.hpp"
 #include "harness/report_plots.hpp"
 #include "harness/input_limits.hpp"
+#include "harness/run_folder.hpp"
 #include "scenarios/input_error.hpp"
 
 namespace tabv::harness {
@@ -117,10 +118,12 @@ std::map<std::string, SummaryRow> read_rows(std::vector<ExpectedRun>& expected) 
     order.insert(order.end(), e.also_in.begin(), e.also_in.end());
     for (const auto& folder : order) {
       const auto dir = folder / "runs" / e.run_id;
-      if (!fs::exists(dir / "complete") || !fs::exists(dir / "summary.csv")) continue;
-      const auto table = parse_csv(slurp(dir / "summary.csv"));
-      if (table.rows.empty()) continue;
-      rows[e.run_id] = parse_summary_row(table.header, table.rows[0]);
+      const RunFolder f = read_run_folder(dir, e.run_id);
+      if (!f.finished) continue;
+      if (f.damaged())
+        throw scenarios::InputError((dir / "summary.csv").string(), "(file)",
+                                    "damaged: " + f.damage + " (re-run the sweep to repair it)");
+      rows[e.run_id] = *f.row;
       e.folder = folder;
       break;
     }

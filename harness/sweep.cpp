@@ -18,6 +18,7 @@
 #include "harness/child_process.hpp"
 #include "harness/csv.hpp"
 #include "harness/manifest.hpp"
+#include "harness/run_folder.hpp"
 #include "harness/run_worker.hpp"
 #include "scenarios/input_error.hpp"
 #include "scenarios/scene_loader.hpp"
@@ -27,11 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr const char* kMarker = "complete";  // written last into a run folder: its status
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 SummaryRow failed_row(const RunParams& p, const std::string& status, const std::string& error,
                       double wall_s) {
@@ -147,13 +143,6 @@ ExperimentVocabulary default_vocabulary() {
   return v;
 }
 
-std::optional<std::string> run_status(const fs::path& run_dir) {
-  const auto marker = run_dir / kMarker;
-  if (!fs::exists(marker)) return std::nullopt;
-  std::string s = slurp(marker);
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
-  return s;
-}
 
 // The sweep's summary.csv: every finished run's row, plus one column per swept option.
 std::string sweep_summary(const fs::path& out, const std::vector<RunParams>& runs,
@@ -170,14 +159,12 @@ std::string sweep_summary(const fs::path& out, const std::vector<RunParams>& run
   };
   for (const auto& p : runs) {
     const auto dir = out / "runs" / p.run_id();
-    if (!run_status(dir)) continue;
-    const auto table = parse_csv(slurp(dir / "summary.csv"));
-    for (const auto& fields : table.rows) {
-      rows.push_back(parse_summary_row(table.header, fields));
-      std::vector<std::string> values;
-      for (const auto& key : swept_options) values.push_back(value_of(p, key));
-      option_values.push_back(std::move(values));
-    }
+    const RunFolder f = read_run_folder(dir, p.run_id());
+    if (!f.row) continue;
+    rows.push_back(*f.row);
+    std::vector<std::string> values;
+    for (const auto& key : swept_options) values.push_back(value_of(p, key));
+    option_values.push_back(std::move(values));
   }
   return summary_csv(rows, swept_options, option_values);
 }
@@ -210,10 +197,15 @@ int run_sweep(const SweepOptions& options) {
   std::deque<RunParams> pending;
   std::size_t skipped = 0;
   for (const auto& p : runs) {
-    if (run_status(options.out / "runs" / p.run_id()) == std::optional<std::string>("ok"))
+    // Complete means finished ok with a readable summary: a damaged one is run again.
+    const RunFolder f = read_run_folder(options.out / "runs" / p.run_id(), p.run_id());
+    if (f.row && f.status == "ok") {
       ++skipped;
-    else
-      pending.push_back(p);
+      continue;
+    }
+    if (f.damaged())
+      spdlog::warn("sweep: run {}: summary.csv {}: running it again", p.run_id(), f.damage);
+    pending.push_back(p);
   }
   if (skipped) spdlog::info("sweep: {} of {} runs already complete", skipped, runs.size());
   Progress progress(runs.size(), skipped);

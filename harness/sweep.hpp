@@ -34,10 +34,6 @@ struct SweepOptions {
 /// The vocabulary a spec is checked against: registered planners and built-in scenes.
 [[nodiscard]] ExperimentVocabulary default_vocabulary();
 
-/// The completion marker of a run folder: its status ("ok", "failed", "timeout"), or nullopt
-/// for a missing or unfinished run.
-[[nodiscard]] std::optional<std::string> run_status(const std::filesystem::path& run_dir);
-
 /// Reads DIR/runs/<id>/summary.csv for each expected run that has finished (in `runs` order).
 [[nodiscard]] std::vector<SummaryRow> collect_rows(const std::filesystem::path& out,
                                                    const std::vector<RunParams>& runs);

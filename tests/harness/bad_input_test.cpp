@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -149,6 +150,71 @@ TEST(BadInputTest, RegressWithNothingPairedIsBadInputAndWritesNoReport) {
   EXPECT_NE(r.stderr_text.find("nothing was compared"), std::string::npos) << r.stderr_text;
   EXPECT_FALSE(fs::exists(dir.path() / "s61" / "regress.md"));
   EXPECT_EQ(run_in(dir.path(), "regress --baseline s60 --current s60").status, 0);
+}
+
+// Damaged sweep folders: a run's summary.csv that does not parse, a manifest of the wrong
+// shape or with a run id that climbs out of runs/. report and regress refuse them as bad input
+// naming the file (and write no report); a resumed sweep runs the damaged run again and ends
+// with every row.
+TEST(BadInputTest, DamagedSweepFoldersAreNamedAndAResumedSweepRepairsThem) {
+  TempDir dir;
+  std::ofstream(dir.path() / "g.toml") << grid(two_rooms(), "", "", "60", "2");
+  ASSERT_EQ(run_in(dir.path(), "sweep g.toml --out s").status, 0);
+  const fs::path s = dir.path() / "s";
+  std::vector<std::string> ids;
+  for (const auto& e : fs::directory_iterator(s / "runs")) ids.push_back(e.path().filename());
+  ASSERT_EQ(ids.size(), 2u);
+  std::sort(ids.begin(), ids.end());
+  const std::string first = ids.front();
+  auto copy_as = [&](const std::string& name) {
+    fs::copy(s, dir.path() / name, fs::copy_options::recursive);
+    return dir.path() / name;
+  };
+  auto edit_manifest = [&](const fs::path& folder, const std::string& from, const std::string& to) {
+    std::ifstream in(folder / "manifest.json");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, from.size(), to);
+    std::ofstream(folder / "manifest.json") << text;
+  };
+  const fs::path damaged = copy_as("damaged");
+  std::ofstream(damaged / "runs" / first / "summary.csv") << "run_id,coverage\n\"unterminated\n";
+  const fs::path shape = copy_as("shape");
+  edit_manifest(shape, "\"runs\": [", "\"runs\": 5, \"was\": [");
+  const fs::path climb = copy_as("climb");
+  edit_manifest(climb, "\"run_id\": \"" + first + "\"", "\"run_id\": \"../../../etc\"");
+
+  struct Bad {
+    std::string args, mentions;
+  };
+  for (const Bad& b : {Bad{"report damaged --out rep", "summary.csv"},
+                       Bad{"regress --baseline s --current damaged --out rep.md", "summary.csv"},
+                       Bad{"report shape --out rep", "runs"},
+                       Bad{"report climb --out rep", "../../../etc"}}) {
+    SCOPED_TRACE(b.args);
+    const CliResult r = run_in(dir.path(), b.args);
+    EXPECT_EQ(r.status, 2) << r.stderr_text;
+    EXPECT_EQ(line_count(r.stderr_text), 1) << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find(b.mentions), std::string::npos) << r.stderr_text;
+    EXPECT_FALSE(fs::exists(dir.path() / "rep"));
+    EXPECT_FALSE(fs::exists(dir.path() / "rep.md"));
+  }
+  // Resumed: the damaged run is not complete; it runs again and the summary has both rows.
+  const CliResult resumed = run_in(dir.path(), "sweep g.toml --out damaged");
+  EXPECT_EQ(resumed.status, 0) << resumed.stderr_text;
+  EXPECT_NE(resumed.stderr_text.find("1 of 2 runs already complete"), std::string::npos)
+      << resumed.stderr_text;
+  std::ifstream in(damaged / "summary.csv");
+  const std::string summary((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(line_count(summary), 3) << summary;
+  EXPECT_EQ(run_in(dir.path(), "regress --baseline s --current damaged --out rep.md").status, 0);
+  // The same experiment from an edited spec: named as such, not as "a different experiment".
+  std::ofstream(dir.path() / "g.toml") << grid(two_rooms(), "", "", "61", "2");
+  const CliResult edited = run_in(dir.path(), "sweep g.toml --out s");
+  EXPECT_EQ(edited.status, 2);
+  EXPECT_NE(edited.stderr_text.find("another version of its spec"), std::string::npos)
+      << edited.stderr_text;
 }
 
 }  // namespace
