@@ -1,7 +1,10 @@
 #include "scenarios/scene_loader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "scenarios/building.hpp"
@@ -20,6 +23,7 @@ namespace tabv::scenarios {
 namespace {
 
 constexpr double kPresetSampleStep_m = 0.05;  // spacing of the preset-path collision samples
+constexpr double kHomeOnSurfaceTolM = 0.01;    // home this close above a mesh surface stands on it
 
 std::filesystem::path resolve_spec_path(const std::string& scene) {
   const auto names = builtin_scene_names();
@@ -37,6 +41,40 @@ std::filesystem::path resolve_spec_path(const std::string& scene) {
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
   throw InputError(scene, "scene", "not a built-in scene (" + list + ") nor a .toml spec file");
+}
+
+/// The highest surface of `mesh` under p (a vertical ray down from just above p), if any.
+std::optional<double> surface_below(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
+  std::optional<double> best;
+  const auto& v = mesh.vertices;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d &a = v[t[0]], &b = v[t[1]], &c = v[t[2]];
+    // Barycentric coordinates of p's xy in the triangle's xy projection.
+    const double det = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+    if (std::abs(det) < 1e-12) continue;  // a vertical face
+    const double u = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / det;
+    const double w = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / det;
+    if (u < -1e-9 || w < -1e-9 || u + w > 1 + 1e-9) continue;
+    const double z = a.z() + u * (b.z() - a.z()) + w * (c.z() - a.z());
+    if (z <= p.z() + kHomeOnSurfaceTolM && (!best || z > *best)) best = z;
+  }
+  return best;
+}
+
+/// An imported mesh: home must stand on the surface under it (the arrival test compares the
+/// robot's resting height with home's: a home in the air is never reached). Rejected, not
+/// snapped, so that the spec says where home really is.
+void check_home_on_surface(const TriangleMesh& mesh, const SceneSpec& spec) {
+  const std::optional<double> floor = surface_below(mesh, spec.home);
+  std::ostringstream at;
+  at << "[" << spec.home.x() << ", " << spec.home.y() << ", " << spec.home.z() << "]";
+  if (!floor) throw InputError(spec.file, "home", "home " + at.str() + " has no surface under it");
+  if (spec.home.z() - *floor > kHomeOnSurfaceTolM) {
+    std::ostringstream s;
+    s << "home " << at.str() << " is " << spec.home.z() - *floor
+      << " m above the surface under it (z = " << *floor << "): put home on it";
+    throw InputError(spec.file, "home", s.str());
+  }
 }
 
 /// A generated building: home and the preset path must be in free space.
@@ -92,6 +130,7 @@ Scene load_scene(const std::string& scene, std::uint64_t seed) {
                               }),
                tris.end());
     if (tris.empty()) throw InputError(spec.mesh->string(), "mesh", "only zero-area faces");
+    check_home_on_surface(out.mesh, spec);
   } else {
     const std::vector<Box> boxes = building_boxes(spec);
     check_free(spec, boxes);

@@ -94,6 +94,34 @@ class Checker {
         if (spans[i].first < spans[i - 1].second - kTol)
           fail(w.key + ".doors", "two doors overlap");
     }
+    overlapping_walls();
+  }
+
+  /// Two parallel walls of one floor whose solids share more than a joint (their centre lines
+  /// closer than their half thicknesses, their spans overlapping by more than the thicker one):
+  /// one hides the other's doors. Walls meeting end to end, or at a corner, overlap by a
+  /// thickness at most.
+  void overlapping_walls() const {
+    const auto& walls = spec_.walls;
+    for (std::size_t i = 0; i < walls.size(); ++i)
+      for (std::size_t j = i + 1; j < walls.size(); ++j) {
+        const WallSpec &a = walls[i], &b = walls[j];
+        if (a.floor != b.floor) continue;
+        const int axis_a = std::abs(a.to.x() - a.from.x()) > kTol ? 0 : 1;  // the one it runs along
+        const int axis_b = std::abs(b.to.x() - b.from.x()) > kTol ? 0 : 1;
+        if (axis_a != axis_b) continue;
+        const int across = 1 - axis_a;
+        if (std::abs(a.from[across] - b.from[across]) >= (a.thickness_m + b.thickness_m) / 2 - kTol)
+          continue;
+        const double lo = std::max(std::min(a.from[axis_a], a.to[axis_a]),
+                                   std::min(b.from[axis_a], b.to[axis_a]));
+        const double hi = std::min(std::max(a.from[axis_a], a.to[axis_a]),
+                                   std::max(b.from[axis_a], b.to[axis_a]));
+        if (hi - lo > std::max(a.thickness_m, b.thickness_m) + kTol)
+          fail(b.key, "overlaps " + a.key + " over " + fmt(hi - lo) +
+                          " m (parallel and " + fmt(std::abs(a.from[across] - b.from[across])) +
+                          " m apart): one would hide the other's doors");
+      }
   }
 
   void staircases() const {

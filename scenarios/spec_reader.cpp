@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "scenarios/input_error.hpp"
 #include "scenarios/spec.hpp"
@@ -140,6 +141,20 @@ double SpecReader::evaluate(const std::string& expression, const std::string& pa
   return total;
 }
 
+namespace {
+
+// Every number of a scene spec is a length in metres or a small count or fraction: anything
+// beyond this is a typo or hostile (1e308 reached CGAL as "could not triangulate").
+constexpr double kMaxSpecMagnitude = 1.0e4;
+
+std::string magnitude_problem(double v) {
+  std::ostringstream s;
+  s << "must be a finite number within +-" << kMaxSpecMagnitude << ", got " << v;
+  return s.str();
+}
+
+}  // namespace
+
 double SpecReader::number(const toml::node& node, const std::string& path) {
   mark(path);
   auto plain = [&](const toml::node& n, const std::string& p) -> double {
@@ -153,10 +168,15 @@ double SpecReader::number(const toml::node& node, const std::string& path) {
       fail(p, "expected a number, got " + type_name(n));
     }
     if (!std::isfinite(v)) fail(p, "must be finite");
+    if (std::abs(v) > kMaxSpecMagnitude) fail(p, magnitude_problem(v));
     return v;
   };
   if (node.is_number()) return plain(node, path);
-  if (const auto* s = node.as_string()) return evaluate(s->get(), path);
+  if (const auto* s = node.as_string()) {
+    const double v = evaluate(s->get(), path);
+    if (!std::isfinite(v) || std::abs(v) > kMaxSpecMagnitude) fail(path, magnitude_problem(v));
+    return v;
+  }
   if (const auto* t = node.as_table()) {
     const toml::node* min = find(*t, path, "min");
     const toml::node* max = find(*t, path, "max");

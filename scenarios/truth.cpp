@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "scenarios/input_error.hpp"
@@ -219,13 +220,20 @@ GroundTruth compute_ground_truth(const Scene& scene, const GroundTruthOptions& o
   truth.resolution_m = r;
   truth.origin = (box.min().array() - r).matrix();  // one free voxel of padding on each side
   const Eigen::Vector3d cells = (box.sizes() / r).array() - 1e-9;
-  if (!(cells.maxCoeff() < 1e6))
-    throw InputError(scene.spec_path, "resolution",
-                     "a " + std::to_string(r) + " m grid over this mesh is too large");
+  // Too many voxels is the building's size and the resolution together: say both.
+  auto too_large = [&] {
+    char what[256];
+    std::snprintf(what, sizeof(what),
+                  "the building (%.4g x %.4g x %.4g m) needs %.3g voxels of %.3g m, over the "
+                  "limit of %.3g: a smaller building or a coarser resolution",
+                  box.sizes().x(), box.sizes().y(), box.sizes().z(),
+                  (box.sizes() / r).array().ceil().prod(), r, static_cast<double>(kMaxVoxels));
+    return InputError(scene.spec_path, "size", what);
+  };
+  if (!(cells.maxCoeff() < 1e6)) throw too_large();
   truth.dims = (cells.array().ceil().cast<int>().max(1) + 2).matrix();
   if (static_cast<double>(truth.dims.cast<double>().prod()) > static_cast<double>(kMaxVoxels))
-    throw InputError(scene.spec_path, "resolution",
-                     "a " + std::to_string(r) + " m grid over this mesh is too large");
+    throw too_large();
 
   Voxelizer voxelizer(truth.origin, truth.dims, r);
   const auto& v = scene.mesh.vertices;

@@ -48,6 +48,19 @@ struct Case {
   std::vector<std::string> mentions;                        ///< each must be on the line
 };
 
+/// A closed box room 4 x 4 x 2 m as OBJ (12 triangles, outward normals do not matter here).
+std::string box_obj() {
+  return "v 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\nv 0 0 2\nv 4 0 2\nv 4 4 2\nv 0 4 2\n"
+         "f 1 2 3\nf 1 3 4\nf 5 7 6\nf 5 8 7\nf 1 6 2\nf 1 5 6\nf 2 7 3\nf 2 6 7\n"
+         "f 3 8 4\nf 3 7 8\nf 4 5 1\nf 4 8 5\n";
+}
+
+/// A one-room spec whose [footprint] and walls lines are given.
+std::string room(const std::string& footprint, const std::string& walls = "") {
+  return "name = \"r\"\nhome = [1.0, 1.0, 0.0]\n[footprint]\n" + footprint +
+         "\n[[floors]]\nheight = 2.0\n" + walls;
+}
+
 std::vector<Case> cases() {
   const std::string run = "run --planner bm-mcts --out out ";
   const std::string tr = " --scene " + two_rooms() + " ";
@@ -94,6 +107,22 @@ std::vector<Case> cases() {
        "run --planner bm-mcts --out out" + tr + "--energy 100 --time 60", {"--out", "not a folder"}},
       {"scene --out on a file", {{"out", "x"}}, "scene --scene two_story_house --out out",
        {"--out", "not a folder"}},
+      // Scenes the building code cannot take, or that hide a mistake.
+      {"footprint of 1e308", {{"s.toml", room("size = [1e308, 4.0]")}},
+       "scene --scene s.toml --out out", {"s.toml", "footprint.size[0]"}},
+      {"floor base at 1e308", {{"s.toml", room("size = [4.0, 4.0]\nbase_z = 1e308")}},
+       "scene --scene s.toml --out out", {"s.toml", "footprint.base_z"}},
+      {"building too large for the grid", {{"s.toml", room("size = [3000.0, 3000.0]")}},
+       "scene --scene s.toml --out out", {"s.toml", "size", "building", "3000"}},
+      {"a wall duplicating another", {{"s.toml", room("size = [6.0, 4.0]",
+           "[[walls]]\nfrom = [3.0, 0.0]\nto = [3.0, 4.0]\n"
+           "doors = [{ at = 2.0, width = 1.0, height = 1.9 }]\n"
+           "[[walls]]\nfrom = [3.0, 0.0]\nto = [3.0, 4.0]\n")}},
+       "scene --scene s.toml --out out", {"s.toml", "walls[1]", "walls[0]"}},
+      {"mesh home above the floor",
+       {{"m.toml", "name = \"m\"\nmesh = \"box.obj\"\nhome = [2.0, 2.0, 0.3]\n"},
+        {"box.obj", box_obj()}},
+       run + "--scene m.toml --energy 100 --time 60", {"m.toml", "home", "above the surface"}},
       // Sweeps: every grid value and every scene checked before a byte is written.
       {"grid time inf", {{"g.toml", grid(two_rooms(), "", "", "inf")}},
        "sweep g.toml --out out", {"g.toml", "grid.time[0]"}},
