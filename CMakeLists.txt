@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(TABV_BUILD_TESTS "Build unit tests and benchmarks" ON)
+option(TABV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 
 # Library CMake names measured on Debian 12: ../shared/notes/dependencies.md
 find_package(PkgConfig REQUIRED)
@@ -46,6 +47,10 @@ add_subdirectory(scenarios)
 add_subdirectory(vehicle)
 add_subdirectory(algorithms)
 add_subdirectory(harness)
+
+if(TABV_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(TABV_BUILD_TESTS)
   enable_testing()

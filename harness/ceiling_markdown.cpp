@@ -53,7 +53,8 @@ std::string ceiling_markdown(const fs::path& report_dir) {
         "paper's FUEL) can go beyond this home-to-home bound.\n\n"
         "| scene | budget | flown | rolled | rolled, then flown | ceiling "
         "|\n|---|---|---|---|---|---|\n";
-  for (const auto& [k, v] : ceil) {
+  for (const auto& [k, routes] : ceil) {
+    const auto& v = routes;  // a plain reference: clang 14 cannot capture a structured binding
     const auto get = [&](const char* n) {
       return v.contains(n) ? f(100 * v.at(n)) : std::string("-");
     };

@@ -139,8 +139,13 @@ std::vector<RunParams> ExperimentSpec::expand() const {
 
 ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
                                     const ExperimentVocabulary& vocabulary) {
+  return parse_experiment_spec(
+      scenarios::read_input_file(file, "(file)", scenarios::kMaxSpecBytes), file, vocabulary);
+}
+
+ExperimentSpec parse_experiment_spec(std::string text, const std::filesystem::path& file,
+                                     const ExperimentVocabulary& vocabulary) {
   const std::string fname = file.string();
-  const std::string text = scenarios::read_input_file(file, "(file)", scenarios::kMaxSpecBytes);
   scenarios::check_toml_nesting(text, fname);
   toml::table root;
   try {

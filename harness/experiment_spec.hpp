@@ -53,6 +53,11 @@ struct ExperimentVocabulary {
 /// Reads and validates a spec. Throws scenarios::InputError(file, key, problem).
 [[nodiscard]] ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
                                                   const ExperimentVocabulary& vocabulary);
+/// The same from the spec's text; `file` names it in messages and scene paths resolve against
+/// its folder (the fuzz target's entry point).
+[[nodiscard]] ExperimentSpec parse_experiment_spec(std::string text,
+                                                   const std::filesystem::path& file,
+                                                   const ExperimentVocabulary& vocabulary);
 
 /// The n-th of `count` deterministic shards (`--shard K/N`, 1-based K): runs whose position
 /// in the expanded list is congruent to K-1 modulo N.

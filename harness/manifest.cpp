@@ -67,7 +67,12 @@ void check_shape(const nlohmann::json& j, const fs::path& p) {
 }
 
 nlohmann::json read_json(const fs::path& p) {
-  const std::string text = scenarios::read_input_file(p, "(file)", kMaxManifestBytes);
+  return parse_manifest(scenarios::read_input_file(p, "(file)", kMaxManifestBytes), p);
+}
+
+}  // namespace
+
+nlohmann::json parse_manifest(const std::string& text, const fs::path& p) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -77,8 +82,6 @@ nlohmann::json read_json(const fs::path& p) {
   check_shape(j, p);
   return j;
 }
-
-}  // namespace
 
 std::string manifest_file_name(int shard_k, int shard_n) {
   if (shard_n <= 1) return "manifest.json";

@@ -41,5 +41,9 @@ void check_resumable(const std::filesystem::path& out, const ExperimentSpec& spe
 
 /// Every manifest in `out` (all shards), parsed.
 [[nodiscard]] std::vector<nlohmann::json> read_manifests(const std::filesystem::path& out);
+/// One manifest from its text, checked for the shape every reader relies on; throws
+/// scenarios::InputError naming `file` and the key (the fuzz target's entry point).
+[[nodiscard]] nlohmann::json parse_manifest(const std::string& text,
+                                            const std::filesystem::path& file);
 
 }  // namespace tabv::harness

@@ -134,13 +134,16 @@ void write_obj(const TriangleMesh& mesh, std::ostream& out) {
 }
 
 TriangleMesh read_obj(const std::filesystem::path& file) {
-  const std::string text = read_input_file(file, "mesh", kMaxMeshBytes);
+  return parse_obj(read_input_file(file, "mesh", kMaxMeshBytes), file);
+}
+
+TriangleMesh parse_obj(std::string_view text, const std::filesystem::path& file) {
   ObjParser parser(file);
   std::size_t begin = 0;
   while (begin < text.size()) {
     std::size_t end = text.find('\n', begin);
-    if (end == std::string::npos) end = text.size();
-    parser.line(std::string(text, begin, end - begin));
+    if (end == std::string_view::npos) end = text.size();
+    parser.line(std::string(text.substr(begin, end - begin)));
     begin = end + 1;
   }
   return parser.finish();

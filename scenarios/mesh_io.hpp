@@ -2,6 +2,7 @@
 // Wavefront OBJ in and out: scene.obj (CONTRACTS.md) and imported building meshes.
 
 #include <filesystem>
+#include <string_view>
 #include <iosfwd>
 
 #include "scenarios/mesh.hpp"
@@ -18,5 +19,7 @@ void write_obj(const TriangleMesh& mesh, std::ostream& out);
 /// Throws InputError(file, "mesh", problem) for an unreadable file, a malformed line (its
 /// number named), an index out of range, or a file without triangles.
 [[nodiscard]] TriangleMesh read_obj(const std::filesystem::path& file);
+/// The same from the file's text; `file` names it in messages.
+[[nodiscard]] TriangleMesh parse_obj(std::string_view text, const std::filesystem::path& file);
 
 }  // namespace tabv::scenarios

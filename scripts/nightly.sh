@@ -33,4 +33,12 @@ fi
 
 "$build/tabvbench" sweep "$root/harness/experiments/nightly.toml" --out "$out" || true
 "$build/tabvbench" report "$out" || true
-"$build/tabvbench" regress --baseline "$baseline" --current "$out" --out "$out/regress.md"
+status=0
+"$build/tabvbench" regress --baseline "$baseline" --current "$out" --out "$out/regress.md" || status=$?
+# The readers of user input under libFuzzer, 60 s each (issue 15; scripts/fuzz.sh, ~5 min and a
+# first build of ~6 min on 2 cores). TABV_NIGHTLY_FUZZ=0 skips it (a quick local check).
+if [ "${TABV_NIGHTLY_FUZZ:-1}" != "0" ]; then
+  "$root/scripts/fuzz.sh" 60 > "$out/fuzz.log" 2>&1 || { echo "nightly: fuzzing found inputs (see $out/fuzz.log)" >&2; status=1; }
+  grep '^fuzz:' "$out/fuzz.log" || true
+fi
+exit $status

@@ -23,6 +23,12 @@ PACKAGES=(
   procps                 # pgrep/ps in the test scripts
 )
 
+# `setup.sh --fuzz`: also clang and its sanitizer/libFuzzer runtime, for scripts/fuzz.sh only
+# (the build, the tests and CI need none of them).
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES+=(clang libclang-rt-14-dev)
+fi
+
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
