@@ -19,7 +19,7 @@ std::string slurp(const fs::path& p) {
 
 RunFolder read_run_folder(const fs::path& run_dir, const std::string& run_id) {
   RunFolder f;
-  const fs::path marker = run_dir / "complete";
+  const fs::path marker = run_dir / kRunMarker;
   if (!fs::is_regular_file(marker)) return f;
   f.finished = true;
   f.status = slurp(marker);

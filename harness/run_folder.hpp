@@ -12,6 +12,9 @@
 
 namespace tabv::harness {
 
+/// The completion marker, written last into a run folder (its content: the run's status).
+inline constexpr const char* kRunMarker = "complete";
+
 struct RunFolder {
   bool finished = false;           ///< the completion marker is there
   std::optional<SummaryRow> row;   ///< the run's row, when finished and readable

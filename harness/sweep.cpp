@@ -27,7 +27,6 @@ namespace tabv::harness {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr const char* kMarker = "complete";  // written last into a run folder: its status
 
 SummaryRow failed_row(const RunParams& p, const std::string& status, const std::string& error,
                       double wall_s) {
@@ -51,7 +50,7 @@ SummaryRow failed_row(const RunParams& p, const std::string& status, const std::
 // Moves a finished temp folder into place: the marker is written before the rename, so the
 // final name only ever holds a complete run.
 void publish(const fs::path& temp, const fs::path& final_dir, const std::string& status) {
-  write_file_atomically(temp / kMarker, status + "\n");
+  write_file_atomically(temp / kRunMarker, status + "\n");
   std::error_code ec;
   fs::remove_all(final_dir, ec);  // an earlier failed attempt
   fs::rename(temp, final_dir);

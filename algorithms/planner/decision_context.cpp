@@ -100,15 +100,13 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
     }
     if (members.empty()) continue;
     group_pose_[g] = mean_pose(members);
-    bool reachable = true;
-    group_return_[g] = return_from(group_pose_[g].position, reachable);
-    // Also out of reach: no path from the robot in the guidance path's modality (a ground
-    // cluster behind a narrow door for a decision that only rolls but may fly home).
-    if (reachable && options.skip_unreachable_groups) {
-      reachable = is_feasible_length(
-          state.paths->length(state.robot.position, group_pose_[g].position, guidance_modality()));
-    }
-    if (!reachable && options.skip_unreachable_groups) {
+    bool way_home = true;
+    group_return_[g] = return_from(group_pose_[g].position, way_home);
+    // Out of reach: no way home, or no path from the robot in the guidance path's modality (a
+    // ground cluster behind a narrow door for a decision that only rolls but may fly home).
+    if (options.skip_unreachable_groups &&
+        (!way_home || !is_feasible_length(state.paths->length(
+                          state.robot.position, group_pose_[g].position, guidance_modality())))) {
       candidates_.resize(first_candidate);
       continue;
     }
