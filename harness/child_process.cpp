@@ -45,7 +45,7 @@ void ChildProcess::start(const std::filesystem::path& log_file, Then&& then) {
       ::dup2(fd, STDERR_FILENO);
       ::close(fd);
     }
-    if (limits_.memory_mb > 0) {
+    if (kAddressSpaceLimitApplies && limits_.memory_mb > 0) {
       const rlim_t bytes = static_cast<rlim_t>(limits_.memory_mb) * 1024 * 1024;
       const rlimit lim{bytes, bytes};
       ::setrlimit(RLIMIT_AS, &lim);

@@ -14,12 +14,30 @@
 #include <string>
 #include <vector>
 
+// AddressSanitizer reserves terabytes of address space for its shadow memory at start-up, so
+// it cannot run under any RLIMIT_AS a sweep would set ("failed to allocate ... stack depot").
+#if defined(__SANITIZE_ADDRESS__)
+#define TABV_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TABV_ADDRESS_SANITIZER 1
+#endif
+#endif
+
 namespace tabv::harness {
+
+/// False in an AddressSanitizer build (scripts/sanitize.sh), where ChildLimits::memory_mb is
+/// not applied: the limit is checked in the normal build, the memory errors in that one.
+#ifdef TABV_ADDRESS_SANITIZER
+inline constexpr bool kAddressSpaceLimitApplies = false;
+#else
+inline constexpr bool kAddressSpaceLimitApplies = true;
+#endif
 
 struct ChildLimits {
   double wall_s = 900;         ///< SIGTERM after this long
   double kill_grace_s = 5;     ///< then SIGKILL if it is still alive
-  long long memory_mb = 2048;  ///< RLIMIT_AS of the child; 0: no limit
+  long long memory_mb = 2048;  ///< RLIMIT_AS of the child; 0: no limit (see kAddressSpaceLimitApplies)
 };
 
 /// How a child ended.

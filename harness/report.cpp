@@ -33,11 +33,6 @@ std::map<std::string, std::string> parse_canonical(const std::string& canonical)
   return out;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 std::string fmt(double v) {
   if (std::isnan(v)) return "";
   char buf[32];

@@ -41,4 +41,10 @@ if [ "${TABV_NIGHTLY_FUZZ:-1}" != "0" ]; then
   "$root/scripts/fuzz.sh" 60 > "$out/fuzz.log" 2>&1 || { echo "nightly: fuzzing found inputs (see $out/fuzz.log)" >&2; status=1; }
   grep '^fuzz:' "$out/fuzz.log" || true
 fi
+# Every unit test and one short episode under ASan + UBSan (issue 15; scripts/sanitize.sh: a
+# first build of ~25 min on 2 cores, then ~5 min). TABV_NIGHTLY_SANITIZE=0 skips it.
+if [ "${TABV_NIGHTLY_SANITIZE:-1}" != "0" ]; then
+  "$root/scripts/sanitize.sh" > "$out/sanitize.log" 2>&1 || { echo "nightly: a sanitizer or test failed (see $out/sanitize.log)" >&2; status=1; }
+  grep '^sanitize:' "$out/sanitize.log" || true
+fi
 exit $status

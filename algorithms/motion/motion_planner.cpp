@@ -266,10 +266,17 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
         return shortcut.ground_curve_ok(pts);
       };
       bool first = true;
+      const DriveStartMotion motion{std::abs(forward_speed), limits.max_yaw_rate_radps,
+                                    limits.max_accel_mps2};
+      const auto line_ok = [&](const std::vector<Eigen::Vector3d>& pts) {
+        return shortcut.ground_curve_ok(pts, /*margin=*/false);
+      };
+      // The last stretch arrives facing the viewpoint where the map allows (no final turn).
+      const bool to_view = r + 1 == runs.size() && !goal.any_yaw;
       for (const DriveStep& step :
-           plan_smooth_drive(here, yaw, run.points, options_.drive, curve_ok,
-                             DriveStartMotion{std::abs(forward_speed), limits.max_yaw_rate_radps,
-                                              limits.max_accel_mps2})) {
+           to_view ? plan_smooth_drive_to_heading(here, yaw, run.points, goal.yaw, options_.drive,
+                                                  curve_ok, line_ok, motion)
+                   : plan_smooth_drive(here, yaw, run.points, options_.drive, curve_ok, motion)) {
         if (step.turn_in_place)
           traj->append_turn(here, yaw, step.yaw, m, limits);
         else  // the first drive keeps the speed the vehicle has in its direction

@@ -124,6 +124,8 @@ struct MotionPlannerOptions {
       "chosen: v_T,max / omega_T,max (corners at full speed)");
     v("drive_min_corner_radius_m", drive.min_corner_radius_m, "chosen");
     v("drive_reverse", drive.reverse_start, "chosen: a line behind the heading is driven backward");
+    v("drive_end_heading", drive.end_heading,
+      "Sec. VI back end's terminal heading (chosen off: costs coverage with a 90 deg camera)");
     v("drive_max_corner_turn_rad", drive.max_corner_turn_rad,
       "chosen: 120 deg; sharper corners turn in place");
   }

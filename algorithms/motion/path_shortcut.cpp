@@ -60,7 +60,8 @@ bool PathShortcut::ground_line_ok(std::int32_t a, std::int32_t b) const {
   return walk_ground(map_.index_to_cell(a), cb.x(), cb.y()) == cb.z();
 }
 
-bool PathShortcut::ground_curve_ok(const std::vector<Eigen::Vector3d>& body_points) const {
+bool PathShortcut::ground_curve_ok(const std::vector<Eigen::Vector3d>& body_points,
+                                   bool margin) const {
   if (body_points.empty()) return true;
   // The cell whose bottom face is the surface under the body (position()'s inverse).
   const double below = params_.rest_height_m() - 0.5 * map_.resolution();
@@ -77,6 +78,7 @@ bool PathShortcut::ground_curve_ok(const std::vector<Eigen::Vector3d>& body_poin
     const int z = walk_ground(c, n.x(), n.y());
     if (z < 0) return false;
     c = Eigen::Vector3i(n.x(), n.y(), z);
+    if (!margin) continue;
     // A cell of margin on each side: the tracker lags a little where the curvature starts
     // (no clothoid), and the inflation leaves no margin of its own (a door's 2 drivable cells).
     for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})

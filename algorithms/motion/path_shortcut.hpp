@@ -32,7 +32,10 @@ class PathShortcut {
   /// curve): every column between consecutive points holds a drivable cell within a wheel step
   /// of the previous one, starting at the drivable cell under the first point, and each of these
   /// cells has a drivable cell on all four sides (a cell of margin beyond the inflation).
-  [[nodiscard]] bool ground_curve_ok(const std::vector<Eigen::Vector3d>& body_points) const;
+  /// `margin` false: without that cell of margin (a straight line, which the tracker follows
+  /// without lag, as the search's own lines).
+  [[nodiscard]] bool ground_curve_ok(const std::vector<Eigen::Vector3d>& body_points,
+                                     bool margin = true) const;
   /// Whether a straight flight between two cells stays in the aerial view.
   [[nodiscard]] bool air_line_ok(std::int32_t a, std::int32_t b) const;
 

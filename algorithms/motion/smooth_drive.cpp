@@ -210,4 +210,56 @@ std::vector<DriveStep> plan_smooth_drive(const Eigen::Vector3d& start, double st
   return steps;
 }
 
+double turn_in_place_rad(const std::vector<DriveStep>& steps, double start_yaw,
+                         std::optional<double> end_yaw) {
+  double turned = 0.0, yaw = start_yaw;
+  for (const DriveStep& s : steps) {
+    if (s.turn_in_place) {
+      turned += std::abs(wrap_pi(s.yaw - yaw));
+      yaw = s.yaw;
+    } else if (!s.elements.empty()) {
+      const DriveElement& e = s.elements.back();
+      yaw = e.heading(e.length()) + (s.reverse ? std::numbers::pi : 0.0);
+    }
+  }
+  if (end_yaw) turned += std::abs(wrap_pi(*end_yaw - yaw));
+  return turned;
+}
+
+std::vector<DriveStep> plan_smooth_drive_to_heading(const Eigen::Vector3d& start, double start_yaw,
+                                                    const std::vector<Eigen::Vector3d>& vertices,
+                                                    double end_yaw, const SmoothDriveOptions& o,
+                                                    const DriveCurveCheck& curve_ok,
+                                                    const DriveCurveCheck& line_ok,
+                                                    const DriveStartMotion& motion) {
+  std::vector<DriveStep> best = plan_smooth_drive(start, start_yaw, vertices, o, curve_ok, motion);
+  if (!o.end_heading || vertices.empty()) return best;
+  double best_turn = turn_in_place_rad(best, start_yaw, end_yaw);
+  if (best_turn < 1e-3) return best;
+  const Eigen::Vector3d goal = vertices.back();
+  const Eigen::Vector3d back(std::cos(end_yaw), std::sin(end_yaw), 0.0);
+  // The vertex the approach leaves from: the last one at least a move away from the goal
+  // (the start if none is); the vertices after it are replaced by the approach and the goal.
+  std::size_t kept = vertices.size() - 1;
+  while (kept > 0 && (vertices[kept - 1] - goal).head<2>().norm() < kMinMoveM) --kept;
+  const Eigen::Vector3d from = kept > 0 ? vertices[kept - 1] : start;
+  for (const double length : {0.5, 1.0, 0.25}) {
+    const Eigen::Vector3d approach = goal - length * back;
+    // Both new lines must be drivable (the planner checked only the lines it found).
+    if (!line_ok(sample_element(line(from, approach), kSampleM)) ||
+        !line_ok(sample_element(line(approach, goal), kSampleM)))
+      continue;
+    std::vector<Eigen::Vector3d> with(vertices.begin(), vertices.begin() + kept);
+    with.push_back(approach);
+    with.push_back(goal);
+    std::vector<DriveStep> steps = plan_smooth_drive(start, start_yaw, with, o, curve_ok, motion);
+    const double turn = turn_in_place_rad(steps, start_yaw, end_yaw);
+    if (turn < best_turn - 1e-3) {
+      best = std::move(steps);
+      best_turn = turn;
+    }
+  }
+  return best;
+}
+
 }  // namespace tabv::algorithms

@@ -10,6 +10,7 @@
 // counterpart: the heading is continuous, the curvature bounded by 1 / radius.
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "algorithms/motion/drive_element.hpp"
@@ -33,6 +34,16 @@ struct SmoothDriveOptions {
   /// reverse (a differential drive rolls both ways; a 360 deg LiDAR sees the same) until the
   /// first turn in place, instead of starting with a turn of up to 180 deg in place.
   bool reverse_start = true;
+  /// The last stretch to a viewpoint ends with the body at the viewpoint's yaw (Sec. VI: the
+  /// back end's terminal heading; for a limited-FoV sensor the yaw is the view) by a last
+  /// line along that yaw, entered through an arc, where the map allows and that turns less in
+  /// place than arriving, then turning: plan_smooth_drive_to_heading. Off (chosen): on the
+  /// 90 deg camera's scenes it halves the share of ground time spent turning in place (0.24 ->
+  /// 0.09-0.13, 5 seeds, ugv-only and ugv-cross, office_partition and two_story_house at
+  /// E2000/T100) but covers 8-13% less in each of those four cells: a turn in place at
+  /// omega_T,max sweeps the camera over the room (sensing), and a 90 deg turn (1.6 s) is
+  /// quicker than the approach arc that avoids it (README, chosen parameters).
+  bool end_heading = false;
 };
 
 /// One step of a terrestrial stretch: a turn in place to `yaw`, or a drive through `elements`
@@ -65,6 +76,23 @@ struct DriveStartMotion {
                                                        const SmoothDriveOptions& options,
                                                        const DriveCurveCheck& curve_ok,
                                                        const DriveStartMotion& motion = {});
+
+/// The drive of plan_smooth_drive that leaves the body at heading `end_yaw` at the last vertex.
+/// Without it the vehicle arrives along its last line and turns in place to face the
+/// viewpoint (on a 90 deg camera's scene most of its ground time). Tries an approach vertex
+/// behind the goal, against `end_yaw` (0.5, 1 and 0.25 m back, so that the corner there is
+/// an arc of the options' radius for turns up to 90 deg), and keeps the drive that turns the
+/// least in place, the final turn to `end_yaw` counted (ties: the drive without it).
+/// `line_ok` checks the two new straight lines (as the search's own lines are checked).
+[[nodiscard]] std::vector<DriveStep> plan_smooth_drive_to_heading(
+    const Eigen::Vector3d& start, double start_yaw, const std::vector<Eigen::Vector3d>& vertices,
+    double end_yaw, const SmoothDriveOptions& options, const DriveCurveCheck& curve_ok,
+    const DriveCurveCheck& line_ok, const DriveStartMotion& motion = {});
+
+/// Turning in place a drive needs, rad: its turns, and at the end the turn from the body's
+/// heading to `end_yaw` (nullopt: none).
+[[nodiscard]] double turn_in_place_rad(const std::vector<DriveStep>& steps, double start_yaw,
+                                       std::optional<double> end_yaw);
 
 /// Points every `spacing_m` along an element, both ends included.
 [[nodiscard]] std::vector<Eigen::Vector3d> sample_element(const DriveElement& e, double spacing_m);

@@ -219,5 +219,61 @@ TEST(AppendDriveTest, ATightArcIsDrivenAtTheYawRateLimitTimesItsRadius) {
   EXPECT_NEAR(mid.acceleration.head<2>().norm(), 0.2 * 0.2 / 0.2, 1e-9);  // v^2 / r, centripetal
 }
 
+// The terminal heading (SmoothDriveOptions::end_heading): the drive leaves the body facing the
+// viewpoint's yaw with no turn in place, through an approach line along that yaw.
+SmoothDriveOptions with_end_heading() {
+  SmoothDriveOptions o;
+  o.end_heading = true;
+  return o;
+}
+
+TEST(SmoothDriveToHeadingTest, TurnInPlaceCountsEachTurnAndTheLastOneToTheEndYaw) {
+  const auto steps = plan_smooth_drive({0, 0, 0}, std::numbers::pi / 2, {{3, 0, 0}, {3, 3, 0}},
+                                       SmoothDriveOptions{}, kWalled);
+  EXPECT_NEAR(turn_in_place_rad(steps, std::numbers::pi / 2, std::nullopt), std::numbers::pi, 1e-9);
+  EXPECT_NEAR(turn_in_place_rad(steps, std::numbers::pi / 2, 0.0), 1.5 * std::numbers::pi, 1e-9);
+}
+
+TEST(SmoothDriveToHeadingTest, OnAnOpenFloorTheDriveEndsAtTheGoalFacingItsYawWithoutATurn) {
+  const Eigen::Vector3d goal(3, 0, 0);
+  const double yaw = std::numbers::pi / 2;
+  const auto plain = plan_smooth_drive({0, 0, 0}, 0.0, {goal}, SmoothDriveOptions{}, kOpen);
+  EXPECT_NEAR(turn_in_place_rad(plain, 0.0, yaw), yaw, 1e-9);  // arrives along +x, then turns
+  const auto steps =
+      plan_smooth_drive_to_heading({0, 0, 0}, 0.0, {goal}, yaw, with_end_heading(), kOpen, kOpen);
+  ASSERT_EQ(steps.size(), 1u);
+  ASSERT_FALSE(steps[0].turn_in_place);
+  const auto& e = steps[0].elements;
+  expect_continuous(e);
+  EXPECT_LT((e.back().p1 - goal).norm(), 1e-9);
+  EXPECT_LT(angle_diff(e.back().heading(e.back().length()), yaw), 1e-9);
+  EXPECT_LT(turn_in_place_rad(steps, 0.0, yaw), 1e-9);
+  // Approached from 0.5 m south of the goal: the corner there (99.5 deg) is an arc whose
+  // tangent length is the whole approach line, r = 0.5 / tan(49.7 deg).
+  ASSERT_TRUE(e.back().is_arc());
+  const double turn = std::numbers::pi / 2 + std::atan2(0.5, 3.0);
+  EXPECT_NEAR(e.back().radius, 0.5 / std::tan(turn / 2), 1e-9);
+}
+
+TEST(SmoothDriveToHeadingTest, WhereTheApproachIsNotDrivableOrTheOptionIsOffItIsThePlainDrive) {
+  const Eigen::Vector3d goal(3, 0, 0);
+  const double yaw = std::numbers::pi / 2;
+  const auto plain = plan_smooth_drive({0, 0, 0}, 0.0, {goal}, SmoothDriveOptions{}, kOpen);
+  // A wall along y = 0: nothing south of the goal's line can be driven.
+  const DriveCurveCheck north_only = [](const std::vector<Eigen::Vector3d>& pts) {
+    for (const auto& p : pts)
+      if (p.y() < -1e-9) return false;
+    return true;
+  };
+  for (const auto& steps :
+       {plan_smooth_drive_to_heading({0, 0, 0}, 0.0, {goal}, yaw, with_end_heading(), kOpen, north_only),
+        plan_smooth_drive_to_heading({0, 0, 0}, 0.0, {goal}, yaw, SmoothDriveOptions{}, kOpen, kOpen)}) {
+    ASSERT_EQ(steps.size(), plain.size());
+    ASSERT_EQ(steps[0].elements.size(), plain[0].elements.size());
+    EXPECT_LT((steps[0].elements.back().p1 - plain[0].elements.back().p1).norm(), 1e-12);
+    EXPECT_NEAR(turn_in_place_rad(steps, 0.0, yaw), yaw, 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace tabv::algorithms

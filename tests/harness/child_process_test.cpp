@@ -53,6 +53,7 @@ TEST(ChildProcessTest, SigkillFollowsAnIgnoredSigterm) {
 }
 
 TEST(ChildProcessTest, MemoryLimitStopsAGreedyChild) {
+  if (!kAddressSpaceLimitApplies) GTEST_SKIP() << "no RLIMIT_AS under AddressSanitizer";
   test::TempDir dir;
   // A shell asked to build a 200 MB string under a 64 MB address-space limit fails.
   const auto o = run_sh("x=$(head -c 200000000 /dev/zero | tr '\\0' a); echo ${#x}",
@@ -78,6 +79,7 @@ TEST(ChildProcessTest, ForkedBodyReportsExitCrashTimeoutAndMemory) {
   EXPECT_EQ(crashed.signal, SIGSEGV);
   const auto hung = run([] { while (true) ::pause(); return 0; }, {.wall_s = 0.2, .kill_grace_s = 1});
   EXPECT_EQ(hung.kind, ChildOutcome::Kind::kTimedOut);
+  if (!kAddressSpaceLimitApplies) return;  // no RLIMIT_AS under AddressSanitizer
   const auto greedy = run(
       [] {
         std::vector<std::vector<char>> hog;

@@ -122,7 +122,7 @@ TEST(RunWorkerTest, CrashTimeoutAndMemoryLimitArePerRun) {
     EXPECT_EQ(hung.kind, ChildOutcome::Kind::kTimedOut);
     EXPECT_FALSE(worker.available());
   }
-  {
+  if (kAddressSpaceLimitApplies) {  // no RLIMIT_AS under AddressSanitizer
     RunWorker worker(body, {.memory_mb = 256});
     const auto greedy = run(worker, {"greedy"}, dir.path() / "log");
     EXPECT_FALSE(greedy.ok());

@@ -116,5 +116,41 @@ TEST(SweepCliTest, SweepKilledMidwayResumesIntoTheSameRows) {
   EXPECT_EQ(rows_without_wall_clock(out / "summary.csv"), rows_without_wall_clock(dir.path() / "ref" / "summary.csv"));
 }
 
+// The run id names a run by what it is, not by where its spec lies (issue 15): the same spec
+// (its scene given relative to it) in two folders gives the same ids in the folders, the
+// manifests and the summaries, and `regress` between the two sweeps finds nothing changed.
+TEST(SweepCliTest, RunIdsDoNotDependOnTheSpecsFolder) {
+  TempDir dir;
+  std::vector<fs::path> outs;
+  for (const fs::path folder : {dir.path() / "a", dir.path() / "b" / "deeper"}) {
+    fs::create_directories(folder);
+    fs::copy_file(fs::path(TABV_SOURCE_DIR) / "harness/experiments/scenes/two_rooms.toml", folder / "rooms.toml");
+    std::ofstream(folder / "exp.toml") << "name = \"ids-test\"\n[grid]\nscene = [\"rooms.toml\"]\n"
+                                          "planner = [\"bm-mcts\"]\nenergy = [150]\ntime = [200]\nseeds = 1\n";
+    outs.push_back(folder / "out");
+    ASSERT_EQ(sh(kExe + " sweep " + (folder / "exp.toml").string() + " --out " + outs.back().string() +
+                 " >/dev/null 2>&1"),
+              0);
+  }
+  std::vector<std::string> ids;
+  for (const auto& out : outs) {
+    const auto rows = rows_without_wall_clock(out / "summary.csv");
+    ASSERT_EQ(rows.size(), 1u);
+    const std::string id = rows.begin()->first;
+    ids.push_back(id);
+    EXPECT_TRUE(fs::exists(out / "runs" / id / "summary.csv")) << id;
+    EXPECT_NE(read(out / "manifest.json").find("\"" + id + "\""), std::string::npos) << id;
+    EXPECT_EQ(rows_without_wall_clock(out / "runs" / id / "summary.csv").begin()->first, id);
+  }
+  EXPECT_EQ(ids[0], ids[1]);
+  const fs::path log = dir.path() / "regress.log";
+  EXPECT_EQ(sh(kExe + " regress --baseline " + outs[0].string() + " --current " + outs[1].string() + " --out " +
+               (dir.path() / "regress.md").string() + " >" + log.string() + " 2>&1"),
+            0)
+      << read(log);
+  EXPECT_NE(read(log).find("0 changed runs"), std::string::npos) << read(log);
+  EXPECT_NE(read(dir.path() / "regress.md").find("## Unpaired runs (0)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace tabv::test
