@@ -226,7 +226,12 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
           relax(e.id, e.g, up, Modality::kAerial, takeoff_cost);
       }
     } else {
+      // A vehicle that never flies (`ugv-only`) and is in the air all the same (a scene's
+      // preset flight ends there, often over floor its camera has not seen) only comes down:
+      // no move climbs, and the air's cost makes it land on the nearest known floor.
+      const bool descend_only = options_.modalities == ModalitySet::kTerrestrialOnly;
       for (const AirMove& mv : air_moves) {
+        if (descend_only && mv.d.z() > 0) continue;
         const Eigen::Vector3i n = c + mv.d;
         if (!map_.contains_cell(n)) continue;
         const std::int32_t ni = map_.cell_to_index(n);

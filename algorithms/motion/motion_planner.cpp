@@ -152,8 +152,9 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
                  : 0);
     from.cell = snap(map_, here_cell, start_snap, flyable);
   }
-  if (from.cell < 0 || (options_.modalities == ModalitySet::kTerrestrialOnly &&
-                        from.modality != Modality::kTerrestrial)) {
+  // A terrestrial-only vehicle in the air (after a scene's preset flight) comes down and lands
+  // (BimodalSearch: its only aerial moves).
+  if (from.cell < 0) {
     plan.status = MotionStatus::kStartBlocked;
     return plan;
   }

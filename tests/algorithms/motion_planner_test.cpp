@@ -278,6 +278,28 @@ TEST(MotionAerialTest, TerrestrialTargetFromTheAirLandsThenDrives) {
   expect_ends_at(x, w->rest_on({30, 15, 1}), 0.0, Modality::kTerrestrial);
 }
 
+// A vehicle that never flies (`ugv-only`) in the air all the same (a scene's preset flight
+// ends there) comes down without climbing, lands once near where it is and rolls the rest;
+// where only a flight over the wall would reach the goal, it finds no way.
+TEST(MotionAerialTest, ATerrestrialOnlyVehicleInTheAirComesDownLandsAndRolls) {
+  MotionPlannerOptions o;
+  o.modalities = algorithms::ModalitySet::kTerrestrialOnly;
+  const auto door = partition_world(Wall::kWithDoor);
+  const Eigen::Vector3d start(1.05, 0.55, 1.05);  // over cell (10, 5), 1 m up
+  const auto plan = door->planner(o).plan(door->flying(start), door->ground_goal({30, 5, 1}));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kAerial);
+  EXPECT_EQ(x.switches(), 1);  // the landing, and no take-off after it
+  const int down = last_in(x, Modality::kAerial);
+  for (int i = 0; i <= down; ++i) EXPECT_LE(x.s[i].position.z(), start.z() + 1e-6) << "t=" << x.t[i];
+  EXPECT_LT((x.s[down + 1].position - start).head<2>().norm(), 1.0);
+  EXPECT_TRUE(stays_safe(x, *door, kMargin));
+  expect_ends_at(x, door->rest_on({30, 5, 1}), 0.0, Modality::kTerrestrial);
+
+  const auto wall = partition_world();
+  EXPECT_FALSE(wall->planner(o).plan(wall->flying(start), wall->ground_goal({30, 5, 1})).ok());
+}
+
 TEST(MotionHoldTest, TransitionsHoldStillForTheControllersTakeOffAndLanding) {
   const auto w = partition_world();
   const MotionPlannerOptions o;
