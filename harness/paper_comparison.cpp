@@ -6,12 +6,14 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "harness/ceiling_markdown.hpp"
+#include "harness/claims.hpp"
 #include "harness/csv.hpp"
 #include "harness/paper_figures.hpp"
 #include "harness/summary_row.hpp"
@@ -128,6 +130,53 @@ struct Checks {
   }
 };
 
+// Issue 13's verdicts: each claim a test over the runs (harness/claims.hpp), Holm-corrected
+// across the experiment's claims, printed with its statistic, n, effect and p.
+struct ClaimTable {
+  std::vector<std::pair<std::string, Verdict>> rows;
+  void add(const std::string& claim, Verdict v) { rows.emplace_back(claim, std::move(v)); }
+  [[nodiscard]] std::string markdown() {
+    std::vector<Verdict*> all;
+    for (auto& [claim, v] : rows) all.push_back(&v);
+    holm(all);
+    std::ostringstream md;
+    md << "\n## Checks\n\nEach claim is a test over the runs (README, \"Verdicts\"): holds, does "
+          "not hold, or inconclusive (too few runs, or too much spread), Holm-corrected over the "
+          "claims below at alpha 0.05; effect = ours minus the rival's (or minus the target).\n\n"
+          "| claim (paper) | test | verdict |\n|---|---|---|\n";
+    for (const auto& [claim, v] : rows)
+      md << "| " << claim << " | " << v.test << " | " << v.text(/*with_test=*/false) << " |\n";
+    return md.str();
+  }
+};
+
+/// Coverage of the ok runs of one planner and budget.
+std::vector<double> coverages(const std::vector<SummaryRow>& rows, const std::string& planner,
+                              double energy, double time_s) {
+  std::vector<double> out;
+  for (const auto& r : rows)
+    if (r.status == "ok" && r.planner == planner && std::abs(r.energy_budget - energy) < 1e-9 &&
+        std::abs(r.time_budget - time_s) < 1e-9)
+      out.push_back(r.coverage);
+  return out;
+}
+
+/// The ceiling of a scene and budget from report_dir/ceiling.csv (its "ceiling" route).
+std::optional<double> ceiling_of(const fs::path& report_dir, const std::string& scene,
+                                 double energy, double time_s) {
+  const fs::path file = report_dir / "ceiling.csv";
+  if (!fs::exists(file)) return std::nullopt;
+  const CsvTable t = parse_csv(slurp(file));
+  const int sc = t.column("scene"), e = t.column("energy_budget"), tm = t.column("time_budget"),
+            route = t.column("route"), cov = t.column("coverage");
+  if (sc < 0 || e < 0 || tm < 0 || route < 0 || cov < 0) return std::nullopt;
+  for (const auto& r : t.rows)
+    if (r[sc] == scene && r[route] == "ceiling" && std::abs(std::stod(r[e]) - energy) < 1e-9 &&
+        std::abs(std::stod(r[tm]) - time_s) < 1e-9)
+      return std::stod(r[cov]);
+  return std::nullopt;
+}
+
 // "no_clusters x2, budget_return x1"
 std::string exit_reasons(const std::vector<const SummaryRow*>& rows) {
   std::map<std::string, int> count;
@@ -174,7 +223,8 @@ std::pair<int, int> rising_pairs(std::vector<std::pair<double, double>> xv, bool
   return {holds, total};
 }
 
-void table12(std::ostringstream& md, const std::vector<CellView>& cells) {
+void table12(std::ostringstream& md, const std::vector<CellView>& cells,
+             const std::vector<SummaryRow>& rows, const fs::path& report_dir) {
   md << "\n## Tables 1-2: coverage, energy used, time taken\n\n"
         "| case | planner | coverage % (paper) | coverage % (ours) | energy used (paper) | energy "
         "used "
@@ -208,37 +258,45 @@ void table12(std::ostringstream& md, const std::vector<CellView>& cells) {
   md << "\nOurs: mean over the cell's ok runs; * = at least 95% of the budget used (the paper's * "
         "marks a resource used up).\n";
 
-  Checks checks;
-  struct Case {
-    double e, t;
-    std::vector<std::string> rivals;
-    std::string claim;
-  };
-  const std::vector<Case> cases = {
-      {300,
-       400,
-       {"fuel", "uav-only", "ugv-only", "ugv-cross"},
-       "case E300, T400: BM-MCTS covers the most (93.2 % vs at most 92.1 %)"},
-      {800,
-       100,
-       {"ugv-only", "ugv-cross"},
-       "case E800, T100: BM-MCTS covers more than the ground-bound UGV-only and UGV-cross"}};
-  for (const auto& k : cases) {
-    const CellView* bm = find("bm-mcts", k.e, k.t);
-    int holds = 0, total = 0;
-    std::string how = "BM-MCTS coverage ≥ each rival that ran:";
-    for (const auto& rival : k.rivals) {
-      const CellView* r = find(rival, k.e, k.t);
-      if (!bm || !r || std::isnan(bm->m("coverage")) || std::isnan(r->m("coverage"))) continue;
-      ++total;
-      const bool ok = bm->m("coverage") >= r->m("coverage");
-      holds += ok;
-      how += " " + rival + " " + f(100 * r->m("coverage")) + (ok ? " ✓" : " ✗") + ";";
+  // The paper's claims (Sec. VII-B, Tables 1-2), at 5 seeds per cell: case 1 BM-MCTS covers
+  // the most (93.2 vs at most 92.1: "at least as much", within 0.03); case 2 BM-MCTS and
+  // UAV-only tie (94.6) with FUEL close (95.4: "about equal", within 0.05) and both ground
+  // planners far behind (61.5, 66.4: "more", by at least 0.10); each case's level within 10
+  // points of the paper's (of the ceiling where the paper's is above it); every run home.
+  ClaimTable claims;
+  const std::string scene = "large_two_story";
+  for (const auto& [e, t] : {std::pair{300.0, 400.0}, {800.0, 100.0}}) {
+    const std::string label = "case E" + f(e, 0) + ", T" + f(t, 0) + ": ";
+    const auto bm = coverages(rows, "bm-mcts", e, t);
+    if (e == 300.0) {
+      for (const char* rival : {"fuel", "uav-only", "ugv-only", "ugv-cross"})
+        claims.add(label + "BM-MCTS covers at least as much as " + std::string(rival) +
+                       " (93.2 vs at most 92.1)",
+                   claim_not_less(bm, coverages(rows, rival, e, t), 0.03));
+      claims.add(label + "BM-MCTS covers 93.2 %",
+                 claim_level(bm, 0.932, 0.10, ceiling_of(report_dir, scene, e, t)));
+    } else {
+      claims.add(label + "BM-MCTS and UAV-only cover about the same (94.6 vs 94.6)",
+                 claim_equivalent(bm, coverages(rows, "uav-only", e, t), 0.05));
+      claims.add(label + "BM-MCTS and FUEL cover about the same (94.6 vs 95.4)",
+                 claim_equivalent(bm, coverages(rows, "fuel", e, t), 0.05));
+      for (const char* rival : {"ugv-only", "ugv-cross"})
+        claims.add(label + "BM-MCTS covers more than " + std::string(rival) + " (94.6 vs " +
+                       (std::string(rival) == "ugv-only" ? "61.5" : "66.4") + ")",
+                   claim_greater(bm, coverages(rows, rival, e, t), 0.10));
+      claims.add(label + "BM-MCTS covers 94.6 %",
+                 claim_level(bm, 0.946, 0.10, ceiling_of(report_dir, scene, e, t)));
     }
-    if (bm) how += " (BM-MCTS " + f(100 * bm->m("coverage")) + ")";
-    checks.add(k.claim, how, holds, total);
+    std::size_t home = 0, runs = 0;
+    for (const auto& r : rows)
+      if (r.status == "ok" && r.planner == "bm-mcts" && same(r.energy_budget, e) &&
+          same(r.time_budget, t)) {
+        ++runs;
+        home += r.returned_home;
+      }
+    claims.add(label + "BM-MCTS returns home", claim_all(home, runs, "home"));
   }
-  md << checks.md.str();
+  md << claims.markdown();
 }
 
 void fig8_budgets(std::ostringstream& md, const std::vector<CellView>& all) {
@@ -487,7 +545,7 @@ std::string paper_markdown(const std::string& id, const fs::path& report_dir,
      << "[report/report.md](report/report.md).\n\n"
      << "**Paper** (PARAMETERS.md): " << paper_claim(id) << "\n";
   if (id == "table1-2")
-    table12(md, cells);
+    table12(md, cells, rows, report_dir);
   else if (id == "fig8-budgets")
     fig8_budgets(md, cells);
   else if (id == "fig8-iterations")

@@ -33,4 +33,33 @@ struct SignedRankResult {
 /// Holm-Bonferroni step-down: adjusted p-values (monotone, capped at 1), same order as given.
 [[nodiscard]] std::vector<double> holm_adjust(const std::vector<double>& p_values);
 
+/// One-sided Mann-Whitney (Wilcoxon rank-sum) test that `a` tends to be greater than `b`
+/// (unpaired; issue 13's orderings over seeds). U = #{(i, j): a_i > b_j} + #{a_i = b_j} / 2.
+/// The p-value P(U >= u) is exact, by enumerating every split of the pooled mid-ranks into
+/// groups of |a| and |b| (ties included), while there are at most 200,000 splits (|a| = |b| =
+/// 9); beyond, the normal approximation with tie and continuity correction. p = 1 for an
+/// empty group.
+struct RankSumResult {
+  double u = 0;
+  double p_value = 1;
+  bool exact = true;
+};
+[[nodiscard]] RankSumResult mann_whitney_greater(const std::vector<double>& a,
+                                                 const std::vector<double>& b);
+
+/// Welch's one-sided test of H0: mean(a) - mean(b) <= delta against mean(a) - mean(b) > delta
+/// (a shifted comparison: delta = -margin is non-inferiority, delta = +effect a minimum
+/// effect). Each group needs 2 values (p = 1 otherwise). Two groups without spread are exact:
+/// p = 0 where the difference exceeds delta, else 1.
+struct ShiftTestResult {
+  double difference = 0;  ///< mean(a) - mean(b)
+  double t = 0, df = 0;
+  double p_value = 1;
+};
+[[nodiscard]] ShiftTestResult welch_greater(const std::vector<double>& a,
+                                            const std::vector<double>& b, double delta);
+
+/// One sample: H0 mean(a) <= delta against mean(a) > delta (Student t; exact without spread).
+[[nodiscard]] ShiftTestResult one_sample_greater(const std::vector<double>& a, double delta);
+
 }  // namespace tabv::harness

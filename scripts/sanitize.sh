@@ -15,7 +15,10 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build "$build" -j "$jobs"
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0"
+# handle_segv=0: the crash-isolation tests make children segfault on purpose and expect the
+# signal (ASan's handler would turn it into exit 1); ASan's checks catch a bad access before
+# it faults, and a real fault still fails its test.
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:handle_segv=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # Leaks in the system's GL and MPI-free libraries are not ours to fix: suppress by library.
 supp="$build/lsan.supp"

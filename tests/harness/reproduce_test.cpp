@@ -123,7 +123,61 @@ TEST(PaperMarkdownTest, TablesOneAndTwoShowThePapersNumbersNextToOurs) {
   EXPECT_TRUE(contains(md, "87.7")) << md;  // ours, as a percentage
   EXPECT_TRUE(contains(md, "290*")) << md;  // >= 95% of E = 300 used
   EXPECT_TRUE(contains(md, "not run")) << md;
-  EXPECT_TRUE(contains(md, "| holds |")) << md;  // case 1: 87.7 >= 50 (the one rival that ran)
+  // No runs in summary.csv: every claim is a test that has nothing to test.
+  EXPECT_TRUE(contains(md, "| inconclusive (")) << md;
+  EXPECT_FALSE(contains(md, "| holds (")) << md;
+}
+
+// Issue 13: the claims of Tables 1-2 as tests over 5 seeds. Case 1: BM-MCTS 0.50-0.54 against
+// rivals at 0.30-0.34 (at least as much: holds), all home; case 2: BM-MCTS ties UAV-only
+// (holds), is 0.2 under FUEL (about equal: does not hold), one ground rival has only 3 runs
+// (inconclusive: too few), and the level is judged against the ceiling the paper exceeds.
+TEST(PaperMarkdownTest, TablesOneAndTwoClaimsAreTestsOverTheSeeds) {
+  TempDir dir;
+  write_cells(dir.path(), "scene,planner,energy,time,expected,ok,failed,timeout,missing", {});
+  std::vector<SummaryRow> rows;
+  auto add = [&](const std::string& planner, double e, double t, std::vector<double> coverage) {
+    for (std::size_t i = 0; i < coverage.size(); ++i) {
+      SummaryRow r;
+      r.run_id = planner + "_" + std::to_string(static_cast<int>(e)) + "_s" + std::to_string(i);
+      r.scene = "large_two_story";
+      r.planner = planner;
+      r.seed = static_cast<long long>(i);
+      r.energy_budget = e;
+      r.time_budget = t;
+      r.coverage = coverage[i];
+      r.returned_home = true;
+      rows.push_back(r);
+    }
+  };
+  const std::vector<double> high = {0.50, 0.51, 0.52, 0.53, 0.54}, low = {0.30, 0.31, 0.32, 0.33, 0.34};
+  add("bm-mcts", 300, 400, high);
+  for (const char* rival : {"fuel", "uav-only", "ugv-only", "ugv-cross"}) add(rival, 300, 400, low);
+  add("bm-mcts", 800, 100, {0.70, 0.69, 0.71, 0.70, 0.70});
+  add("uav-only", 800, 100, {0.69, 0.70, 0.70, 0.71, 0.70});
+  add("fuel", 800, 100, {0.90, 0.91, 0.89, 0.90, 0.90});
+  add("ugv-only", 800, 100, {0.30, 0.31, 0.29});
+  add("ugv-cross", 800, 100, low);
+  write_file_atomically(dir.path() / "summary.csv", summary_csv(rows));
+  write_file_atomically(dir.path() / "ceiling.csv",
+                        "scene,energy_budget,time_budget,route,coverage\n"
+                        "large_two_story,800,100,ceiling,0.703\n");
+  const std::string md = paper_markdown("table1-2", dir.path(), "table1-2.toml");
+  auto line_of = [&](const std::string& key) {
+    const auto at = md.find(key);
+    return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
+  };
+  EXPECT_TRUE(contains(line_of("at least as much as ugv-cross"), "| holds (")) << md;
+  EXPECT_TRUE(contains(line_of("E300, T400: BM-MCTS returns home"), "| holds (")) << md;
+  EXPECT_TRUE(contains(line_of("case E300, T400: BM-MCTS covers 93.2"), "| does not hold (")) << md;
+  EXPECT_TRUE(contains(line_of("UAV-only cover about the same"), "| holds (")) << md;
+  EXPECT_TRUE(contains(line_of("FUEL cover about the same"), "| does not hold (")) << md;
+  EXPECT_TRUE(contains(line_of("more than ugv-only"), "| inconclusive (")) << md;
+  EXPECT_TRUE(contains(line_of("more than ugv-only"), "too few runs")) << md;
+  EXPECT_TRUE(contains(line_of("more than ugv-cross"), "| holds (")) << md;
+  const std::string level = line_of("case E800, T100: BM-MCTS covers 94.6");
+  EXPECT_TRUE(contains(level, "ceiling 0.703")) << md;
+  EXPECT_TRUE(contains(level, "| holds (")) << md;
 }
 
 TEST(PaperMarkdownTest, TheCeilingSitsBesideTheTableWithThePapersNumbersAboveIt) {

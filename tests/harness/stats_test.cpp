@@ -78,5 +78,78 @@ TEST(StatsTest, HolmMatchesHandComputedValues) {
   EXPECT_NEAR(adj[1], 0.06, 1e-12);
 }
 
+// The classical null distribution of U without ties (Mann and Whitney 1947): the number of
+// arrangements of m a's and n b's with U = u obeys N(u; m, n) = N(u - n; m - 1, n) + N(u; m,
+// n - 1), an independent route to the exact p the enumeration of splits gives.
+double arrangements(int u, int m, int n) {
+  if (u < 0) return 0;
+  if (m == 0 || n == 0) return u == 0 ? 1 : 0;
+  return arrangements(u - n, m - 1, n) + arrangements(u, m, n - 1);
+}
+
+TEST(StatsTest, ExactRankSumWithoutTiesEqualsTheRecursiveNullDistribution) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(0.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int m = 2 + trial % 5, n = 2 + (trial / 5) % 5;
+    std::vector<double> a(m), b(n);
+    for (auto& v : a) v = x(rng) + 0.1 * (trial % 3);
+    for (auto& v : b) v = x(rng);
+    const RankSumResult r = mann_whitney_greater(a, b);
+    ASSERT_TRUE(r.exact);
+    double u = 0;  // by definition: pairs with a_i > b_j
+    for (const double ai : a)
+      for (const double bj : b) u += ai > bj;
+    EXPECT_DOUBLE_EQ(r.u, u);
+    double tail = 0, total = 0;
+    for (int k = 0; k <= m * n; ++k) {
+      total += arrangements(k, m, n);
+      if (k >= u) tail += arrangements(k, m, n);
+    }
+    EXPECT_NEAR(r.p_value, tail / total, 1e-12) << "trial " << trial;
+  }
+}
+
+TEST(StatsTest, RankSumKnownCases) {
+  // Fully separated groups of 5: one split in C(10, 5) = 252 is as extreme.
+  const auto sep = mann_whitney_greater({6, 7, 8, 9, 10}, {1, 2, 3, 4, 5});
+  EXPECT_DOUBLE_EQ(sep.u, 25);
+  EXPECT_NEAR(sep.p_value, 1.0 / 252, 1e-12);
+  EXPECT_NEAR(mann_whitney_greater({1, 2, 3, 4, 5}, {6, 7, 8, 9, 10}).p_value, 1.0, 1e-12);
+  // Ties, by hand: pooled {1, 1 | 0, 1}, mid-ranks {3, 3 | 1, 3}; U_a = 6 - 3 = 3; of the 6
+  // splits, the 3 without the 0 have U = 3: p = 1/2.
+  const auto tie = mann_whitney_greater({1, 1}, {0, 1});
+  EXPECT_DOUBLE_EQ(tie.u, 3);
+  EXPECT_NEAR(tie.p_value, 0.5, 1e-12);
+  // Every value equal: no evidence at all.
+  EXPECT_NEAR(mann_whitney_greater({2, 2, 2}, {2, 2, 2}).p_value, 1.0, 1e-12);
+  // Large groups use the normal approximation.
+  std::vector<double> hi, lo;
+  for (int i = 0; i < 12; ++i) hi.push_back(100 + i), lo.push_back(i);
+  const auto big = mann_whitney_greater(hi, lo);
+  EXPECT_FALSE(big.exact);
+  EXPECT_LT(big.p_value, 1e-4);
+}
+
+TEST(StatsTest, WelchMatchesAHandComputedT) {
+  // Means 3 and 2, variances 2.5 each, n 5: se^2 = 0.5 + 0.5, t = 1, df = 1 / (2 (0.25 / 4)) = 8;
+  // P(T_8 > 1) = 0.1732968 (Simpson integration of the t density, independent of Boost)
+  const auto r = welch_greater({1, 2, 3, 4, 5}, {0, 1, 2, 3, 4}, 0.0);
+  EXPECT_DOUBLE_EQ(r.difference, 1.0);
+  EXPECT_NEAR(r.t, 1.0, 1e-12);
+  EXPECT_NEAR(r.df, 8.0, 1e-12);
+  EXPECT_NEAR(r.p_value, 0.1732968, 1e-6);
+  // Shifting the hypothesis by the difference leaves t = 0: p = 1/2.
+  EXPECT_NEAR(welch_greater({1, 2, 3, 4, 5}, {0, 1, 2, 3, 4}, 1.0).p_value, 0.5, 1e-12);
+  // Without spread the comparison is exact.
+  EXPECT_EQ(welch_greater({0.4, 0.4}, {0.3, 0.3}, 0.05).p_value, 0.0);
+  EXPECT_EQ(welch_greater({0.4, 0.4}, {0.3, 0.3}, 0.15).p_value, 1.0);
+  EXPECT_EQ(welch_greater({1}, {0, 0}, 0.0).p_value, 1.0);  // one value: no test
+  // One sample: mean 3, se^2 = 2.5 / 5, H0 mean <= 2: t = sqrt 2, df 4.
+  const auto one = one_sample_greater({1, 2, 3, 4, 5}, 2.0);
+  EXPECT_NEAR(one.t, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(one.p_value, 0.1150998, 1e-6);
+}
+
 }  // namespace
 }  // namespace tabv::harness
