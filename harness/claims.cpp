@@ -46,6 +46,16 @@ bool enough(Verdict& v, const ClaimOptions& o) {
   return false;
 }
 
+/// enough() and decide(), and the reason for each outcome.
+void conclude(Verdict& v, const ClaimOptions& o, const std::string& holds,
+              const std::string& fails) {
+  if (!enough(v, o)) return;
+  decide(v, o);
+  v.reason = v.outcome == ClaimOutcome::kHolds         ? holds
+             : v.outcome == ClaimOutcome::kDoesNotHold ? fails + " (p " + num(v.p_against) + ")"
+                                                       : "too much spread to tell";
+}
+
 }  // namespace
 
 const char* to_string(ClaimOutcome o) {
@@ -117,14 +127,7 @@ Verdict claim_not_less(const std::vector<double>& a, const std::vector<double>& 
   v.statistic = t.t;
   v.p_value = v.p_adjusted = t.p_value;
   v.p_against = welch_greater(b, a, margin).p_value;  // b above a by more than the margin
-  if (enough(v, o)) {
-    decide(v, o);
-    v.reason = v.outcome == ClaimOutcome::kHolds
-                   ? "not lower by more than " + num(margin)
-                   : v.outcome == ClaimOutcome::kDoesNotHold
-                         ? "lower by more than " + num(margin) + " (p " + num(v.p_against) + ")"
-                         : "too much spread to tell";
-  }
+  conclude(v, o, "not lower by more than " + num(margin), "lower by more than " + num(margin));
   return v;
 }
 
@@ -141,14 +144,7 @@ Verdict claim_equivalent(const std::vector<double>& a, const std::vector<double>
   v.statistic = lower.p_value > upper.p_value ? lower.t : upper.t;
   v.p_value = v.p_adjusted = std::max(lower.p_value, upper.p_value);
   v.p_against = std::min(welch_greater(a, b, margin).p_value, welch_greater(b, a, margin).p_value);
-  if (enough(v, o)) {
-    decide(v, o);
-    v.reason = v.outcome == ClaimOutcome::kHolds
-                   ? "within +-" + num(margin)
-                   : v.outcome == ClaimOutcome::kDoesNotHold
-                         ? "apart by more than " + num(margin) + " (p " + num(v.p_against) + ")"
-                         : "too much spread to tell";
-  }
+  conclude(v, o, "within +-" + num(margin), "apart by more than " + num(margin));
   return v;
 }
 
@@ -176,14 +172,8 @@ Verdict claim_level(const std::vector<double>& a, double target, double toleranc
   v.p_value = v.p_adjusted = std::max(above.p_value, below.p_value);
   v.p_against = std::min(one_sample_greater(shifted, tolerance).p_value,
                          one_sample_greater(negated, tolerance).p_value);
-  if (enough(v, o)) {
-    decide(v, o);
-    v.reason = v.outcome == ClaimOutcome::kHolds
-                   ? "mean within +-" + num(tolerance) + " of the " + v.target
-                   : v.outcome == ClaimOutcome::kDoesNotHold
-                         ? "mean " + num(v.effect, "%+.3f") + " off the " + v.target
-                         : "too much spread to tell";
-  }
+  conclude(v, o, "mean within +-" + num(tolerance) + " of the " + v.target,
+           "mean " + num(v.effect, "%+.3f") + " off the " + v.target);
   return v;
 }
 
