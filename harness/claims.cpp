@@ -198,6 +198,24 @@ Verdict claim_all(std::size_t satisfied, std::size_t runs, const std::string& wh
   return v;
 }
 
+Verdict all_of(const std::vector<Verdict>& parts) {
+  Verdict v;
+  v.p_based = false;
+  std::size_t holds = 0, fails = 0;
+  for (const Verdict& p : parts) {
+    holds += p.outcome == ClaimOutcome::kHolds;
+    fails += p.outcome == ClaimOutcome::kDoesNotHold;
+  }
+  v.n_a = parts.size();
+  v.test = parts.empty() ? std::string("no pairs to test") : parts.front().test;
+  v.outcome = fails > 0                                   ? ClaimOutcome::kDoesNotHold
+              : !parts.empty() && holds == parts.size() ? ClaimOutcome::kHolds
+                                                        : ClaimOutcome::kInconclusive;
+  v.reason = std::to_string(holds) + " of " + std::to_string(parts.size()) + " hold, " +
+             std::to_string(fails) + " do not";
+  return v;
+}
+
 void holm(std::vector<Verdict*> claims, const ClaimOptions& o) {
   std::vector<Verdict*> tested;
   std::vector<double> p;

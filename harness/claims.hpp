@@ -77,6 +77,11 @@ struct Verdict {
 [[nodiscard]] Verdict claim_all(std::size_t satisfied, std::size_t runs, const std::string& what,
                                 const ClaimOptions& o = {});
 
+/// A claim made of parts (a trend: each pair of neighbouring cells in order), after holm() has
+/// adjusted them: holds when every part holds, does not hold when any part does not,
+/// inconclusive otherwise (and with no parts); the reason counts them.
+[[nodiscard]] Verdict all_of(const std::vector<Verdict>& parts);
+
 /// Holm's correction over the p-based claims of one experiment (claim_all's are left as they
 /// are), re-deriving each outcome from its adjusted p.
 void holm(std::vector<Verdict*> claims, const ClaimOptions& o = {});

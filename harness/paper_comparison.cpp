@@ -111,41 +111,78 @@ std::string f(double v, int decimals = 1) {
   return buf;
 }
 
-std::string verdict(int holds, int total) {
-  if (total == 0) return "not evaluated (no data)";
-  if (holds == total) return "holds";
-  if (holds == 0) return "does not hold";
-  return "partly (" + std::to_string(holds) + " of " + std::to_string(total) + ")";
-}
 
 bool same(double a, double b) { return std::abs(a - b) < 1e-9; }
 
+// Checks counted over runs ("every ok run ends home"): claim_all (README, "Verdicts"): holds
+// when every one of at least 5 runs does, does not hold when one does not, inconclusive with
+// fewer. Over benchmark points (counts_runs = false) the count is exact: all, or not.
 struct Checks {
   std::ostringstream md;
-  Checks() {
+  bool counts_runs = true;
+  explicit Checks(bool over_runs = true) : counts_runs(over_runs) {
     md << "\n## Checks\n\n| claim (paper) | evaluated on our runs | verdict |\n|---|---|---|\n";
   }
   void add(const std::string& claim, const std::string& how, int holds, int total) {
-    md << "| " << claim << " | " << how << " | " << verdict(holds, total) << " |\n";
+    std::string text;
+    if (counts_runs) {
+      text = claim_all(static_cast<std::size_t>(holds), static_cast<std::size_t>(total), "as stated")
+                 .text(/*with_test=*/false);
+    } else {
+      text = total == 0 ? "not evaluated (no data)" : holds == total ? "holds" : "does not hold";
+      text += " (" + std::to_string(holds) + " of " + std::to_string(total) + ")";
+    }
+    md << "| " << claim << " | " << how << " | " << text << " |\n";
   }
 };
 
 // Issue 13's verdicts: each claim a test over the runs (harness/claims.hpp), Holm-corrected
 // across the experiment's claims, printed with its statistic, n, effect and p.
 struct ClaimTable {
-  std::vector<std::pair<std::string, Verdict>> rows;
-  void add(const std::string& claim, Verdict v) { rows.emplace_back(claim, std::move(v)); }
+  struct Entry {
+    std::string claim, how;
+    std::vector<Verdict> parts;
+    bool group = false;               ///< a trend: all_of(parts)
+    std::vector<std::string> labels;  ///< of the parts: "E300: T200 -> T400"
+  };
+  std::vector<Entry> entries;
+  void add(const std::string& claim, Verdict v) {
+    entries.push_back({claim, "", {std::move(v)}, false, {}});
+  }
+  /// A trend over neighbouring cells: `how` says which pairs, each part one pair's test.
+  void add_group(const std::string& claim, const std::string& how,
+                 std::vector<std::pair<std::string, Verdict>> parts) {
+    Entry e{claim, how, {}, true, {}};
+    for (auto& [label, v] : parts) {
+      e.labels.push_back(label);
+      e.parts.push_back(std::move(v));
+    }
+    entries.push_back(std::move(e));
+  }
   [[nodiscard]] std::string markdown() {
     std::vector<Verdict*> all;
-    for (auto& [claim, v] : rows) all.push_back(&v);
+    for (auto& e : entries)
+      for (auto& v : e.parts) all.push_back(&v);
     holm(all);
     std::ostringstream md;
     md << "\n## Checks\n\nEach claim is a test over the runs (README, \"Verdicts\"): holds, does "
-          "not hold, or inconclusive (too few runs, or too much spread), Holm-corrected over the "
-          "claims below at alpha 0.05; effect = ours minus the rival's (or minus the target).\n\n"
+          "not hold, or inconclusive (too few runs, or too much spread), Holm-corrected over every "
+          "test below at alpha 0.05; effect = ours minus the rival's (or minus the target, or the "
+          "later cell minus the earlier one).\n\n"
           "| claim (paper) | test | verdict |\n|---|---|---|\n";
-    for (const auto& [claim, v] : rows)
-      md << "| " << claim << " | " << v.test << " | " << v.text(/*with_test=*/false) << " |\n";
+    for (const auto& e : entries) {
+      if (!e.group) {
+        md << "| " << e.claim << " | " << e.parts.front().test << " | "
+           << e.parts.front().text(/*with_test=*/false) << " |\n";
+        continue;
+      }
+      md << "| " << e.claim << " | " << e.how << "; each pair: "
+         << (e.parts.empty() ? std::string("-") : e.parts.front().test) << " | "
+         << all_of(e.parts).text(/*with_test=*/false);
+      for (std::size_t i = 0; i < e.parts.size(); ++i)
+        md << "; " << e.labels[i] << ": " << e.parts[i].text(/*with_test=*/false);
+      md << " |\n";
+    }
     return md.str();
   }
 };
@@ -206,21 +243,22 @@ void run_table(std::ostringstream& md, const std::vector<const SummaryRow*>& row
   if (rows.empty()) md << "| (no ok runs) |||||||||||\n";
 }
 
-// Counts adjacent pairs (sorted by `x`) where `value` rises; +inf == +inf counts as rising
-// (saturated: both cells never flew).
-std::pair<int, int> rising_pairs(std::vector<std::pair<double, double>> xv, bool falling = false) {
-  std::sort(xv.begin(), xv.end());
-  int holds = 0, total = 0;
-  for (std::size_t i = 1; i < xv.size(); ++i) {
-    const double a = xv[i - 1].second, b = xv[i].second;
-    if (std::isnan(a) || std::isnan(b)) continue;
-    ++total;
-    if (std::isinf(a) && std::isinf(b))
-      ++holds;
-    else if (falling ? b < a : b > a)
-      ++holds;
+/// The farthest the run's trajectory.csv went (xy) from its first sample, m; nullopt without
+/// a readable trajectory.
+std::optional<double> farthest_from_start(const fs::path& run_dir) {
+  const fs::path file = run_dir / "trajectory.csv";
+  if (!fs::exists(file)) return std::nullopt;
+  try {
+    const CsvTable t = parse_csv(slurp(file));
+    const int x = t.column("x"), y = t.column("y");
+    if (x < 0 || y < 0 || t.rows.empty()) return std::nullopt;
+    const double x0 = std::stod(t.rows.front()[x]), y0 = std::stod(t.rows.front()[y]);
+    double far = 0;
+    for (const auto& r : t.rows) far = std::max(far, std::hypot(std::stod(r[x]) - x0, std::stod(r[y]) - y0));
+    return far;
+  } catch (const std::exception&) {
+    return std::nullopt;
   }
-  return {holds, total};
 }
 
 void table12(std::ostringstream& md, const std::vector<CellView>& cells,
@@ -299,7 +337,8 @@ void table12(std::ostringstream& md, const std::vector<CellView>& cells,
   md << claims.markdown();
 }
 
-void fig8_budgets(std::ostringstream& md, const std::vector<CellView>& all) {
+void fig8_budgets(std::ostringstream& md, const std::vector<CellView>& all,
+                  const std::vector<SummaryRow>& rows) {
   std::vector<CellView> cells;
   for (const auto& c : all)
     if (c.p("planner") == "bm-mcts" && c.ok > 0) cells.push_back(c);
@@ -336,46 +375,63 @@ void fig8_budgets(std::ostringstream& md, const std::vector<CellView>& all) {
   matrix(
       "(b) time remaining, s", [](const CellView& c) { return c.m("time_remaining"); }, 0);
 
-  // Each trend: over the varying budget, with the other one fixed, count adjacent pairs.
-  auto trend = [&](bool vary_time, const std::function<double(const CellView&)>& v, bool falling) {
-    int holds = 0, total = 0;
+  // Each trend (Sec. VII-A, Fig. 8): over the varying budget, with the other one fixed, each
+  // pair of neighbouring cells is a one-sided test over their runs that the later cell is
+  // higher (or lower); the trend holds when every pair does (README, "Verdicts").
+  using Metric = std::function<double(const SummaryRow&)>;
+  auto runs = [&](double e, double t, const Metric& v) {
+    std::vector<double> out;
+    for (const auto& r : rows)
+      if (r.status == "ok" && r.planner == "bm-mcts" && same(r.energy_budget, e) &&
+          same(r.time_budget, t) && !std::isnan(v(r)))
+        out.push_back(v(r));
+    return out;
+  };
+  auto trend = [&](bool vary_time, const Metric& v, bool falling) {
+    std::vector<std::pair<std::string, Verdict>> parts;
     for (double fixed : vary_time ? es : ts) {
-      std::vector<std::pair<double, double>> xv;
-      for (double x : vary_time ? ts : es) {
-        const CellView* c = vary_time ? at(fixed, x) : at(x, fixed);
-        if (c) xv.emplace_back(x, v(*c));
+      std::vector<double> xs(vary_time ? ts.begin() : es.begin(), vary_time ? ts.end() : es.end());
+      for (std::size_t i = 1; i < xs.size(); ++i) {
+        const auto lo = vary_time ? runs(fixed, xs[i - 1], v) : runs(xs[i - 1], fixed, v);
+        const auto hi = vary_time ? runs(fixed, xs[i], v) : runs(xs[i], fixed, v);
+        if (lo.empty() && hi.empty()) continue;
+        const std::string label = (vary_time ? "E" : "T") + f(fixed, 0) + ": " +
+                                  (vary_time ? "T" : "E") + f(xs[i - 1], 0) + " -> " + f(xs[i], 0);
+        const auto saturated = [](const std::vector<double>& x) {
+          return !x.empty() && std::all_of(x.begin(), x.end(), [](double y) { return std::isinf(y); });
+        };
+        Verdict verdict = falling ? claim_greater(lo, hi, 0.0) : claim_greater(hi, lo, 0.0);
+        if (saturated(lo) && saturated(hi)) {  // neither cell ever flew: nothing to order
+          verdict.outcome = ClaimOutcome::kInconclusive;
+          verdict.too_few = true;
+          verdict.reason = "both cells saturated (no run flew)";
+        }
+        parts.emplace_back(label, std::move(verdict));
       }
-      const auto [h, n] = rising_pairs(xv, falling);
-      holds += h;
-      total += n;
     }
-    return std::pair{holds, total};
+    return parts;
   };
-  Checks checks;
-  auto add = [&](const std::string& claim, const std::string& how, std::pair<int, int> r) {
-    checks.add(claim,
-               how + " (" + std::to_string(r.first) + " of " + std::to_string(r.second) +
-                   " neighbouring cell pairs)",
-               r.first, r.second);
+  // Ground time / air time per run; +inf for a run that never flew.
+  const Metric ratio = [](const SummaryRow& r) {
+    if (r.modality_ratio) return *r.modality_ratio;
+    return r.ground_time > 0 ? kInf : kNaN;
   };
-  add("modality ratio rises as T grows", "same E, next larger T: higher ratio",
-      trend(
-          true, [](const CellView& c) { return c.ratio(); }, false));
-  add("modality ratio rises as E shrinks", "same T, next smaller E: higher ratio",
-      trend(
-          false, [](const CellView& c) { return c.ratio(); }, true));
-  add("same E: larger T -> more E left", "same E, next larger T: more energy remaining",
-      trend(
-          true, [](const CellView& c) { return c.m("energy_remaining"); }, false));
-  add("same T: larger E -> more T left", "same T, next larger E: more time remaining",
-      trend(
-          false, [](const CellView& c) { return c.m("time_remaining"); }, false));
-  md << checks.md.str()
-     << "\nA cell whose runs never flew has ratio ∞; two such neighbours count as rising "
-        "(saturated).\n";
+  ClaimTable claims;
+  claims.add_group("modality ratio rises as T grows", "same E, next larger T: higher ratio",
+                   trend(true, ratio, false));
+  claims.add_group("modality ratio rises as E shrinks", "same T, next smaller E: higher ratio",
+                   trend(false, ratio, true));
+  claims.add_group("same E: larger T -> more E left", "same E, next larger T: more energy remaining",
+                   trend(true, [](const SummaryRow& r) { return r.energy_remaining; }, false));
+  claims.add_group("same T: larger E -> more T left", "same T, next larger E: more time remaining",
+                   trend(false, [](const SummaryRow& r) { return r.time_remaining; }, false));
+  md << claims.markdown()
+     << "\nA run that never flew has ratio ∞; two neighbouring cells in which no run flew are "
+        "inconclusive (saturated), not a rise.\n";
 }
 
-void fig8_iterations(std::ostringstream& md, const std::vector<CellView>& all) {
+void fig8_iterations(std::ostringstream& md, const std::vector<CellView>& all,
+                     const std::vector<SummaryRow>& rows) {
   std::vector<const CellView*> cells;
   for (const auto& c : all)
     if (c.p("planner") == "bm-mcts") cells.push_back(&c);
@@ -390,29 +446,50 @@ void fig8_iterations(std::ostringstream& md, const std::vector<CellView>& all) {
         "its trends are checked below. Imbalance = |E_r / E_all − T_r / T_all|.\n\n"
         "| iterations | runs ok / expected | decision ms (mean) | E remaining | T remaining s | "
         "imbalance | coverage % |\n|---|---|---|---|---|---|---|\n";
-  std::vector<std::pair<double, double>> compute, balance;
   for (const auto* c : cells) {
     const double it = c->num("iterations");
     md << "| " << (it == 0 ? std::string("default") : f(it, 0)) << " | " << c->ok << " / "
        << c->expected << " | " << f(c->m("plan_ms_mean"), 2) << " | " << f(c->m("energy_remaining"))
        << " | " << f(c->m("time_remaining")) << " | " << f(imbalance(*c), 3) << " | "
        << f(100 * c->m("coverage")) << " |\n";
-    if (c->ok > 0) {
-      compute.emplace_back(it, c->m("plan_ms_mean"));
-      balance.emplace_back(it, imbalance(*c));
-    }
   }
-  Checks checks;
-  const auto [ch, cn] = rising_pairs(compute);
-  checks.add("more iterations -> more compute",
-             "next larger iteration count: higher mean decision ms", ch, cn);
-  const auto [bh, bn] = rising_pairs(balance, true);
-  checks.add("more iterations -> E_r and T_r more balanced",
-             "next larger iteration count: smaller imbalance", bh, bn);
-  md << checks.md.str();
+  // Each trend: neighbouring iteration counts as a one-sided test over their runs.
+  std::set<int> counts;
+  for (const auto& r : rows)
+    if (r.status == "ok" && r.planner == "bm-mcts") counts.insert(r.iterations);
+  auto runs = [&](int it, const std::function<double(const SummaryRow&)>& v) {
+    std::vector<double> out;
+    for (const auto& r : rows)
+      if (r.status == "ok" && r.planner == "bm-mcts" && r.iterations == it) out.push_back(v(r));
+    return out;
+  };
+  auto trend = [&](const std::function<double(const SummaryRow&)>& v, bool falling) {
+    std::vector<std::pair<std::string, Verdict>> parts;
+    const std::vector<int> its(counts.begin(), counts.end());
+    for (std::size_t i = 1; i < its.size(); ++i) {
+      const auto lo = runs(its[i - 1], v), hi = runs(its[i], v);
+      parts.emplace_back(std::to_string(its[i - 1]) + " -> " + std::to_string(its[i]),
+                         falling ? claim_greater(lo, hi, 0.0) : claim_greater(hi, lo, 0.0));
+    }
+    return parts;
+  };
+  ClaimTable claims;
+  claims.add_group("more iterations -> more compute",
+                   "next larger iteration count: higher mean decision ms",
+                   trend([](const SummaryRow& r) { return r.plan_ms_mean; }, false));
+  claims.add_group("more iterations -> E_r and T_r more balanced",
+                   "next larger iteration count: smaller imbalance",
+                   trend(
+                       [](const SummaryRow& r) {
+                         return std::abs(r.energy_remaining / r.energy_budget -
+                                         r.time_remaining / r.time_budget);
+                       },
+                       true));
+  md << claims.markdown();
 }
 
-void s6_extreme(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
+void s6_extreme(std::ostringstream& md, const std::vector<SummaryRow>& rows,
+                const fs::path& report_dir) {
   const auto paper = paper_s6_extreme();
   const auto ok = ok_rows(rows, [](const SummaryRow&) { return true; });
   md << "\n## Supp. 6: extreme budgets\n\n| | E | T | E remaining | T remaining s | returned home "
@@ -426,15 +503,29 @@ void s6_extreme(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
        << f(r->time_budget, 0) << " | " << f(r->energy_remaining) << " | " << f(r->time_remaining)
        << " | " << (r->returned_home ? "yes" : "no") << " (" << r->exit_reason << ") | "
        << f(100 * r->coverage, 2) << " |\n";
+  // The paper's robot leaves, explores a portion and comes back with E_r 5, T_r 10: a robot
+  // that never leaves the pad must not pass (issue 13). How far each run went comes from its
+  // trajectory.csv in the sweep folder beside the report (runs/<id>/).
   Checks checks;
-  int home = 0, left = 0;
+  int home = 0, left_home = 0, near_paper = 0, traced = 0;
   for (const auto* r : ok) {
     home += r->returned_home;
-    left += r->returned_home && r->energy_remaining > 0 && r->time_remaining > 0;
+    const auto far = farthest_from_start(report_dir.parent_path() / "runs" / r->run_id);
+    traced += far.has_value();
+    left_home += r->returned_home && far && *far >= 1.0;
+    near_paper += r->returned_home && r->energy_remaining >= paper.energy_remaining / 2 &&
+                  r->energy_remaining <= paper.energy_remaining * 2 &&
+                  r->time_remaining >= paper.time_remaining_s / 2 &&
+                  r->time_remaining <= paper.time_remaining_s * 2;
   }
-  checks.add("returns home", "ok runs that ended at home", home, static_cast<int>(ok.size()));
-  checks.add("returns with budget left (paper: E_r = 5, T_r = 10)",
-             "ok runs home with E_r > 0 and T_r > 0", left, static_cast<int>(ok.size()));
+  const int n = static_cast<int>(ok.size());
+  checks.add("returns home", "ok runs that ended at home", home, n);
+  checks.add("leaves home, explores and comes back",
+             "ok runs that went at least 1 m from their start (trajectory.csv; " +
+                 std::to_string(traced) + " of " + std::to_string(n) + " found) and ended home",
+             left_home, n);
+  checks.add("returns with E_r = 5, T_r = 10", "ok runs home with E_r in [2.5, 10] and T_r in [5, 20] (within 2x)",
+             near_paper, n);
   md << checks.md.str();
 }
 
@@ -547,11 +638,11 @@ std::string paper_markdown(const std::string& id, const fs::path& report_dir,
   if (id == "table1-2")
     table12(md, cells, rows, report_dir);
   else if (id == "fig8-budgets")
-    fig8_budgets(md, cells);
+    fig8_budgets(md, cells, rows);
   else if (id == "fig8-iterations")
-    fig8_iterations(md, cells);
+    fig8_iterations(md, cells, rows);
   else if (id == "s6-extreme")
-    s6_extreme(md, rows);
+    s6_extreme(md, rows, report_dir);
   else if (id == "s7-large-house")
     s7_large_house(md, rows);
   else if (id == "fig7-house")
@@ -608,7 +699,7 @@ std::string compute_markdown(const fs::path& bench_json) {
     for (int n : clusters) md << " " << (t[family].contains(n) ? f(t[family][n], 3) : "") << " |";
     md << "\n";
   }
-  Checks checks;
+  Checks checks(/*over_runs=*/false);
   {  // TSP-2^n: every 2 more clusters multiply the time by at least 4 (exponential growth).
     const auto& tsp = t["BM_Tsp"];
     int holds = 0, total = 0;

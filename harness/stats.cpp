@@ -201,6 +201,11 @@ ShiftTestResult shift_p(double difference, double delta, double se2, double df) 
   ShiftTestResult r;
   r.difference = difference;
   r.df = df;
+  if (!std::isfinite(difference) || std::isnan(se2)) {  // an infinite value: no t-test
+    r.t = std::numeric_limits<double>::quiet_NaN();
+    r.p_value = 1.0;
+    return r;
+  }
   if (se2 <= 0.0) {
     r.t = difference > delta ? std::numeric_limits<double>::infinity()
                              : -std::numeric_limits<double>::infinity();

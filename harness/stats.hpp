@@ -50,7 +50,8 @@ struct RankSumResult {
 /// Welch's one-sided test of H0: mean(a) - mean(b) <= delta against mean(a) - mean(b) > delta
 /// (a shifted comparison: delta = -margin is non-inferiority, delta = +effect a minimum
 /// effect). Each group needs 2 values (p = 1 otherwise). Two groups without spread are exact:
-/// p = 0 where the difference exceeds delta, else 1.
+/// p = 0 where the difference exceeds delta, else 1. An infinite value (a run that never flew
+/// has an infinite modality ratio) gives no t-test: p = 1.
 struct ShiftTestResult {
   double difference = 0;  ///< mean(a) - mean(b)
   double t = 0, df = 0;

@@ -205,49 +205,111 @@ TEST(PaperMarkdownTest, TheCeilingSitsBesideTheTableWithThePapersNumbersAboveIt)
   EXPECT_TRUE(contains(md, "| ugv-only | 20.0 | 0.40 | 61.5 | yes, 1.23x |")) << md;
 }
 
-TEST(PaperMarkdownTest, BudgetTrendsAreEvaluatedAsChecks) {
+// Fig. 8's trends as tests over the runs of neighbouring cells (issue 13), 5 runs a cell.
+// Ratio rises with T (holds, the last cell never flew: infinite), but not as E shrinks (does
+// not hold); E left rises with T, T left with E.
+TEST(PaperMarkdownTest, BudgetTrendsAreTestsOverNeighbouringCells) {
   TempDir dir;
-  // Ratio rises with T (holds), but not as E shrinks (does not hold); E left rises with T.
   const std::string header =
       "scene,planner,energy,time,iterations,expected,ok,failed,timeout,missing,modality_ratio_n,"
       "modality_ratio_mean,energy_remaining_n,energy_remaining_mean,time_remaining_n,time_"
       "remaining_mean";
   write_cells(dir.path(), header,
-              {"office_partition,bm-mcts,200,100,0,2,2,0,0,0,2,1.0,2,10,2,5",
-               "office_partition,bm-mcts,200,400,0,2,2,0,0,0,2,3.0,2,40,2,50",
-               "office_partition,bm-mcts,500,100,0,2,2,0,0,0,2,2.0,2,30,2,9",
-               "office_partition,bm-mcts,500,400,0,2,2,0,0,0,0,,2,90,2,80"});
+              {"office_partition,bm-mcts,200,100,0,5,5,0,0,0,5,1.0,5,10,5,5",
+               "office_partition,bm-mcts,200,400,0,5,5,0,0,0,5,3.0,5,40,5,50",
+               "office_partition,bm-mcts,500,100,0,5,5,0,0,0,5,2.0,5,30,5,9",
+               "office_partition,bm-mcts,500,400,0,5,5,0,0,0,0,,5,90,5,80"});
+  std::vector<SummaryRow> rows;
+  auto cell = [&](double e, double t, std::optional<double> ratio, double e_left, double t_left) {
+    for (int i = 0; i < 5; ++i) {
+      SummaryRow r;
+      r.run_id = "c" + std::to_string(static_cast<int>(e)) + "_" + std::to_string(static_cast<int>(t)) +
+                 "_s" + std::to_string(i);
+      r.scene = "office_partition";
+      r.planner = "bm-mcts";
+      r.seed = i;
+      r.energy_budget = e;
+      r.time_budget = t;
+      const double jitter = 0.01 * (i - 2);
+      if (ratio) r.modality_ratio = *ratio + jitter;
+      r.ground_time = 10;
+      r.air_time = ratio ? 10 / (*ratio + jitter) : 0;
+      r.energy_remaining = e_left + jitter;
+      r.time_remaining = t_left + jitter;
+      rows.push_back(r);
+    }
+  };
+  cell(200, 100, 1.0, 10, 5);
+  cell(200, 400, 3.0, 40, 50);
+  cell(500, 100, 2.0, 30, 9);
+  cell(500, 400, std::nullopt, 90, 80);
+  write_file_atomically(dir.path() / "summary.csv", summary_csv(rows));
   const std::string md = paper_markdown("fig8-budgets", dir.path(), "quick.toml");
   auto line_of = [&](const std::string& claim) {
     const auto at = md.find("| " + claim + " |");
     return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
   };
-  EXPECT_TRUE(contains(line_of("modality ratio rises as T grows"), "| holds |")) << md;
-  EXPECT_TRUE(contains(line_of("modality ratio rises as E shrinks"), "| does not hold |")) << md;
-  EXPECT_TRUE(contains(line_of("same E: larger T -> more E left"), "| holds |")) << md;
-  EXPECT_TRUE(contains(line_of("same T: larger E -> more T left"), "| holds |")) << md;
+  EXPECT_TRUE(contains(line_of("modality ratio rises as T grows"), "| holds (")) << md;
+  EXPECT_TRUE(contains(line_of("modality ratio rises as T grows"), "2 of 2 hold")) << md;
+  EXPECT_TRUE(contains(line_of("modality ratio rises as E shrinks"), "| does not hold (")) << md;
+  EXPECT_TRUE(contains(line_of("same E: larger T -> more E left"), "| holds (")) << md;
+  EXPECT_TRUE(contains(line_of("same T: larger E -> more T left"), "| holds (")) << md;
   EXPECT_TRUE(contains(md, "∞")) << md;  // the cell that never flew
+
+  // Two neighbours that never flew are not a rise: inconclusive.
+  rows.clear();
+  cell(200, 100, std::nullopt, 10, 5);
+  cell(200, 400, std::nullopt, 40, 50);
+  write_file_atomically(dir.path() / "summary.csv", summary_csv(rows));
+  const std::string saturated = paper_markdown("fig8-budgets", dir.path(), "quick.toml");
+  const auto at = saturated.find("| modality ratio rises as T grows |");
+  const std::string line = saturated.substr(at, saturated.find('\n', at) - at);
+  EXPECT_TRUE(contains(line, "| inconclusive (")) << saturated;
+  EXPECT_TRUE(contains(line, "saturated")) << saturated;
 }
 
-TEST(PaperMarkdownTest, ExtremeBudgetShowsThePapersRemainingBudgetAndOurs) {
+// s6-extreme (issue 13): a run that never leaves the pad fails "leaves home", however much of
+// the budget it keeps; E_r and T_r are judged against the paper's 5 and 10 within 2x.
+TEST(PaperMarkdownTest, ExtremeBudgetNeedsARunThatLeavesHomeAndComesBackNearThePapersRemainder) {
   TempDir dir;
-  write_cells(dir.path(), "scene,planner,energy,time,expected,ok,failed,timeout,missing",
-              {"two_story_house,bm-mcts,25,30,1,1,0,0,0"});
-  SummaryRow r;
-  r.run_id = "two_story_house_bm-mcts_e25_t30_s1_x";
-  r.scene = "two_story_house";
-  r.planner = "bm-mcts";
-  r.energy_budget = 25;
-  r.time_budget = 30;
-  r.energy_remaining = 24.9;
-  r.time_remaining = 29.9;
-  r.returned_home = true;
-  r.exit_reason = "budget_return";
-  write_file_atomically(dir.path() / "summary.csv", summary_csv({r}));
-  const std::string md = paper_markdown("s6-extreme", dir.path(), "s6.toml");
+  const fs::path report = dir.path() / "report";
+  write_cells(report, "scene,planner,energy,time,expected,ok,failed,timeout,missing",
+              {"two_story_house,bm-mcts,25,30,5,5,0,0,0"});
+  std::vector<SummaryRow> rows;
+  for (int i = 0; i < 5; ++i) {
+    SummaryRow r;
+    r.run_id = "two_story_house_bm-mcts_e25_t30_s" + std::to_string(i) + "_x";
+    r.scene = "two_story_house";
+    r.planner = "bm-mcts";
+    r.seed = i;
+    r.energy_budget = 25;
+    r.time_budget = 30;
+    const bool stays = i == 0;  // the first never leaves the pad
+    r.energy_remaining = stays ? 24.9 : 6.0;
+    r.time_remaining = stays ? 29.9 : 12.0;
+    r.returned_home = true;
+    r.exit_reason = "budget_return";
+    rows.push_back(r);
+    fs::create_directories(dir.path() / "runs" / r.run_id);
+    std::ofstream(dir.path() / "runs" / r.run_id / "trajectory.csv")
+        << "t,x,y,z\n1,1,1,0.1\n2," << (stays ? 1.2 : 2.5) << ",1,0.1\n3,1,1,0.1\n";
+  }
+  write_file_atomically(report / "summary.csv", summary_csv(rows));
+  auto line_of = [](const std::string& md, const std::string& claim) {
+    const auto at = md.find("| " + claim + " |");
+    return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
+  };
+  std::string md = paper_markdown("s6-extreme", report, "s6.toml");
   EXPECT_TRUE(contains(md, "| paper | 25 | 30 | 5 | 10 | yes |")) << md;
   EXPECT_TRUE(contains(md, "24.9")) << md;
-  EXPECT_TRUE(contains(md, "| returns home | ok runs that ended at home | holds |")) << md;
+  EXPECT_TRUE(contains(line_of(md, "returns home"), "| holds (")) << md;
+  EXPECT_TRUE(contains(line_of(md, "leaves home, explores and comes back"), "| does not hold (")) << md;
+  EXPECT_TRUE(contains(line_of(md, "returns with E_r = 5, T_r = 10"), "| does not hold (")) << md;
+  // Without the one that stayed (4 runs): too few to say it holds.
+  rows.erase(rows.begin());
+  write_file_atomically(report / "summary.csv", summary_csv(rows));
+  md = paper_markdown("s6-extreme", report, "s6.toml");
+  EXPECT_TRUE(contains(line_of(md, "leaves home, explores and comes back"), "| inconclusive (")) << md;
 }
 
 TEST(PaperMarkdownTest, ComputeTimeComesFromTheBenchmarksJson) {
@@ -262,7 +324,7 @@ TEST(PaperMarkdownTest, ComputeTimeComesFromTheBenchmarksJson) {
     {"name": "BM_Tsp/10", "run_type": "iteration", "cpu_time": 26, "time_unit": "ms"}]})";
   const std::string md = compute_markdown(json);
   EXPECT_TRUE(contains(md, "TSP-2^n explodes")) << md;
-  EXPECT_TRUE(contains(md, "| holds |")) << md;
+  EXPECT_TRUE(contains(md, "| holds (")) << md;
   EXPECT_TRUE(contains(md, "0.048")) << md;  // ns converted to ms
   EXPECT_TRUE(contains(md, "bench_planner")) << md;
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace tabv::harness {
@@ -145,6 +146,8 @@ TEST(StatsTest, WelchMatchesAHandComputedT) {
   EXPECT_EQ(welch_greater({0.4, 0.4}, {0.3, 0.3}, 0.05).p_value, 0.0);
   EXPECT_EQ(welch_greater({0.4, 0.4}, {0.3, 0.3}, 0.15).p_value, 1.0);
   EXPECT_EQ(welch_greater({1}, {0, 0}, 0.0).p_value, 1.0);  // one value: no test
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(welch_greater({inf, inf}, {0, 1}, 0.0).p_value, 1.0);  // infinite: no test
   // One sample: mean 3, se^2 = 2.5 / 5, H0 mean <= 2: t = sqrt 2, df 4.
   const auto one = one_sample_greater({1, 2, 3, 4, 5}, 2.0);
   EXPECT_NEAR(one.t, std::sqrt(2.0), 1e-12);
