@@ -383,6 +383,19 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
       budget = reserved(true);
       d = planner_->decide(state, budget);
     }
+    // The conservative estimate says go home; the real way home may still leave time to
+    // explore (ReturnOptions::plan_before_return): decide again with it.
+    if (options_.ret.plan_before_return && traits_.budget_aware &&
+        d.kind == DecisionKind::kReturnHome && d.reason == DecisionReason::kBudgetReturn) {
+      if (const auto exact = planned_home_slack(robot); exact && exact->first > 0.0 && exact->second > 0.0) {
+        // As the planner compares it with `budget` (the reserve already held back), the way
+        // home that leaves exactly the planned slack: it returns when the real way home with
+        // its margins no longer fits, as the rule below does.
+        state.home_planned = Cost{.time_s = budget.time_s - exact->first,
+                                  .energy = budget.energy - exact->second};
+        d = planner_->decide(state, budget);
+      }
+    }
     DecisionRecord r;
     r.plan_ms = ms_since(t0);
     r.t = robot.t;

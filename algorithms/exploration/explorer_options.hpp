@@ -103,6 +103,13 @@ struct ReturnPolicy {
   double margin_s = 1.0;
   /// Ways home planned at most this often before the vehicle holds where it is (chosen).
   int max_home_attempts = 20;
+  /// When the planner returns for the budget (its conservative way home, Supp. 4 ii, no longer
+  /// fits), the real way home is planned first; while that fits with the margin above, the
+  /// planner decides again with it as the way home from here (ExplorationState::home_planned),
+  /// and the exact return rule brings the robot back once it no longer fits (issue 12 item 4:
+  /// the estimate, x factor plus a take-off and landing per flight, sent uav-only home from
+  /// the large house's case 2 with 16.5 of its 100 s unused). Chosen.
+  bool plan_before_return = true;
 
   void validate() const;
 
@@ -118,6 +125,8 @@ struct ReturnPolicy {
     v("margin_factor", margin_factor, "chosen: tracking margin on a planned way home");
     v("margin_s", margin_s, "chosen: tracking margin on a planned way home, s");
     v("max_home_attempts", max_home_attempts, "chosen");
+    v("plan_before_return", plan_before_return,
+      "chosen (issue 12): plan the real way home before a budget return");
   }
 };
 

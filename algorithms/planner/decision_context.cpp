@@ -112,7 +112,7 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
     }
     active_.push_back(g);
   }
-  robot_return_ = return_from(state.robot.position);
+  robot_return_ = state.home_planned ? *state.home_planned : return_from(state.robot.position);
 }
 
 void ReturnSafety::validate() const {

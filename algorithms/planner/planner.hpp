@@ -26,6 +26,10 @@ struct ExplorationState {
   /// The goal the robot is on its way to (the previous decision's), if it has not reached it:
   /// a planner may keep it rather than turn away for a marginally better one (issue 12).
   std::optional<Viewpoint> current_goal;
+  /// The real way home from the robot (a planned trajectory with its tracking margins), when
+  /// the executive has planned one: it replaces the conservative estimate as the robot's way
+  /// home (DecisionContext::robot_return; the groups' ways home stay estimates).
+  std::optional<Cost> home_planned;
 
   /// Throws std::invalid_argument for a missing estimator or non-positive total budgets.
   void validate() const;

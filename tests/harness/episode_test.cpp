@@ -147,6 +147,29 @@ TEST(EpisodeTest, ShortTimeWithAmpleEnergyEndsHomeWithinTheTimeBudget) {
   expect_energy_identity(e.summary);
 }
 
+// The conservative estimate of the way home (x1.25, a take-off and landing per flight) calls
+// the return early; planned for real first (return.plan_before_return), the way home lets the
+// robot explore on and still come back within the budget: more of T used, home, within T.
+TEST(EpisodeTest, PlanningTheWayHomeBeforeABudgetReturnUsesMoreOfTheBudgetAndStillEndsHome) {
+  auto with = [](bool plan) {
+    EpisodeOptions o;
+    o.params.scene = "two_story_house";
+    o.params.energy = 2000;
+    o.params.time = 60;
+    o.params.options = apply_options(
+        o.options, {{"return.plan_before_return", plan ? "true" : "false"}}, "test");
+    return run_episode(o);
+  };
+  const EpisodeResult planned = with(true), estimated = with(false);
+  ASSERT_EQ(planned.summary.status, "ok") << planned.summary.error;
+  EXPECT_EQ(planned.summary.exit_reason, "budget_return");
+  EXPECT_TRUE(planned.summary.returned_home);
+  EXPECT_TRUE(estimated.summary.returned_home);
+  EXPECT_GT(planned.summary.time_used, estimated.summary.time_used);
+  EXPECT_LE(planned.summary.time_used, 60.0);
+  expect_energy_identity(planned.summary);
+}
+
 // small_partition: a 1 m partition at y = 3 splits the room; home is south of it. A vehicle
 // that never flies stays south (body centre plus its half width), never takes off, and is home.
 TEST(EpisodeTest, UgvOnlyNeverCrossesThePartitionAndNeverFlies) {
