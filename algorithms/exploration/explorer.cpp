@@ -385,14 +385,19 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     }
     // The conservative estimate says go home; the real way home may still leave time to
     // explore (ReturnOptions::plan_before_return): decide again with it.
+    // Both budget returns: the robot's own way home no longer fits the estimate (budget_return),
+    // or every group's does (no_valid_node, eq. (9)); with the real way home planned and the
+    // exact rule below guarding it, the groups are priced without the safety factor too.
     if (options_.ret.plan_before_return && traits_.budget_aware &&
-        d.kind == DecisionKind::kReturnHome && d.reason == DecisionReason::kBudgetReturn) {
+        d.kind == DecisionKind::kReturnHome &&
+        (d.reason == DecisionReason::kBudgetReturn || d.reason == DecisionReason::kNoValidNode)) {
       if (const auto exact = planned_home_slack(robot); exact && exact->first > 0.0 && exact->second > 0.0) {
         // As the planner compares it with `budget` (the reserve already held back), the way
         // home that leaves exactly the planned slack: it returns when the real way home with
         // its margins no longer fits, as the rule below does.
         state.home_planned = Cost{.time_s = budget.time_s - exact->first,
                                   .energy = budget.energy - exact->second};
+        state.home_guarded = true;
         d = planner_->decide(state, budget);
       }
     }

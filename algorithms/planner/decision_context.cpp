@@ -129,9 +129,10 @@ Cost DecisionContext::return_from(const Eigen::Vector3d& p, bool& feasible) cons
   const ReturnSafety& safety = options_.return_safety;
   // Supp. 4 ii: a conservative estimate (ReturnSafety): a factor on the route, and a take-off
   // and a landing for every flight on it.
+  const double factor = state_.home_guarded ? 1.0 : safety.factor;
   auto conservative = [&](Cost c, int flights) {
-    c.time_s *= safety.factor;
-    c.energy *= safety.factor;
+    c.time_s *= factor;
+    c.energy *= factor;
     c.time_s += 2.0 * flights * options_.switch_time_s;
     c.energy += model_.energy_for(2.0 * flights * options_.switch_time_s, CostModality::kAerial);
     return c;

@@ -30,6 +30,11 @@ struct ExplorationState {
   /// the executive has planned one: it replaces the conservative estimate as the robot's way
   /// home (DecisionContext::robot_return; the groups' ways home stay estimates).
   std::optional<Cost> home_planned;
+  /// The executive plans the real way home before the robot could miss it (Explorer's exact
+  /// return rule): the groups' ways home are then priced as estimated, without ReturnSafety's
+  /// factor (eq. (9) as the paper writes it; the factor is Supp. 4 ii's margin on a return
+  /// that nothing else would check).
+  bool home_guarded = false;
 
   /// Throws std::invalid_argument for a missing estimator or non-positive total budgets.
   void validate() const;

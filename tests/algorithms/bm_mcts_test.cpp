@@ -108,6 +108,32 @@ TEST(BmMctsTest, FullyExpandedTreeDoesNotChangeWithMoreIterations) {
   EXPECT_EQ(a.best_branch().size(), 3u);
 }
 
+// With the executive guarding the way home (ExplorationState::home_guarded: the real way home
+// is planned before the robot could miss it), eq. (9) prices each group's way home as
+// estimated, without ReturnSafety's factor; the robot's own way home is the planned one.
+TEST(BmMctsTest, AGuardedWayHomePricesTheGroupsWithoutTheSafetyFactor) {
+  const std::vector<ViewpointGroup> groups = {group(1, {aerial(4, 0, 1.0, 50)}, {ground(4, 0, 30)})};
+  const EuclideanPathEstimator paths;
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, {700, 300});
+  PlannerCommonOptions common;
+  common.return_safety.factor = 1.25;  // the explorer's default (return.factor)
+  common.switch_time_s = 2.0;          // a take-off and a landing per flight on the way home
+  for (const ReturnModel model : {ReturnModel::kRecorded, ReturnModel::kAerial}) {
+    const DecisionContext plain(state, {700, 300}, common, ModalitySet::kBimodal, model);
+    ExplorationState guarded_state = state;
+    guarded_state.home_guarded = true;
+    guarded_state.home_planned = Cost{.time_s = 12.5, .energy = 40.0};
+    const DecisionContext guarded(guarded_state, {700, 300}, common, ModalitySet::kBimodal, model);
+    // The route's part scales by the factor; the transitions (4 s per flight) do not.
+    const double transitions = model == ReturnModel::kAerial ? 4.0 : 0.0;
+    EXPECT_NEAR(plain.group_return(0).time_s - transitions,
+                1.25 * (guarded.group_return(0).time_s - transitions), 1e-9);
+    EXPECT_GT(plain.group_return(0).time_s, guarded.group_return(0).time_s);
+    EXPECT_DOUBLE_EQ(guarded.robot_return().time_s, 12.5);
+    EXPECT_DOUBLE_EQ(guarded.robot_return().energy, 40.0);
+  }
+}
+
 TEST(BmMctsTest, LeafBookkeepingFollowsAlgorithm2) {
   // One group with one viewpoint: the root's only child is a leaf with n = 1, n_IG = 1,
   // IG = its IG; the root received n += 1, n_IG += gamma, IG += gamma IG.
