@@ -106,41 +106,49 @@ void check_unique(const Reader& r, const std::vector<T>& values, const std::stri
 
 }  // namespace
 
+std::vector<std::pair<double, double>> ExperimentSpec::budgets() const {
+  if (!budget_cases.empty()) return budget_cases;
+  std::vector<std::pair<double, double>> out;
+  for (double energy : energies)
+    for (double time : times) out.emplace_back(energy, time);
+  return out;
+}
+
 std::vector<RunParams> ExperimentSpec::expand() const {
   std::vector<RunParams> runs;
   const auto dir = file.parent_path();
+  const auto cells = budgets();
   for (const auto& scene : scenes)
     for (long long scene_seed : scene_seeds)
       for (const auto& planner : planners)
-        for (double energy : energies)
-          for (double time : times)
-            for (int iters : iterations)
-              for (const auto& sensor : sensors)
-                for (const auto& engine : sensor_engines)
-                  for (const auto& cell_options : option_cells)
-                    for (long long seed : seeds) {
-                      RunParams p;
-                      p.scene = scene;
-                      const bool is_path = scene.ends_with(".toml") || scene.ends_with(".obj");
-                      p.scene_path = is_path ? (dir / scene).lexically_normal().string() : scene;
-                      p.scene_seed = scene_seed;
-                      p.planner = planner;
-                      p.energy = energy;
-                      p.time = time;
-                      p.iterations = iters;
-                      p.sensor = sensor;
-                      p.sensor_engine = engine;
-                      p.seed = seed;
-                      p.options = cell_options;
-                      runs.push_back(std::move(p));
-                    }
+        for (const auto& [energy, time] : cells)
+          for (int iters : iterations)
+            for (const auto& sensor : sensors)
+              for (const auto& engine : sensor_engines)
+                for (const auto& cell_options : option_cells)
+                  for (long long seed : seeds) {
+                    RunParams p;
+                    p.scene = scene;
+                    const bool is_path = scene.ends_with(".toml") || scene.ends_with(".obj");
+                    p.scene_path = is_path ? (dir / scene).lexically_normal().string() : scene;
+                    p.scene_seed = scene_seed;
+                    p.planner = planner;
+                    p.energy = energy;
+                    p.time = time;
+                    p.iterations = iters;
+                    p.sensor = sensor;
+                    p.sensor_engine = engine;
+                    p.seed = seed;
+                    p.options = cell_options;
+                    runs.push_back(std::move(p));
+                  }
   return runs;
 }
 
 ExperimentSpec load_experiment_spec(const std::filesystem::path& file,
                                     const ExperimentVocabulary& vocabulary) {
-  return parse_experiment_spec(
-      scenarios::read_input_file(file, "(file)", scenarios::kMaxSpecBytes), file, vocabulary);
+  return parse_experiment_spec(scenarios::read_input_file(file, "(file)", scenarios::kMaxSpecBytes),
+                               file, vocabulary);
 }
 
 ExperimentSpec parse_experiment_spec(std::string text, const std::filesystem::path& file,
@@ -156,7 +164,7 @@ ExperimentSpec parse_experiment_spec(std::string text, const std::filesystem::pa
         std::string(e.description()) + " at line " + std::to_string(e.source().begin.line));
   }
   Reader r(fname);
-  r.reject_unknown(root, "", {"name", "description", "grid", "limits", "options"});
+  r.reject_unknown(root, "", {"name", "description", "grid", "limits", "options", "cases"});
   ExperimentSpec spec;
   spec.file = file;
   spec.text = text;
@@ -219,8 +227,36 @@ ExperimentSpec parse_experiment_spec(std::string text, const std::filesystem::pa
   }
   spec.scenes = r.list<std::string>(*grid, "grid.", "scene", true);
   spec.planners = r.list<std::string>(*grid, "grid.", "planner", true);
-  spec.energies = r.list<double>(*grid, "grid.", "energy", true);
-  spec.times = r.list<double>(*grid, "grid.", "time", true);
+  // [[cases]]: budget pairs instead of the energy x time product (issue 13).
+  if (const auto* cases = root.get("cases")) {
+    const auto* arr = cases->as_array();
+    if (!arr || arr->empty() || !arr->is_array_of_tables())
+      r.fail("cases", "expected [[cases]] tables, each with energy and time");
+    for (const char* k : {"energy", "time"})
+      if (grid->get(k))
+        r.fail(std::string("grid.") + k,
+               "is given by [[cases]] too: list the budgets in one place");
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      const auto& c = *arr->get(i)->as_table();
+      const std::string at = "cases[" + std::to_string(i) + "].";
+      r.reject_unknown(c, at, {"energy", "time"});
+      double value[2] = {0, 0};
+      int k = 0;
+      for (const char* key : {"energy", "time"}) {
+        const toml::node* n = c.get(key);
+        if (!n || !n->is_number()) r.fail(at + key, "required: a number");
+        value[k] = *n->value<double>();
+        require_positive_at_most(value[k++], kMaxBudget, fname, at + key);
+      }
+      spec.budget_cases.emplace_back(value[0], value[1]);
+    }
+    if (std::set(spec.budget_cases.begin(), spec.budget_cases.end()).size() !=
+        spec.budget_cases.size())
+      r.fail("cases", "lists a budget pair twice");
+  } else {
+    spec.energies = r.list<double>(*grid, "grid.", "energy", true);
+    spec.times = r.list<double>(*grid, "grid.", "time", true);
+  }
   if (auto v = r.list<long long>(*grid, "grid.", "scene_seed", false); !v.empty())
     spec.scene_seeds = v;
   if (auto v = r.list<int>(*grid, "grid.", "iterations", false); !v.empty()) spec.iterations = v;
@@ -251,8 +287,9 @@ ExperimentSpec parse_experiment_spec(std::string text, const std::filesystem::pa
     if (s.ends_with(".toml")) {
       if (!std::filesystem::exists(file.parent_path() / s)) r.fail(key, "no such scene spec: " + s);
     } else if (s.ends_with(".obj")) {
-      r.fail(key, "'" + s + "' is a mesh: a scene is a built-in name or a .toml spec (which may "
-                  "import a mesh with mesh = \"...\")");
+      r.fail(key, "'" + s +
+                      "' is a mesh: a scene is a built-in name or a .toml spec (which may "
+                      "import a mesh with mesh = \"...\")");
     } else if (!in_vocab(vocabulary.builtin_scenes, s)) {
       r.fail(key, "unknown scene '" + s + "' (a built-in name or a .toml path)");
     }
@@ -290,9 +327,9 @@ ExperimentSpec parse_experiment_spec(std::string text, const std::filesystem::pa
   {
     long double runs = 1;
     for (std::size_t n : {spec.scenes.size(), spec.planners.size(), spec.energies.size(),
-                          spec.times.size(), spec.scene_seeds.size(), spec.iterations.size(),
-                          spec.sensors.size(), spec.sensor_engines.size(), spec.seeds.size(),
-                          spec.option_cells.size()})
+                          spec.times.size(), spec.budget_cases.size(), spec.scene_seeds.size(),
+                          spec.iterations.size(), spec.sensors.size(), spec.sensor_engines.size(),
+                          spec.seeds.size(), spec.option_cells.size()})
       runs *= static_cast<long double>(std::max<std::size_t>(n, 1));
     if (runs > static_cast<long double>(kMaxGridRuns))
       r.fail("grid", "the grid has " + std::to_string(static_cast<double>(runs)) +

@@ -26,6 +26,9 @@ struct ExperimentSpec {
   std::vector<std::string> planners;
   std::vector<double> energies;
   std::vector<double> times;
+  /// [[cases]]: (energy, time) pairs run instead of the energies x times product (the paper's
+  /// budget cases, e.g. Table 2's (300, 400) and (800, 100)); empty: the product.
+  std::vector<std::pair<double, double>> budget_cases;
   std::vector<int> iterations{0};
   std::vector<std::string> sensors{""};
   std::vector<std::string> sensor_engines{""};
@@ -37,9 +40,11 @@ struct ExperimentSpec {
   std::vector<std::string> swept_options;  ///< the [grid] axes that are options, in order
   ExperimentLimits limits;
 
-  /// The runs, in a stable order: scene, scene_seed, planner, energy, time, iterations,
-  /// sensor, sensor_engine, option cell, seed (the last varies fastest).
+  /// The runs, in a stable order: scene, scene_seed, planner, energy, time (or the case),
+  /// iterations, sensor, sensor_engine, option cell, seed (the last varies fastest).
   [[nodiscard]] std::vector<RunParams> expand() const;
+  /// The (energy, time) budgets the runs use: budget_cases, or every energy with every time.
+  [[nodiscard]] std::vector<std::pair<double, double>> budgets() const;
 };
 
 /// What a spec may name; checked while loading so a bad name fails before any run starts.

@@ -716,20 +716,56 @@ std::string compute_markdown(const fs::path& bench_json) {
     checks.add("TSP-2^n explodes", "each +2 clusters (from 6) multiplies the time by ≥ 4; " + how,
                holds, total);
   }
-  double tsp_max = 0;
-  for (const auto& [n, ms] : t["BM_Tsp"]) tsp_max = std::max(tsp_max, ms);
+  // Growth, independent of the machine's speed (issue 13): the ratio of the time at the most
+  // clusters to the time at the fewest, and the exponent k of a least-squares fit t ~ n^k on
+  // log-log axes. "Flat" is stated as k < 0.5 (slower than the square root of the clusters).
+  struct Growth {
+    double ratio = kNaN, exponent = kNaN;
+    int from = 0, to = 0;
+  };
+  auto growth = [&](const std::map<int, double>& points) {
+    Growth g;
+    std::vector<std::pair<double, double>> xy;
+    for (const auto& [n, ms] : points)
+      if (n > 0 && ms > 0) xy.emplace_back(std::log(static_cast<double>(n)), std::log(ms));
+    if (xy.size() < 2) return g;
+    g.from = points.begin()->first;
+    g.to = points.rbegin()->first;
+    g.ratio = points.rbegin()->second / points.begin()->second;
+    double mx = 0, my = 0;
+    for (const auto& [x, y] : xy) mx += x, my += y;
+    mx /= xy.size();
+    my /= xy.size();
+    double sxy = 0, sxx = 0;
+    for (const auto& [x, y] : xy) sxy += (x - mx) * (y - my), sxx += (x - mx) * (x - mx);
+    g.exponent = sxx > 0 ? sxy / sxx : kNaN;
+    return g;
+  };
+  md << "\nGrowth with the number of clusters (machine-independent): time at the most clusters / "
+        "at the fewest, and the exponent k of a log-log least-squares fit t ~ n^k.\n\n"
+        "| planner | clusters | ratio | exponent k |\n|---|---|---|---|\n";
+  std::map<std::string, Growth> grown;
+  for (const auto& [family, label] : kFamilies) {
+    if (!t.contains(family)) continue;
+    const Growth g = grown[family] = growth(t[family]);
+    md << "| " << label << " | " << g.from << " -> " << g.to << " | x" << f(g.ratio, 1) << " | "
+       << f(g.exponent, 2) << " |\n";
+  }
   for (const auto& [family, label] : {std::pair<std::string, std::string>{"BM_Nbv", "NBV"},
                                       {"BM_BmMcts10", "BM-MCTS (10 it, the paper's setting)"}}) {
-    if (!t.contains(family)) continue;
-    int holds = 0, total = 0;
-    for (const auto& [n, ms] : t[family]) {
-      ++total;
-      holds += ms < 10.0;
-    }
+    if (!grown.contains(family) || std::isnan(grown[family].exponent)) continue;
+    const Growth& g = grown[family];
     checks.add(label + " stays flat",
-               "below 10 ms at every cluster count (TSP's largest: " + f(tsp_max, 1) + " ms)",
-               holds, total);
+               "growth exponent k < 0.5 (k = " + f(g.exponent, 2) + ", x" + f(g.ratio, 1) + " from " +
+                   std::to_string(g.from) + " to " + std::to_string(g.to) + " clusters)",
+               g.exponent < 0.5 ? 1 : 0, 1);
   }
+  if (grown.contains("BM_Fuel") && grown.contains("BM_BmMcts10") &&
+      !std::isnan(grown["BM_Fuel"].exponent) && !std::isnan(grown["BM_BmMcts10"].exponent))
+    checks.add("FUEL's decision time grows faster with the clusters than BM-MCTS's (Supp. Fig. 11)",
+               "exponent k of fuel (" + f(grown["BM_Fuel"].exponent, 2) + ") above bm-mcts 10 it's (" +
+                   f(grown["BM_BmMcts10"].exponent, 2) + ")",
+               grown["BM_Fuel"].exponent > grown["BM_BmMcts10"].exponent ? 1 : 0, 1);
   md << checks.md.str();
   return md.str();
 }

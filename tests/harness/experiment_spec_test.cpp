@@ -71,6 +71,31 @@ struct BadCase {
   std::string key;
 };
 
+// [[cases]]: the budget pairs listed, in order, instead of the energy x time product.
+TEST(ExperimentSpecTest, CasesRunTheirBudgetPairsInsteadOfTheProduct) {
+  test::TempDir dir;
+  const auto spec = load_experiment_spec(write_spec(dir, R"(name = "table"
+[grid]
+scene = ["office_partition"]
+planner = ["bm-mcts", "nbv"]
+seeds = 2
+[[cases]]
+energy = 300
+time = 400
+[[cases]]
+energy = 800
+time = 100
+)"),
+                                         kVocab);
+  EXPECT_EQ(spec.budgets(), (std::vector<std::pair<double, double>>{{300, 400}, {800, 100}}));
+  const auto runs = spec.expand();
+  ASSERT_EQ(runs.size(), 2u * 2u * 2u);  // planners x cases x seeds, no (300, 100) or (800, 400)
+  for (const auto& r : runs)
+    EXPECT_TRUE((r.energy == 300 && r.time == 400) || (r.energy == 800 && r.time == 100));
+  EXPECT_EQ(runs[0].energy, 300);
+  EXPECT_EQ(runs[2].energy, 800);  // per planner: case by case, seeds fastest
+}
+
 TEST(ExperimentSpecTest, BadInputNamesTheKey) {
   const std::vector<BadCase> cases = {
       {"name = \"x\"\nbogus = 1\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[1]\ntime=[1]\nseeds=1\n", "bogus"},
@@ -83,6 +108,14 @@ TEST(ExperimentSpecTest, BadInputNamesTheKey) {
       {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[1]\ntime=[1]\nseeds=1\nwhat=2\n", "grid.what"},
       {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[1]\ntime=[1]\nseeds=1\n[limits]\nrun_wall_s=-1\n", "limits.run_wall_s"},
       {"[grid]\nscene=[\"office_partition\"]\n", "name"},
+      // [[cases]] (budget pairs): no energy or time in [grid] as well, each case both keys.
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[1]\nseeds=1\n[[cases]]\nenergy=1\ntime=2\n", "grid.energy"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\n[[cases]]\nenergy=1\ntime=2\n[[cases]]\nenergy=3\n", "cases[1].time"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\n[[cases]]\nenergy=1\ntime=-2\n", "cases[0].time"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\n[[cases]]\nenergy=1\ntime=2\nseed=3\n", "cases[0].seed"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\n[[cases]]\nenergy=1\ntime=2\n[[cases]]\nenergy=1\ntime=2\n", "cases"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\ncases=3\n", "grid.cases"},
+      {"name = \"x\"\ncases = 3\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\n", "cases"},
       {"name = \"x\"\n[grid\n", "(syntax)"},
   };
   for (const auto& c : cases) {

@@ -79,8 +79,10 @@ TEST(ReproduceTest, FullSpecsHaveThePapersBudgetsAndRunCounts) {
   const auto table = load_experiment_spec(reproduce_spec(kExperiments, "table1-2", false), v);
   EXPECT_EQ(table.scenes, std::vector<std::string>{"large_two_story"});
   EXPECT_EQ(table.planners.size(), 5u);
-  EXPECT_EQ(table.energies, (std::vector<double>{300, 800}));
-  EXPECT_EQ(table.times, (std::vector<double>{400, 100}));
+  // The paper's two budget cases ([[cases]]), not the four of a product; five seeds each.
+  EXPECT_EQ(table.budgets(), (std::vector<std::pair<double, double>>{{300, 400}, {800, 100}}));
+  EXPECT_EQ(table.seeds.size(), 5u);
+  EXPECT_EQ(table.expand().size(), 5u * 2u * 5u);
   const auto iters =
       load_experiment_spec(reproduce_spec(kExperiments, "fig8-iterations", false), v);
   EXPECT_EQ(iters.iterations, (std::vector<int>{1, 10, 100, 1000}));
@@ -321,12 +323,25 @@ TEST(PaperMarkdownTest, ComputeTimeComesFromTheBenchmarksJson) {
     {"name": "BM_Nbv/200", "run_type": "iteration", "cpu_time": 48000, "time_unit": "ns"},
     {"name": "BM_Tsp/6", "run_type": "iteration", "cpu_time": 0.066, "time_unit": "ms"},
     {"name": "BM_Tsp/8", "run_type": "iteration", "cpu_time": 1.2, "time_unit": "ms"},
-    {"name": "BM_Tsp/10", "run_type": "iteration", "cpu_time": 26, "time_unit": "ms"}]})";
+    {"name": "BM_Tsp/10", "run_type": "iteration", "cpu_time": 26, "time_unit": "ms"},
+    {"name": "BM_Fuel/10", "run_type": "iteration", "cpu_time": 0.1, "time_unit": "ms"},
+    {"name": "BM_Fuel/200", "run_type": "iteration", "cpu_time": 1.0, "time_unit": "ms"}]})";
   const std::string md = compute_markdown(json);
   EXPECT_TRUE(contains(md, "TSP-2^n explodes")) << md;
   EXPECT_TRUE(contains(md, "| holds (")) << md;
   EXPECT_TRUE(contains(md, "0.048")) << md;  // ns converted to ms
   EXPECT_TRUE(contains(md, "bench_planner")) << md;
+  // Growth by ratio and exponent, not by an absolute bar: bm-mcts x96.7 over 20x the clusters,
+  // k = ln 96.7 / ln 20 = 1.53, is not flat, however fast the machine; fuel's k = 0.77 is
+  // below it, so "FUEL grows faster" does not hold either.
+  auto line_of = [&](const std::string& key) {
+    const auto at = md.find(key);
+    return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
+  };
+  EXPECT_TRUE(contains(line_of("| bm-mcts 10 it | 10 -> 200"), "x96.7")) << md;
+  EXPECT_TRUE(contains(line_of("| bm-mcts 10 it | 10 -> 200"), "1.53")) << md;
+  EXPECT_TRUE(contains(line_of("BM-MCTS (10 it, the paper's setting) stays flat"), "does not hold")) << md;
+  EXPECT_TRUE(contains(line_of("FUEL's decision time grows faster"), "does not hold")) << md;
 }
 
 TEST(ReproduceTest, QuickExtremeBudgetRunsEndToEndWithReportAndPaperComparison) {
