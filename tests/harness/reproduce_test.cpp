@@ -107,6 +107,12 @@ void write_cells(const fs::path& dir, const std::string& header,
   write_file_atomically(dir / "cells.csv", text);
 }
 
+/// The line of `md` from the first occurrence of `key` to its end ("" if absent).
+std::string line_from(const std::string& md, const std::string& key) {
+  const auto at = md.find(key);
+  return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
+}
+
 TEST(PaperMarkdownTest, TablesOneAndTwoShowThePapersNumbersNextToOurs) {
   TempDir dir;
   const std::string header =
@@ -165,10 +171,7 @@ TEST(PaperMarkdownTest, TablesOneAndTwoClaimsAreTestsOverTheSeeds) {
                         "scene,energy_budget,time_budget,route,coverage\n"
                         "large_two_story,800,100,ceiling,0.703\n");
   const std::string md = paper_markdown("table1-2", dir.path(), "table1-2.toml");
-  auto line_of = [&](const std::string& key) {
-    const auto at = md.find(key);
-    return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
-  };
+  auto line_of = [&](const std::string& key) { return line_from(md, key); };
   EXPECT_TRUE(contains(line_of("at least as much as ugv-cross"), "| holds (")) << md;
   EXPECT_TRUE(contains(line_of("E300, T400: BM-MCTS returns home"), "| holds (")) << md;
   EXPECT_TRUE(contains(line_of("case E300, T400: BM-MCTS covers 93.2"), "| does not hold (")) << md;
@@ -247,10 +250,7 @@ TEST(PaperMarkdownTest, BudgetTrendsAreTestsOverNeighbouringCells) {
   cell(500, 400, std::nullopt, 90, 80);
   write_file_atomically(dir.path() / "summary.csv", summary_csv(rows));
   const std::string md = paper_markdown("fig8-budgets", dir.path(), "quick.toml");
-  auto line_of = [&](const std::string& claim) {
-    const auto at = md.find("| " + claim + " |");
-    return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
-  };
+  auto line_of = [&](const std::string& claim) { return line_from(md, "| " + claim + " |"); };
   EXPECT_TRUE(contains(line_of("modality ratio rises as T grows"), "| holds (")) << md;
   EXPECT_TRUE(contains(line_of("modality ratio rises as T grows"), "2 of 2 hold")) << md;
   EXPECT_TRUE(contains(line_of("modality ratio rises as E shrinks"), "| does not hold (")) << md;
@@ -264,8 +264,7 @@ TEST(PaperMarkdownTest, BudgetTrendsAreTestsOverNeighbouringCells) {
   cell(200, 400, std::nullopt, 40, 50);
   write_file_atomically(dir.path() / "summary.csv", summary_csv(rows));
   const std::string saturated = paper_markdown("fig8-budgets", dir.path(), "quick.toml");
-  const auto at = saturated.find("| modality ratio rises as T grows |");
-  const std::string line = saturated.substr(at, saturated.find('\n', at) - at);
+  const std::string line = line_from(saturated, "| modality ratio rises as T grows |");
   EXPECT_TRUE(contains(line, "| inconclusive (")) << saturated;
   EXPECT_TRUE(contains(line, "saturated")) << saturated;
 }
@@ -298,8 +297,7 @@ TEST(PaperMarkdownTest, ExtremeBudgetNeedsARunThatLeavesHomeAndComesBackNearTheP
   }
   write_file_atomically(report / "summary.csv", summary_csv(rows));
   auto line_of = [](const std::string& md, const std::string& claim) {
-    const auto at = md.find("| " + claim + " |");
-    return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
+    return line_from(md, "| " + claim + " |");
   };
   std::string md = paper_markdown("s6-extreme", report, "s6.toml");
   EXPECT_TRUE(contains(md, "| paper | 25 | 30 | 5 | 10 | yes |")) << md;
@@ -334,10 +332,7 @@ TEST(PaperMarkdownTest, ComputeTimeComesFromTheBenchmarksJson) {
   // Growth by ratio and exponent, not by an absolute bar: bm-mcts x96.7 over 20x the clusters,
   // k = ln 96.7 / ln 20 = 1.53, is not flat, however fast the machine; fuel's k = 0.77 is
   // below it, so "FUEL grows faster" does not hold either.
-  auto line_of = [&](const std::string& key) {
-    const auto at = md.find(key);
-    return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
-  };
+  auto line_of = [&](const std::string& key) { return line_from(md, key); };
   EXPECT_TRUE(contains(line_of("| bm-mcts 10 it | 10 -> 200"), "x96.7")) << md;
   EXPECT_TRUE(contains(line_of("| bm-mcts 10 it | 10 -> 200"), "1.53")) << md;
   EXPECT_TRUE(contains(line_of("BM-MCTS (10 it, the paper's setting) stays flat"), "does not hold")) << md;
