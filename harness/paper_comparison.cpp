@@ -16,6 +16,7 @@
 #include "harness/claims.hpp"
 #include "harness/csv.hpp"
 #include "harness/paper_figures.hpp"
+#include "harness/plot.hpp"
 #include "harness/summary_row.hpp"
 
 namespace tabv::harness {
@@ -548,23 +549,110 @@ void s7_large_house(std::ostringstream& md, const std::vector<SummaryRow>& rows)
   md << checks.md.str();
 }
 
-void fig7_house(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
+/// A run's phases from its trajectory.csv: consecutive samples in one modality (its `mode`
+/// column, air or ground), with their start and end times.
+struct Phase {
+  bool air = false;
+  double t0 = 0, t1 = 0;
+};
+std::optional<std::vector<Phase>> phases_of(const fs::path& run_dir) {
+  const fs::path file = run_dir / "trajectory.csv";
+  if (!fs::exists(file)) return std::nullopt;
+  try {
+    const CsvTable t = parse_csv(slurp(file));
+    const int tc = t.column("t"), mc = t.column("mode");
+    if (tc < 0 || mc < 0) return std::nullopt;
+    std::vector<Phase> out;
+    for (const auto& r : t.rows) {
+      const bool air = r[mc] == "air";
+      const double time = std::stod(r[tc]);
+      // A phase lasts until the first sample of the next one.
+      if (out.empty() || out.back().air != air) out.push_back({air, time, time});
+      out.back().t1 = time;
+      if (out.size() > 1) out[out.size() - 2].t1 = std::max(out[out.size() - 2].t1, out.back().t0);
+    }
+    return out;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+/// "fly 0-14 s, roll 14-60 s, ...": the phases, the first and last roll (at home) included.
+std::string describe(const std::vector<Phase>& phases) {
+  std::string s;
+  for (const Phase& p : phases)
+    s += (s.empty() ? "" : ", ") + std::string(p.air ? "fly " : "roll ") + f(p.t0, 0) + "-" +
+         f(p.t1, 0) + " s";
+  return s.empty() ? "-" : s;
+}
+
+/// Whether the phases hold the paper's Fig. 7 pattern fly, roll, fly, roll, fly (Sec. VII-A's
+/// phases 01-04: fly in, roll the platform, fly up, roll the upper floor, fly the hall and
+/// home) as consecutive phases.
+bool has_fig7_pattern(const std::vector<Phase>& phases) {
+  const bool pattern[5] = {true, false, true, false, true};
+  for (std::size_t i = 0; i + 5 <= phases.size(); ++i) {
+    bool match = true;
+    for (int k = 0; k < 5; ++k) match = match && phases[i + k].air == pattern[k];
+    if (match) return true;
+  }
+  return false;
+}
+
+void fig7_house(std::ostringstream& md, const std::vector<SummaryRow>& rows,
+                const fs::path& report_dir) {
   const auto ok = ok_rows(rows, [](const SummaryRow&) { return true; });
   md << "\n## Fig. 7: the two-story house\n\nThe paper shows the phases and curves of one run (no "
         "table); coverage and remaining E/T over time are plotted in [report/](report/report.md). "
         "Ours, per run:\n\n";
   run_table(md, ok);
+  // The phases of each run (trajectory.csv in the sweep folder beside the report) against the
+  // paper's list, and Fig. 7(e): the aerial minus terrestrial children's mean reward at each
+  // decision (decisions.csv, reward_diff), over time.
+  const fs::path runs_dir = report_dir.parent_path() / "runs";
+  md << "\nPhases (from trajectory.csv; the paper: fly, roll the first-floor platform, fly up, roll "
+        "the second floor, fly the hall and home):\n\n| run | phases |\n|---|---|\n";
+  int pattern = 0, traced = 0;
+  LinePlot reward{.title = "Fig. 7(e): mean reward of aerial minus terrestrial root children",
+                  .xlabel = "t (s)",
+                  .ylabel = "reward difference"};
+  for (const auto* r : ok) {
+    const auto phases = phases_of(runs_dir / r->run_id);
+    traced += phases.has_value();
+    pattern += phases && has_fig7_pattern(*phases);
+    md << "| " << r->run_id << " | " << (phases ? describe(*phases) : "no trajectory.csv") << " |\n";
+    const fs::path decisions = runs_dir / r->run_id / "decisions.csv";
+    if (!fs::exists(decisions)) continue;
+    try {
+      const CsvTable d = parse_csv(slurp(decisions));
+      const int tc = d.column("t"), rc = d.column("reward_diff");
+      if (tc < 0 || rc < 0) continue;
+      Series line{.title = "seed " + std::to_string(r->seed)};
+      for (const auto& row : d.rows)
+        if (!row[rc].empty()) {
+          line.x.push_back(std::stod(row[tc]));
+          line.y.push_back(std::stod(row[rc]));
+        }
+      if (!line.x.empty()) reward.series.push_back(std::move(line));
+    } catch (const std::exception&) {
+    }
+  }
+  if (!reward.series.empty() && plot_lines(reward, report_dir / "fig7e_reward_difference.png"))
+    md << "\n![Fig. 7(e)](report/fig7e_reward_difference.png)\n";
   Checks checks;
-  int both = 0, phases = 0, home = 0;
+  int both = 0, switches = 0, home = 0;
   for (const auto* r : ok) {
     both += r->ground_time > 0 && r->air_time > 0;
-    phases += r->mode_switches >= 4;
+    switches += r->mode_switches >= 4;
     home += r->returned_home;
   }
   const int n = static_cast<int>(ok.size());
   checks.add("both modalities are used", "ok runs with ground and air time", both, n);
-  checks.add("phases fly, roll, fly, roll, fly", "ok runs with at least 4 modality switches",
-             phases, n);
+  checks.add("phases fly, roll, fly, roll, fly",
+             "ok runs whose trajectory.csv holds the five phases in that order (" +
+                 std::to_string(traced) + " of " + std::to_string(n) + " found)",
+             pattern, n);
+  checks.add("at least 4 mode switches", "ok runs with at least 4 modality switches", switches, n);
   checks.add("returns home", "ok runs that ended at home", home, n);
   md << checks.md.str();
 }
@@ -646,7 +734,7 @@ std::string paper_markdown(const std::string& id, const fs::path& report_dir,
   else if (id == "s7-large-house")
     s7_large_house(md, rows);
   else if (id == "fig7-house")
-    fig7_house(md, rows);
+    fig7_house(md, rows, report_dir);
   else if (id == "s8.3-decision")
     s8_3_decision(md, rows);
   else

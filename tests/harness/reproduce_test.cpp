@@ -312,6 +312,52 @@ TEST(PaperMarkdownTest, ExtremeBudgetNeedsARunThatLeavesHomeAndComesBackNearTheP
   EXPECT_TRUE(contains(line_of(md, "leaves home, explores and comes back"), "| inconclusive (")) << md;
 }
 
+// Fig. 7 (issue 13): the phases of each run from its trajectory.csv, against the paper's fly,
+// roll, fly, roll, fly; four switches that do not make that order do not count, and Fig. 7(e)'s
+// reward difference is plotted from decisions.csv.
+TEST(PaperMarkdownTest, FigSevenPhasesComeFromTheTrajectories) {
+  TempDir dir;
+  const fs::path report = dir.path() / "report";
+  write_cells(report, "scene,planner,energy,time,expected,ok,failed,timeout,missing",
+              {"two_story_house,bm-mcts,1000,600,5,5,0,0,0"});
+  std::vector<SummaryRow> rows;
+  for (int i = 0; i < 5; ++i) {
+    SummaryRow r;
+    r.run_id = "house_s" + std::to_string(i);
+    r.scene = "two_story_house";
+    r.planner = "bm-mcts";
+    r.seed = i;
+    r.energy_budget = 1000;
+    r.time_budget = 600;
+    r.ground_time = 100;
+    r.air_time = 50;
+    r.mode_switches = 6;
+    r.returned_home = true;
+    rows.push_back(r);
+    // Seeds 0-3: roll, fly, roll, fly, roll, fly, roll (the paper's five phases between the
+    // rolls at home); seed 4: roll, fly, roll, roll... as two flights only.
+    const std::vector<std::string> modes =
+        i < 4 ? std::vector<std::string>{"ground", "air", "ground", "air", "ground", "air", "ground"}
+              : std::vector<std::string>{"ground", "air", "air", "ground", "ground", "air", "ground"};
+    fs::create_directories(dir.path() / "runs" / r.run_id);
+    std::ofstream traj(dir.path() / "runs" / r.run_id / "trajectory.csv");
+    traj << "t,x,y,z,yaw,mode\n";
+    for (std::size_t k = 0; k < modes.size(); ++k) traj << 10 * k << ",0,0,0,0," << modes[k] << "\n";
+    std::ofstream(dir.path() / "runs" / r.run_id / "decisions.csv")
+        << "t,reward_diff\n1,0.5\n2,\n3,-0.25\n";
+  }
+  write_file_atomically(report / "summary.csv", summary_csv(rows));
+  const std::string md = paper_markdown("fig7-house", report, "fig7.toml");
+  EXPECT_TRUE(contains(md, "| house_s0 | roll 0-10 s, fly 10-20 s, roll 20-30 s, fly 30-40 s, roll 40-50 s, "
+                           "fly 50-60 s, roll 60-60 s |"))
+      << md;
+  EXPECT_TRUE(contains(line_from(md, "| phases fly, roll, fly, roll, fly |"), "| does not hold (")) << md;
+  EXPECT_TRUE(contains(line_from(md, "| at least 4 mode switches |"), "| holds (")) << md;
+  EXPECT_TRUE(contains(line_from(md, "| returns home |"), "| holds (")) << md;
+  if (contains(md, "fig7e_reward_difference.png"))  // gnuplot drew it
+    EXPECT_TRUE(fs::exists(report / "fig7e_reward_difference.png"));
+}
+
 TEST(PaperMarkdownTest, ComputeTimeComesFromTheBenchmarksJson) {
   TempDir dir;
   const auto json = dir.path() / "bench.json";
