@@ -11,6 +11,7 @@ namespace tabv::harness {
 namespace {
 
 std::string num(double v, const char* fmt = "%.3g") {
+  if (std::isnan(v)) return "n/a";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[40];
   std::snprintf(buf, sizeof(buf), fmt, v);
@@ -19,6 +20,13 @@ std::string num(double v, const char* fmt = "%.3g") {
 
 double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 /// The outcome from the p-values (too few runs: inconclusive whatever they say).
@@ -93,12 +101,19 @@ Verdict claim_greater(const std::vector<double>& a, const std::vector<double>& b
   v.n_b = b.size();
   v.bar = min_effect;
   v.effect = mean(a) - mean(b);
+  // Infinite values (a run that never flew has an infinite modality ratio): the medians'
+  // difference, and where that is undefined too (both infinite) the ranks alone decide.
+  bool ranks_only = false;
+  if (!std::isfinite(v.effect)) {
+    v.effect = median(a) - median(b);
+    ranks_only = std::isnan(v.effect);
+  }
   const RankSumResult mw = mann_whitney_greater(a, b);
   v.test = std::string("Mann-Whitney U one-sided") + (mw.exact ? " (exact)" : " (normal)") +
            ", min effect " + num(min_effect);
   v.statistic = mw.u;
   v.p_value = v.p_adjusted = mw.p_value;
-  v.effect_ok = v.effect >= min_effect;
+  v.effect_ok = ranks_only || v.effect >= min_effect;
   // Against: the difference is below the minimum effect (Welch: b + min_effect > a).
   v.p_against = welch_greater(b, a, -min_effect).p_value;
   if (enough(v, o)) {

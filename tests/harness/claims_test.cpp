@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 namespace tabv::harness {
 namespace {
 
@@ -32,6 +35,20 @@ TEST(ClaimsTest, NoiseAndTooFewRunsAreInconclusive) {
   const Verdict few = claim_greater({0.9, 0.91, 0.92}, {0.1, 0.11, 0.12}, 0.1);
   EXPECT_EQ(few.outcome, ClaimOutcome::kInconclusive);
   EXPECT_NE(few.reason.find("too few runs"), std::string::npos);
+}
+
+// A run that never flew has an infinite modality ratio: the ordering is read from the ranks
+// (and the medians), never from a mean that is infinite or undefined.
+TEST(ClaimsTest, InfiniteValuesAreOrderedByRank) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const Verdict v = claim_greater({inf, inf, inf, inf, inf}, {1, 2, 3, 4, 5}, 0.0);
+  EXPECT_EQ(v.outcome, ClaimOutcome::kHolds) << v.text();
+  EXPECT_NEAR(v.p_value, 1.0 / 252, 1e-12);
+  const Verdict mixed = claim_greater({inf, inf, inf, 9, 8}, {inf, 1, 2, 3, 4}, 0.0);
+  EXPECT_TRUE(std::isinf(mixed.effect) || mixed.effect > 0) << mixed.text();  // median inf vs 2
+  const Verdict both = claim_greater({inf, inf, inf, inf, inf}, {inf, inf, inf, inf, inf}, 0.0);
+  EXPECT_EQ(both.outcome, ClaimOutcome::kInconclusive);
+  EXPECT_EQ(both.text().find("nan"), std::string::npos) << both.text();
 }
 
 TEST(ClaimsTest, NonInferiorityAndEquivalenceWithinTheirMargins) {
