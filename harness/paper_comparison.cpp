@@ -2,21 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
 #include <optional>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "harness/ceiling_markdown.hpp"
+#include "harness/claim_table.hpp"
 #include "harness/claims.hpp"
 #include "harness/csv.hpp"
+#include "harness/markdown_text.hpp"
 #include "harness/paper_figures.hpp"
 #include "harness/plot.hpp"
+#include "harness/run_traces.hpp"
 #include "harness/summary_row.hpp"
 
 namespace tabv::harness {
@@ -26,11 +27,7 @@ namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot be read");
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+std::string slurp(const fs::path& p) { return read_text(p); }
 
 // One row of report/cells.csv: parameters, run counts, metric means.
 struct CellView {
@@ -104,89 +101,10 @@ std::vector<SummaryRow> read_rows(const fs::path& file) {
   return rows;
 }
 
-std::string f(double v, int decimals = 1) {
-  if (std::isnan(v)) return "–";
-  if (std::isinf(v)) return "∞ (no flight)";
-  char buf[48];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
-  return buf;
-}
+std::string f(double v, int decimals = 1) { return fixed(v, decimals); }
 
 
 bool same(double a, double b) { return std::abs(a - b) < 1e-9; }
-
-// Checks counted over runs ("every ok run ends home"): claim_all (README, "Verdicts"): holds
-// when every one of at least 5 runs does, does not hold when one does not, inconclusive with
-// fewer. Over benchmark points (counts_runs = false) the count is exact: all, or not.
-struct Checks {
-  std::ostringstream md;
-  bool counts_runs = true;
-  explicit Checks(bool over_runs = true) : counts_runs(over_runs) {
-    md << "\n## Checks\n\n| claim (paper) | evaluated on our runs | verdict |\n|---|---|---|\n";
-  }
-  void add(const std::string& claim, const std::string& how, int holds, int total) {
-    std::string text;
-    if (counts_runs) {
-      text = claim_all(static_cast<std::size_t>(holds), static_cast<std::size_t>(total), "as stated")
-                 .text(/*with_test=*/false);
-    } else {
-      text = total == 0 ? "not evaluated (no data)" : holds == total ? "holds" : "does not hold";
-      text += " (" + std::to_string(holds) + " of " + std::to_string(total) + ")";
-    }
-    md << "| " << claim << " | " << how << " | " << text << " |\n";
-  }
-};
-
-// Issue 13's verdicts: each claim a test over the runs (harness/claims.hpp), Holm-corrected
-// across the experiment's claims, printed with its statistic, n, effect and p.
-struct ClaimTable {
-  struct Entry {
-    std::string claim, how;
-    std::vector<Verdict> parts;
-    bool group = false;               ///< a trend: all_of(parts)
-    std::vector<std::string> labels;  ///< of the parts: "E300: T200 -> T400"
-  };
-  std::vector<Entry> entries;
-  void add(const std::string& claim, Verdict v) {
-    entries.push_back({claim, "", {std::move(v)}, false, {}});
-  }
-  /// A trend over neighbouring cells: `how` says which pairs, each part one pair's test.
-  void add_group(const std::string& claim, const std::string& how,
-                 std::vector<std::pair<std::string, Verdict>> parts) {
-    Entry e{claim, how, {}, true, {}};
-    for (auto& [label, v] : parts) {
-      e.labels.push_back(label);
-      e.parts.push_back(std::move(v));
-    }
-    entries.push_back(std::move(e));
-  }
-  [[nodiscard]] std::string markdown() {
-    std::vector<Verdict*> all;
-    for (auto& e : entries)
-      for (auto& v : e.parts) all.push_back(&v);
-    holm(all);
-    std::ostringstream md;
-    md << "\n## Checks\n\nEach claim is a test over the runs (README, \"Verdicts\"): holds, does "
-          "not hold, or inconclusive (too few runs, or too much spread), Holm-corrected over every "
-          "test below at alpha 0.05; effect = ours minus the rival's (or minus the target, or the "
-          "later cell minus the earlier one).\n\n"
-          "| claim (paper) | test | verdict |\n|---|---|---|\n";
-    for (const auto& e : entries) {
-      if (!e.group) {
-        md << "| " << e.claim << " | " << e.parts.front().test << " | "
-           << e.parts.front().text(/*with_test=*/false) << " |\n";
-        continue;
-      }
-      md << "| " << e.claim << " | " << e.how << "; each pair: "
-         << (e.parts.empty() ? std::string("-") : e.parts.front().test) << " | "
-         << all_of(e.parts).text(/*with_test=*/false);
-      for (std::size_t i = 0; i < e.parts.size(); ++i)
-        md << "; " << e.labels[i] << ": " << e.parts[i].text(/*with_test=*/false);
-      md << " |\n";
-    }
-    return md.str();
-  }
-};
 
 /// Coverage of the ok runs of one planner and budget.
 std::vector<double> coverages(const std::vector<SummaryRow>& rows, const std::string& planner,
@@ -242,24 +160,6 @@ void run_table(std::ostringstream& md, const std::vector<const SummaryRow*>& row
        << " | " << f(r->ground_time) << " | " << f(r->air_time) << " | " << r->mode_switches
        << " | " << (r->returned_home ? "yes" : "no") << " | " << r->exit_reason << " |\n";
   if (rows.empty()) md << "| (no ok runs) |||||||||||\n";
-}
-
-/// The farthest the run's trajectory.csv went (xy) from its first sample, m; nullopt without
-/// a readable trajectory.
-std::optional<double> farthest_from_start(const fs::path& run_dir) {
-  const fs::path file = run_dir / "trajectory.csv";
-  if (!fs::exists(file)) return std::nullopt;
-  try {
-    const CsvTable t = parse_csv(slurp(file));
-    const int x = t.column("x"), y = t.column("y");
-    if (x < 0 || y < 0 || t.rows.empty()) return std::nullopt;
-    const double x0 = std::stod(t.rows.front()[x]), y0 = std::stod(t.rows.front()[y]);
-    double far = 0;
-    for (const auto& r : t.rows) far = std::max(far, std::hypot(std::stod(r[x]) - x0, std::stod(r[y]) - y0));
-    return far;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
 }
 
 void table12(std::ostringstream& md, const std::vector<CellView>& cells,
@@ -527,7 +427,7 @@ void s6_extreme(std::ostringstream& md, const std::vector<SummaryRow>& rows,
              left_home, n);
   checks.add("returns with E_r = 5, T_r = 10", "ok runs home with E_r in [2.5, 10] and T_r in [5, 20] (within 2x)",
              near_paper, n);
-  md << checks.md.str();
+  md << checks.markdown();
 }
 
 void s7_large_house(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
@@ -546,57 +446,7 @@ void s7_large_house(std::ostringstream& md, const std::vector<SummaryRow>& rows)
              done, static_cast<int>(ok.size()));
   checks.add("completed in 243 s", "ok runs complete within 243 s", fast,
              static_cast<int>(ok.size()));
-  md << checks.md.str();
-}
-
-/// A run's phases from its trajectory.csv: consecutive samples in one modality (its `mode`
-/// column, air or ground), with their start and end times.
-struct Phase {
-  bool air = false;
-  double t0 = 0, t1 = 0;
-};
-std::optional<std::vector<Phase>> phases_of(const fs::path& run_dir) {
-  const fs::path file = run_dir / "trajectory.csv";
-  if (!fs::exists(file)) return std::nullopt;
-  try {
-    const CsvTable t = parse_csv(slurp(file));
-    const int tc = t.column("t"), mc = t.column("mode");
-    if (tc < 0 || mc < 0) return std::nullopt;
-    std::vector<Phase> out;
-    for (const auto& r : t.rows) {
-      const bool air = r[mc] == "air";
-      const double time = std::stod(r[tc]);
-      // A phase lasts until the first sample of the next one.
-      if (out.empty() || out.back().air != air) out.push_back({air, time, time});
-      out.back().t1 = time;
-      if (out.size() > 1) out[out.size() - 2].t1 = std::max(out[out.size() - 2].t1, out.back().t0);
-    }
-    return out;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
-/// "fly 0-14 s, roll 14-60 s, ...": the phases, the first and last roll (at home) included.
-std::string describe(const std::vector<Phase>& phases) {
-  std::string s;
-  for (const Phase& p : phases)
-    s += (s.empty() ? "" : ", ") + std::string(p.air ? "fly " : "roll ") + f(p.t0, 0) + "-" +
-         f(p.t1, 0) + " s";
-  return s.empty() ? "-" : s;
-}
-
-/// Whether the phases hold the paper's Fig. 7 pattern fly, roll, fly, roll, fly (Sec. VII-A's
-/// phases 01-04: fly in, roll the platform, fly up, roll the upper floor, fly the hall and
-/// home) as consecutive phases.
-bool has_fig7_pattern(const std::vector<Phase>& phases) {
-  const bool pattern[5] = {true, false, true, false, true};
-  for (std::size_t i = 0; i + 5 <= phases.size(); ++i) {
-    bool match = true;
-    for (int k = 0; k < 5; ++k) match = match && phases[i + k].air == pattern[k];
-    if (match) return true;
-  }
-  return false;
+  md << checks.markdown();
 }
 
 void fig7_house(std::ostringstream& md, const std::vector<SummaryRow>& rows,
@@ -654,7 +504,7 @@ void fig7_house(std::ostringstream& md, const std::vector<SummaryRow>& rows,
              pattern, n);
   checks.add("at least 4 mode switches", "ok runs with at least 4 modality switches", switches, n);
   checks.add("returns home", "ok runs that ended at home", home, n);
-  md << checks.md.str();
+  md << checks.markdown();
 }
 
 void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
@@ -699,7 +549,7 @@ void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) 
     checks.add(std::string(planner) + " finishes", "runs with exit no_clusters and home", finished,
                static_cast<int>(v.size()));
   }
-  md << checks.md.str();
+  md << checks.markdown();
 }
 
 }  // namespace
@@ -743,118 +593,6 @@ std::string paper_markdown(const std::string& id, const fs::path& report_dir,
   if (failed + timeout + missing > 0)
     md << "\nFailed, timed-out and missing runs are left out of every figure and check above; "
           "report.md lists them per cell.\n";
-  return md.str();
-}
-
-std::string compute_markdown(const fs::path& bench_json) {
-  const auto j = nlohmann::json::parse(slurp(bench_json));
-  // family -> clusters -> CPU ms
-  std::map<std::string, std::map<int, double>> t;
-  std::set<int> clusters;
-  for (const auto& b : j.at("benchmarks")) {
-    if (b.value("run_type", "iteration") != "iteration") continue;
-    const std::string name = b.at("name").get<std::string>();
-    const auto slash = name.find('/');
-    if (slash == std::string::npos) continue;
-    const std::string family = name.substr(0, slash);
-    const int n = std::stoi(name.substr(slash + 1));
-    const std::string unit = b.value("time_unit", "ns");
-    const double scale = unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
-    t[family][n] = b.at("cpu_time").get<double>() * scale;  // repetitions: the last one
-    clusters.insert(n);
-  }
-  static const std::vector<std::pair<std::string, std::string>> kFamilies = {
-      {"BM_BmMcts10", "bm-mcts 10 it"},
-      {"BM_BmMcts100", "bm-mcts 100 it"},
-      {"BM_BmMcts1000", "bm-mcts 1000 it"},
-      {"BM_Nbv", "nbv"},
-      {"BM_Fuel", "fuel"},
-      {"BM_Tsp", "tsp (2^n)"}};
-  std::ostringstream md;
-  md << "# s8.3-compute: the paper's figures next to ours\n\n"
-     << "**Paper** (PARAMETERS.md): " << paper_claim("s8.3-compute") << "\n\n"
-     << "Ours: no episodes; this is the decision-time benchmark `bench_planner` "
-        "(tests/bench/bench_planner.cpp: synthetic instances, one core), raw output in "
-        "`bench_planner.json`. CPU ms per decision against the number of frontier clusters:\n\n"
-     << "| planner |";
-  for (int n : clusters) md << " " << n << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < clusters.size(); ++i) md << "---|";
-  md << "\n";
-  for (const auto& [family, label] : kFamilies) {
-    if (!t.contains(family)) continue;
-    md << "| " << label << " |";
-    for (int n : clusters) md << " " << (t[family].contains(n) ? f(t[family][n], 3) : "") << " |";
-    md << "\n";
-  }
-  Checks checks(/*over_runs=*/false);
-  {  // TSP-2^n: every 2 more clusters multiply the time by at least 4 (exponential growth).
-    const auto& tsp = t["BM_Tsp"];
-    int holds = 0, total = 0;
-    std::string how = "growth per step:";
-    for (auto it = tsp.begin(); it != tsp.end() && std::next(it) != tsp.end(); ++it) {
-      const auto nx = std::next(it);
-      if (it->first < 6) continue;  // below 6 clusters the timer's resolution dominates
-      ++total;
-      const double g = nx->second / it->second;
-      holds += g >= 4.0;
-      how +=
-          " " + std::to_string(it->first) + "→" + std::to_string(nx->first) + " ×" + f(g, 1) + ";";
-    }
-    checks.add("TSP-2^n explodes", "each +2 clusters (from 6) multiplies the time by ≥ 4; " + how,
-               holds, total);
-  }
-  // Growth, independent of the machine's speed (issue 13): the ratio of the time at the most
-  // clusters to the time at the fewest, and the exponent k of a least-squares fit t ~ n^k on
-  // log-log axes. "Flat" is stated as k < 0.5 (slower than the square root of the clusters).
-  struct Growth {
-    double ratio = kNaN, exponent = kNaN;
-    int from = 0, to = 0;
-  };
-  auto growth = [&](const std::map<int, double>& points) {
-    Growth g;
-    std::vector<std::pair<double, double>> xy;
-    for (const auto& [n, ms] : points)
-      if (n > 0 && ms > 0) xy.emplace_back(std::log(static_cast<double>(n)), std::log(ms));
-    if (xy.size() < 2) return g;
-    g.from = points.begin()->first;
-    g.to = points.rbegin()->first;
-    g.ratio = points.rbegin()->second / points.begin()->second;
-    double mx = 0, my = 0;
-    for (const auto& [x, y] : xy) mx += x, my += y;
-    mx /= xy.size();
-    my /= xy.size();
-    double sxy = 0, sxx = 0;
-    for (const auto& [x, y] : xy) sxy += (x - mx) * (y - my), sxx += (x - mx) * (x - mx);
-    g.exponent = sxx > 0 ? sxy / sxx : kNaN;
-    return g;
-  };
-  md << "\nGrowth with the number of clusters (machine-independent): time at the most clusters / "
-        "at the fewest, and the exponent k of a log-log least-squares fit t ~ n^k.\n\n"
-        "| planner | clusters | ratio | exponent k |\n|---|---|---|---|\n";
-  std::map<std::string, Growth> grown;
-  for (const auto& [family, label] : kFamilies) {
-    if (!t.contains(family)) continue;
-    const Growth g = grown[family] = growth(t[family]);
-    md << "| " << label << " | " << g.from << " -> " << g.to << " | x" << f(g.ratio, 1) << " | "
-       << f(g.exponent, 2) << " |\n";
-  }
-  for (const auto& [family, label] : {std::pair<std::string, std::string>{"BM_Nbv", "NBV"},
-                                      {"BM_BmMcts10", "BM-MCTS (10 it, the paper's setting)"}}) {
-    if (!grown.contains(family) || std::isnan(grown[family].exponent)) continue;
-    const Growth& g = grown[family];
-    checks.add(label + " stays flat",
-               "growth exponent k < 0.5 (k = " + f(g.exponent, 2) + ", x" + f(g.ratio, 1) + " from " +
-                   std::to_string(g.from) + " to " + std::to_string(g.to) + " clusters)",
-               g.exponent < 0.5 ? 1 : 0, 1);
-  }
-  if (grown.contains("BM_Fuel") && grown.contains("BM_BmMcts10") &&
-      !std::isnan(grown["BM_Fuel"].exponent) && !std::isnan(grown["BM_BmMcts10"].exponent))
-    checks.add("FUEL's decision time grows faster with the clusters than BM-MCTS's (Supp. Fig. 11)",
-               "exponent k of fuel (" + f(grown["BM_Fuel"].exponent, 2) + ") above bm-mcts 10 it's (" +
-                   f(grown["BM_BmMcts10"].exponent, 2) + ")",
-               grown["BM_Fuel"].exponent > grown["BM_BmMcts10"].exponent ? 1 : 0, 1);
-  md << checks.md.str();
   return md.str();
 }
 

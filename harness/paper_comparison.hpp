@@ -16,7 +16,7 @@ namespace tabv::harness {
                                          const std::filesystem::path& report_dir,
                                          const std::string& spec_label);
 
-/// The Markdown comparison for s8.3-compute from bench_planner's Google Benchmark JSON
+/// The Markdown comparison for s8.3-compute (harness/compute_comparison.cpp) from bench_planner's Google Benchmark JSON
 /// (`--benchmark_out_format=json`): decision CPU time against clusters per planner, and the
 /// paper's claims (TSP-2^n explodes, NBV and BM-MCTS stay flat) as checks.
 [[nodiscard]] std::string compute_markdown(const std::filesystem::path& bench_json);
