@@ -14,6 +14,7 @@
 #include "harness/ceiling.hpp"
 #include "harness/child_process.hpp"
 #include "harness/csv.hpp"
+#include "harness/gallery.hpp"
 #include "harness/manifest.hpp"
 #include "harness/paper_comparison.hpp"
 #include "harness/paper_figures.hpp"
@@ -240,6 +241,7 @@ int run_reproduce(const ReproduceOptions& o) {
   if (o.target == "all") {
     fs::create_directories(o.out);
     write_file_atomically(o.out / "index.md", index_markdown(outcomes, o.quick));
+    write_file_atomically(o.out / "gallery.md", gallery_markdown(o.out, reproduce_ids()));
   }
 
   bool all_ran = true;

@@ -12,6 +12,7 @@
 
 #include "harness/atomic_file.hpp"
 #include "harness/experiment_spec.hpp"
+#include "harness/gallery.hpp"
 #include "harness/paper_comparison.hpp"
 #include "harness/summary_row.hpp"
 #include "harness/sweep.hpp"
@@ -356,6 +357,46 @@ TEST(PaperMarkdownTest, FigSevenPhasesComeFromTheTrajectories) {
   EXPECT_TRUE(contains(line_from(md, "| returns home |"), "| holds (")) << md;
   if (contains(md, "fig7e_reward_difference.png"))  // gnuplot drew it
     EXPECT_TRUE(fs::exists(report / "fig7e_reward_difference.png"));
+}
+
+// The gallery (issue 13): per experiment, the paper's claim, paper.md's checks, the report's
+// coverage plot first, and one final.png per budget case (bm-mcts, the first seed).
+TEST(GalleryTest, ShowsThePapersClaimOurChecksAndOurPictures) {
+  TempDir dir;
+  const fs::path exp = dir.path() / "table1-2";
+  fs::create_directories(exp / "report");
+  std::ofstream(exp / "paper.md") << "# table1-2\n\n## Checks\n\n| claim | test | verdict |\n"
+                                     "| a claim | a test | holds (n 5) |\n\n## Ceiling\n\nnot this\n";
+  std::ofstream(exp / "report" / "coverage_x.png") << "png";
+  std::ofstream(exp / "report" / "heatmap_y.png") << "png";
+  std::ofstream(exp / "report" / "zz.png") << "png";
+  std::vector<SummaryRow> rows;
+  for (const char* planner : {"fuel", "bm-mcts"})
+    for (int seed : {2, 1}) {
+      SummaryRow r;
+      r.run_id = std::string(planner) + "_s" + std::to_string(seed);
+      r.scene = "large_two_story";
+      r.planner = planner;
+      r.seed = seed;
+      r.energy_budget = 300;
+      r.time_budget = 400;
+      r.coverage = 0.25;
+      rows.push_back(r);
+      fs::create_directories(exp / "runs" / r.run_id);
+      std::ofstream(exp / "runs" / r.run_id / "final.png") << "png";
+    }
+  write_file_atomically(exp / "summary.csv", summary_csv(rows));
+  const std::string md = gallery_markdown(dir.path(), {"table1-2", "fig7-house"});
+  EXPECT_TRUE(contains(md, "## table1-2")) << md;
+  EXPECT_FALSE(contains(md, "## fig7-house")) << md;  // no folder: left out
+  EXPECT_TRUE(contains(md, "| a claim | a test | holds (n 5) |")) << md;
+  EXPECT_FALSE(contains(md, "not this")) << md;
+  EXPECT_TRUE(contains(md, "(table1-2/report/coverage_x.png)")) << md;
+  EXPECT_TRUE(contains(md, "(table1-2/report/heatmap_y.png)")) << md;
+  EXPECT_FALSE(contains(md, "zz.png")) << md;  // two plots at most
+  EXPECT_TRUE(contains(md, "(table1-2/runs/bm-mcts_s1/final.png)")) << md;
+  EXPECT_FALSE(contains(md, "fuel_s1/final.png")) << md;
+  EXPECT_TRUE(contains(md, "large_two_story, E300/T400, bm-mcts seed 1: coverage 25.0 %")) << md;
 }
 
 TEST(PaperMarkdownTest, ComputeTimeComesFromTheBenchmarksJson) {
