@@ -54,6 +54,14 @@ bool enough(Verdict& v, const ClaimOptions& o) {
   return false;
 }
 
+/// A verdict on samples a and b, its sizes filled in.
+Verdict on(const std::vector<double>& a, const std::vector<double>& b) {
+  Verdict v;
+  v.n_a = a.size();
+  v.n_b = b.size();
+  return v;
+}
+
 /// enough() and decide(), and the reason for each outcome.
 void conclude(Verdict& v, const ClaimOptions& o, const std::string& holds,
               const std::string& fails) {
@@ -96,10 +104,7 @@ std::string Verdict::text(bool with_test) const {
 
 Verdict claim_greater(const std::vector<double>& a, const std::vector<double>& b,
                       double min_effect, const ClaimOptions& o) {
-  Verdict v;
-  v.n_a = a.size();
-  v.n_b = b.size();
-  v.bar = min_effect;
+  Verdict v = on(a, b);
   v.effect = mean(a) - mean(b);
   // Infinite values (a run that never flew has an infinite modality ratio): the medians'
   // difference, and where that is undefined too (both infinite) the ranks alone decide.
@@ -132,10 +137,7 @@ Verdict claim_greater(const std::vector<double>& a, const std::vector<double>& b
 
 Verdict claim_not_less(const std::vector<double>& a, const std::vector<double>& b, double margin,
                        const ClaimOptions& o) {
-  Verdict v;
-  v.n_a = a.size();
-  v.n_b = b.size();
-  v.bar = margin;
+  Verdict v = on(a, b);
   const ShiftTestResult t = welch_greater(a, b, -margin);
   v.test = "non-inferiority (Welch one-sided), margin " + num(margin);
   v.effect = mean(a) - mean(b);
@@ -148,10 +150,7 @@ Verdict claim_not_less(const std::vector<double>& a, const std::vector<double>& 
 
 Verdict claim_equivalent(const std::vector<double>& a, const std::vector<double>& b, double margin,
                          const ClaimOptions& o) {
-  Verdict v;
-  v.n_a = a.size();
-  v.n_b = b.size();
-  v.bar = margin;
+  Verdict v = on(a, b);
   const ShiftTestResult lower = welch_greater(a, b, -margin);  // a - b > -margin
   const ShiftTestResult upper = welch_greater(b, a, -margin);  // a - b < +margin
   v.test = "equivalence (TOST, Welch), margin " + num(margin);
@@ -167,7 +166,6 @@ Verdict claim_level(const std::vector<double>& a, double target, double toleranc
                     std::optional<double> ceiling, const ClaimOptions& o) {
   Verdict v;
   v.n_a = a.size();
-  v.bar = tolerance;
   double aim = target;
   v.target = "paper " + num(target);
   if (ceiling && target > *ceiling) {

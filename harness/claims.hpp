@@ -35,9 +35,8 @@ struct Verdict {
   /// the claim does not hold.
   double p_against = 1;
   std::string reason;       ///< why this outcome, in words
-  /// The bar the claim was tested against (min effect, margin, tolerance) and, for levels,
-  /// what the target was ("paper 94.6" or "ceiling 0.703 (paper 94.6 exceeds it)").
-  double bar = 0;
+  /// For levels, what the target was ("paper 94.6" or "ceiling 0.703 (paper 94.6 exceeds
+  /// it)"); the bar a claim is tested against is in `test`.
   std::string target;
   /// How holm() re-derives the outcome: p-based claims hold when p_adjusted < alpha and the
   /// effect clears its bar (effect_ok); claim_all's are not p-based; too_few marks a verdict

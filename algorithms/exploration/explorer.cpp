@@ -383,15 +383,21 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
       budget = reserved(true);
       d = planner_->decide(state, budget);
     }
-    // The conservative estimate says go home; the real way home may still leave time to
-    // explore (ReturnOptions::plan_before_return): decide again with it.
-    // Both budget returns: the robot's own way home no longer fits the estimate (budget_return),
-    // or every group's does (no_valid_node, eq. (9)); with the real way home planned and the
-    // exact rule below guarding it, the groups are priced without the safety factor too.
+    // The real way home from here, planned at most once per try (it serves the retry below and
+    // the return rule after it; the robot's state is the same for both).
+    std::optional<std::optional<std::pair<double, double>>> planned;
+    const auto planned_slack = [&]() -> const std::optional<std::pair<double, double>>& {
+      if (!planned) planned = planned_home_slack(robot);
+      return *planned;
+    };
+    // The conservative estimate says go home, because the robot's own way home no longer fits
+    // it (budget_return) or every group's does (no_valid_node, eq. (9)); the real way home may
+    // still leave time to explore (ReturnOptions::plan_before_return): decide again with it,
+    // and, the exact rule below guarding it, the groups priced without the safety factor.
     if (options_.ret.plan_before_return && traits_.budget_aware &&
         d.kind == DecisionKind::kReturnHome &&
         (d.reason == DecisionReason::kBudgetReturn || d.reason == DecisionReason::kNoValidNode)) {
-      if (const auto exact = planned_home_slack(robot); exact && exact->first > 0.0 && exact->second > 0.0) {
+      if (const auto& exact = planned_slack(); exact && exact->first > 0.0 && exact->second > 0.0) {
         // As the planner compares it with `budget` (the reserve already held back), the way
         // home that leaves exactly the planned slack: it returns when the real way home with
         // its margins no longer fits, as the rule below does.
@@ -422,7 +428,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     const auto t_home = Clock::now();
     const double window = options_.ret.exact_home_window_s;
     if (traits_.budget_aware && d.is_goto() && (slack_s < window || slack_e < window * p_air)) {
-      if (const auto exact = planned_home_slack(robot)) {
+      if (const auto& exact = planned_slack()) {
         slack_s = std::min(slack_s, exact->first);
         slack_e = std::min(slack_e, exact->second);
         if (exact->first <= 0.0 || exact->second <= 0.0) {
