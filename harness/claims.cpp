@@ -94,6 +94,8 @@ std::string Verdict::text(bool with_test) const {
   s.append("n ").append(std::to_string(n_a));
   if (n_b) s.append("/").append(std::to_string(n_b));
   if (p_based) {
+    if (!statistic_name.empty())
+      s.append("; ").append(statistic_name).append(" ").append(num(statistic, "%.2f"));
     s.append("; effect ").append(num(effect, "%+.3f")).append("; p ").append(num(p_value));
     if (p_adjusted != p_value) s.append(", Holm ").append(num(p_adjusted));
   }
@@ -117,6 +119,7 @@ Verdict claim_greater(const std::vector<double>& a, const std::vector<double>& b
   v.test = std::string("Mann-Whitney U one-sided") + (mw.exact ? " (exact)" : " (normal)") +
            ", min effect " + num(min_effect);
   v.statistic = mw.u;
+  v.statistic_name = "U";
   v.p_value = v.p_adjusted = mw.p_value;
   v.effect_ok = ranks_only || v.effect >= min_effect;
   // Against: the difference is below the minimum effect (Welch: b + min_effect > a).
@@ -142,6 +145,7 @@ Verdict claim_not_less(const std::vector<double>& a, const std::vector<double>& 
   v.test = "non-inferiority (Welch one-sided), margin " + num(margin);
   v.effect = mean(a) - mean(b);
   v.statistic = t.t;
+  v.statistic_name = "t";
   v.p_value = v.p_adjusted = t.p_value;
   v.p_against = welch_greater(b, a, margin).p_value;  // b above a by more than the margin
   conclude(v, o, "not lower by more than " + num(margin), "lower by more than " + num(margin));
@@ -156,6 +160,7 @@ Verdict claim_equivalent(const std::vector<double>& a, const std::vector<double>
   v.test = "equivalence (TOST, Welch), margin " + num(margin);
   v.effect = mean(a) - mean(b);
   v.statistic = lower.p_value > upper.p_value ? lower.t : upper.t;
+  v.statistic_name = "t";
   v.p_value = v.p_adjusted = std::max(lower.p_value, upper.p_value);
   v.p_against = std::min(welch_greater(a, b, margin).p_value, welch_greater(b, a, margin).p_value);
   conclude(v, o, "within +-" + num(margin), "apart by more than " + num(margin));
@@ -182,6 +187,7 @@ Verdict claim_level(const std::vector<double>& a, double target, double toleranc
   v.test = "level (one-sample TOST) against the " + v.target + ", tolerance " + num(tolerance);
   v.effect = mean(a) - aim;
   v.statistic = above.p_value > below.p_value ? above.t : below.t;
+  v.statistic_name = "t";
   v.p_value = v.p_adjusted = std::max(above.p_value, below.p_value);
   v.p_against = std::min(one_sample_greater(shifted, tolerance).p_value,
                          one_sample_greater(negated, tolerance).p_value);

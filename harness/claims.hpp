@@ -28,6 +28,7 @@ struct Verdict {
   std::string test;         ///< "Mann-Whitney U one-sided (exact)", "TOST (Welch)", ...
   std::size_t n_a = 0, n_b = 0;
   double statistic = 0;     ///< U, t, or the TOST's larger p's t
+  std::string statistic_name;  ///< "U" or "t" (printed beside its value); empty: none
   double effect = 0;        ///< mean(a) - mean(b), or mean - target for a level
   double p_value = 1;       ///< the test's own p
   double p_adjusted = 1;    ///< after holm() (= p_value before)
@@ -43,8 +44,8 @@ struct Verdict {
   /// that stays inconclusive whatever the p.
   bool p_based = true, effect_ok = true, too_few = false;
 
-  /// "holds" / "does not hold" / "inconclusive", then "(<test>; n 5/5; effect +0.120; p
-  /// 0.004): reason" (without the test's name where a table has a column for it).
+  /// "holds" / "does not hold" / "inconclusive", then "(<test>; n 5/5; U 23.0; effect +0.120;
+  /// p 0.004): reason" (without the test's name where a table has a column for it).
   [[nodiscard]] std::string text(bool with_test = true) const;
 };
 

@@ -4,7 +4,9 @@
 // voxel counts as observed once the map cell holding its centre is known (free or occupied).
 // Incremental: each map update's changed cells add their weight once.
 
+#include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "algorithms/map/occupancy_grid.hpp"
@@ -30,5 +32,20 @@ class CoverageMeter {
   std::int64_t observed_ = 0;
   std::int64_t total_ = 0;
 };
+
+/// The explorable truth voxels whose centres lie in a box, and how many of them are observed
+/// (the same rule as CoverageMeter: the map cell holding the centre is known).
+struct RegionCount {
+  std::int64_t explorable = 0;
+  std::int64_t observed = 0;
+};
+[[nodiscard]] RegionCount region_count(const scenarios::GroundTruth& truth,
+                                       const algorithms::OccupancyGrid& map,
+                                       const Eigen::AlignedBox3d& box);
+
+/// The observed share over several boxes together; nullopt when they hold no explorable voxel.
+[[nodiscard]] std::optional<double> region_coverage(const scenarios::GroundTruth& truth,
+                                                    const algorithms::OccupancyGrid& map,
+                                                    const std::vector<Eigen::AlignedBox3d>& boxes);
 
 }  // namespace tabv::harness

@@ -267,6 +267,8 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
   r.energy_budget = p.energy;
   r.time_budget = p.time;
   r.coverage = coverage.coverage();
+  result.elevated_coverage =
+      region_coverage(truth, explorer.stack().map(), scene.elevated_regions);
   r.energy_used = m.energy_used - at_start.energy_used;
   r.ground_time = m.ground_time_s - at_start.ground_time_s;
   r.air_time = m.air_time_s - at_start.air_time_s;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,9 @@ struct EpisodeResult {
   std::vector<vehicle::Modality> path_modes;
   EpisodeStageTimes stages;
   EpisodeMotionMetrics motion;
+  /// The observed share of the scene's elevated regions (Scene::elevated_regions) at the end;
+  /// nullopt for a scene without any.
+  std::optional<double> elevated_coverage;
 };
 
 /// Runs one episode. Bad input (unknown scene, planner, sensor, engine; bad budgets) throws

@@ -296,8 +296,9 @@ void fig8_budgets(std::ostringstream& md, const std::vector<CellView>& all,
         const auto lo = vary_time ? runs(fixed, xs[i - 1], v) : runs(xs[i - 1], fixed, v);
         const auto hi = vary_time ? runs(fixed, xs[i], v) : runs(xs[i], fixed, v);
         if (lo.empty() && hi.empty()) continue;
-        const std::string label = (vary_time ? "E" : "T") + f(fixed, 0) + ": " +
-                                  (vary_time ? "T" : "E") + f(xs[i - 1], 0) + " -> " + f(xs[i], 0);
+        std::string label(vary_time ? "E" : "T");  // appended: GCC 12 misreads a + chain
+        label.append(f(fixed, 0)).append(": ").append(vary_time ? "T" : "E");
+        label.append(f(xs[i - 1], 0)).append(" -> ").append(f(xs[i], 0));
         const auto saturated = [](const std::vector<double>& x) {
           return !x.empty() && std::all_of(x.begin(), x.end(), [](double y) { return std::isinf(y); });
         };
@@ -507,10 +508,16 @@ void fig7_house(std::ostringstream& md, const std::vector<SummaryRow>& rows,
   md << checks.markdown();
 }
 
-void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) {
+// Supp. 8.3's "covered": the elevated region observed to this share at the end (metrics.csv
+// elevated_coverage). Our choice: the paper marks 92.1% and up as "almost covered" and
+// 66.4% as not; 0.9 sits below the lowest mark it gives.
+constexpr double kElevatedCovered = 0.9;
+
+void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows,
+                   const fs::path& report_dir) {
   md << "\n## Supp. 8.3: NBV vs TSP-2^n vs BM-MCTS\n\n| planner | runs ok | returned home | exits "
-        "| "
-        "coverage % | E remaining | T remaining s |\n|---|---|---|---|---|---|---|\n";
+        "| coverage % | elevated region % | E remaining | T remaining s |\n"
+        "|---|---|---|---|---|---|---|---|\n";
   auto of = [&](const std::string& planner) {
     return ok_rows(rows, [&](const SummaryRow& r) { return r.planner == planner; });
   };
@@ -520,12 +527,22 @@ void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) 
     for (const auto* r : v) s += r->*field;
     return s / static_cast<double>(v.size());
   };
+  // The elevated region's observed share per run (metrics.csv in the sweep folder).
+  const fs::path runs_dir = report_dir.parent_path() / "runs";
+  auto elevated = [&](const SummaryRow& r) { return run_metric(runs_dir / r.run_id, "elevated_coverage"); };
+  auto mean_elevated = [&](const std::vector<const SummaryRow*>& v) {
+    double s = 0;
+    int n = 0;
+    for (const auto* r : v)
+      if (const auto e = elevated(*r)) s += *e, ++n;
+    return n ? s / n : kNaN;
+  };
   for (const char* planner : {"nbv", "tsp", "bm-mcts"}) {
     const auto v = of(planner);
     int home = 0;
     for (const auto* r : v) home += r->returned_home;
     md << "| " << planner << " | " << v.size() << " | " << home << " | " << exit_reasons(v) << " | "
-       << f(100 * mean(v, &SummaryRow::coverage)) << " | "
+       << f(100 * mean(v, &SummaryRow::coverage)) << " | " << f(100 * mean_elevated(v)) << " | "
        << f(mean(v, &SummaryRow::energy_remaining)) << " | "
        << f(mean(v, &SummaryRow::time_remaining)) << " |\n";
   }
@@ -544,8 +561,17 @@ void s8_3_decision(std::ostringstream& md, const std::vector<SummaryRow>& rows) 
       short_of_energy, static_cast<int>(nbv.size()));
   for (const char* planner : {"tsp", "bm-mcts"}) {
     const auto v = of(planner);
-    int finished = 0;
-    for (const auto* r : v) finished += r->exit_reason == "no_clusters" && r->returned_home;
+    int covered = 0, finished = 0;
+    for (const auto* r : v) {
+      const auto e = elevated(*r);
+      covered += e && *e >= kElevatedCovered && r->returned_home;
+      finished += r->exit_reason == "no_clusters" && r->returned_home;
+    }
+    std::string how = "runs home with at least ";  // appended: GCC 12 misreads a + chain
+    how.append(f(100 * kElevatedCovered, 0))
+        .append("% of the elevated region observed (metrics.csv elevated_coverage)");
+    checks.add(std::string(planner) + " covers the elevated region and gets home", how, covered,
+               static_cast<int>(v.size()));
     checks.add(std::string(planner) + " finishes", "runs with exit no_clusters and home", finished,
                static_cast<int>(v.size()));
   }
@@ -586,7 +612,7 @@ std::string paper_markdown(const std::string& id, const fs::path& report_dir,
   else if (id == "fig7-house")
     fig7_house(md, rows, report_dir);
   else if (id == "s8.3-decision")
-    s8_3_decision(md, rows);
+    s8_3_decision(md, rows, report_dir);
   else
     throw std::invalid_argument("paper_markdown: no comparison for experiment '" + id + "'");
   md << ceiling_markdown(report_dir);

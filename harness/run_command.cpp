@@ -75,7 +75,8 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
 // (a planner goto that leaves the previous goal while it is still > 1 m away, for one > 2 m
 // away), the median time between decisions, rolling speed (while moving; over drives of 3 m or
 // more, from start to stop), turning in place, and the share of exploring time whose 2 s
-// windows observed under 0.5 m^3 of new explorable space (EpisodeMotionMetrics).
+// windows observed under 0.5 m^3 of new explorable space (EpisodeMotionMetrics), and, for a
+// scene with elevated regions, the share of them observed (elevated_coverage).
 std::string metrics_csv(const EpisodeResult& r) {
   int gotos = 0, changes = 0, abandoned = 0;  // changes: gotos after the first
   const Eigen::Vector3d* previous_goal = nullptr;
@@ -97,7 +98,7 @@ std::string metrics_csv(const EpisodeResult& r) {
   std::sort(intervals.begin(), intervals.end());
   const auto& m = r.motion;
   const double ground = r.summary.ground_time;
-  const std::vector<std::pair<const char*, double>> rows = {
+  std::vector<std::pair<const char*, double>> rows = {
       {"goto_decisions", static_cast<double>(gotos)},
       {"goal_abandon_rate", changes ? static_cast<double>(abandoned) / changes : 0.0},
       {"median_decision_interval_s", intervals.empty() ? 0.0 : intervals[intervals.size() / 2]},
@@ -109,13 +110,15 @@ std::string metrics_csv(const EpisodeResult& r) {
       {"ground_turn_in_place_share", ground > 0 ? m.ground_turn_s / ground : 0.0},
       {"exploring_s", m.exploring_s},
       {"low_gain_share", m.exploring_s > 0 ? m.low_gain_s / m.exploring_s : 0.0}};
+  // Supp. 8.3's "covers the elevated region": only for scenes that have one.
+  if (r.elevated_coverage) rows.emplace_back("elevated_coverage", *r.elevated_coverage);
   std::string s = "metric,value\n";
   for (const auto& [name, v] : rows) s += csv_line({name, csv_number(v)}) + "\n";
   return s;
 }
 
 std::string stages_csv(const EpisodeStageTimes& t, double wall_s) {
-  const std::vector<std::pair<const char*, double>> rows = {{"scene", t.scene_s},
+  std::vector<std::pair<const char*, double>> rows = {{"scene", t.scene_s},
                                                             {"sensing", t.sensing_s},
                                                             {"map", t.stack.map_s},
                                                             {"frontiers", t.stack.frontiers_s},

@@ -28,6 +28,20 @@ std::optional<double> farthest_from_start(const fs::path& run_dir) {
   }
 }
 
+std::optional<double> run_metric(const fs::path& run_dir, const std::string& metric) {
+  const fs::path file = run_dir / "metrics.csv";
+  if (!fs::exists(file)) return std::nullopt;
+  try {
+    const CsvTable t = parse_csv(read_text(file));
+    const int name = t.column("metric"), value = t.column("value");
+    if (name < 0 || value < 0) return std::nullopt;
+    for (const auto& r : t.rows)
+      if (r[name] == metric) return std::stod(r[value]);
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
 std::optional<std::vector<Phase>> phases_of(const fs::path& run_dir) {
   const fs::path file = run_dir / "trajectory.csv";
   if (!fs::exists(file)) return std::nullopt;

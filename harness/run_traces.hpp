@@ -1,7 +1,8 @@
 #pragma once
 // What paper.md reads from a run's own files beside its summary (issue 13): how far the robot
 // went (s6-extreme: did it leave home?) and its phases, the stretches flown and rolled
-// (fig7-house against the paper's fly, roll, fly, roll, fly), from trajectory.csv.
+// (fig7-house against the paper's fly, roll, fly, roll, fly), from trajectory.csv; one metric
+// of metrics.csv (s8.3-decision: elevated_coverage).
 
 #include <filesystem>
 #include <optional>
@@ -13,6 +14,10 @@ namespace tabv::harness {
 /// The farthest the run's trajectory.csv went (xy) from its first sample, m; nullopt without
 /// a readable trajectory.
 [[nodiscard]] std::optional<double> farthest_from_start(const std::filesystem::path& run_dir);
+
+/// The value of `metric` in the run's metrics.csv; nullopt without the file or the row.
+[[nodiscard]] std::optional<double> run_metric(const std::filesystem::path& run_dir,
+                                               const std::string& metric);
 
 /// A stretch in one modality: consecutive trajectory samples with the same `mode` (air or
 /// ground), from its first sample to the first sample of the next stretch.

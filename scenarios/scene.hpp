@@ -2,6 +2,7 @@
 // A built scene: what a spec (TOML, or an imported OBJ) becomes for one seed.
 // The world (Bullet, OSMesa) and the ground truth are derived from `mesh`.
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -22,6 +23,10 @@ struct Scene {
   /// the planner off; budgets start when it ends. Empty for most scenes.
   std::vector<Eigen::Vector3d> preset_path;
   bool preset_aerial = true;   ///< modality of the preset path
+  /// The air above each [[elevated]] region of the spec (Supp. 8.3's elevated region): its
+  /// footprint from the raised floor up to its storey's ceiling. metrics.csv reports how much
+  /// of it a run observed (elevated_coverage).
+  std::vector<Eigen::AlignedBox3d> elevated_regions;
 
   [[nodiscard]] Eigen::AlignedBox3d bounds() const { return mesh.bounds(); }
 };

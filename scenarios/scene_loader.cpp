@@ -119,6 +119,12 @@ Scene load_scene(const std::string& scene, std::uint64_t seed) {
   out.floors = spec.floor_count();
   out.preset_path = spec.preset_path;
   out.preset_aerial = spec.preset_aerial;
+  for (const ElevatedSpec& e : spec.elevated) {
+    const FloorSpec& storey = spec.floors[e.floor];
+    out.elevated_regions.emplace_back(
+        Eigen::Vector3d(e.area.min.x(), e.area.min.y(), storey.z_m + e.height_m),
+        Eigen::Vector3d(e.area.max.x(), e.area.max.y(), storey.ceiling_z()));
+  }
   if (spec.mesh) {
     out.mesh = read_obj(*spec.mesh);
     // Zero-area faces carry no geometry; dropping them keeps "no degenerate faces" true.

@@ -22,6 +22,13 @@ TEST(ClaimsTest, AClearOrderingHoldsWithItsExactPAndEffect) {
   EXPECT_NEAR(v.effect, 0.20, 1e-12);
   EXPECT_EQ(v.n_a, 5u);
   EXPECT_NE(v.text().find("holds"), std::string::npos);
+  // The statistic is printed beside its value: all 25 pairs have a above b.
+  EXPECT_EQ(v.statistic_name, "U");
+  EXPECT_NEAR(v.statistic, 25.0, 1e-12);
+  EXPECT_NE(v.text().find("; U 25.00;"), std::string::npos) << v.text();
+  const Verdict t = claim_not_less(kHigh, kLow, 0.05);
+  EXPECT_EQ(t.statistic_name, "t");
+  EXPECT_NE(t.text().find("; t "), std::string::npos) << t.text();
 }
 
 TEST(ClaimsTest, AnOrderingBelowItsMinimumEffectOrReversedDoesNotHold) {
