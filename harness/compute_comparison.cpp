@@ -51,7 +51,9 @@ std::string compute_markdown(const fs::path& bench_json) {
       {"BM_BmMcts1000", "bm-mcts 1000 it"},
       {"BM_Nbv", "nbv"},
       {"BM_Fuel", "fuel"},
-      {"BM_Tsp", "tsp (2^n)"}};
+      {"BM_Tsp", "tsp (2^n)"},
+      {"BM_BmMcts10Map", "bm-mcts 10 it, house map"},
+      {"BM_FuelMap", "fuel (FUEL's pairwise search), house map"}};
   std::ostringstream md;
   md << "# s8.3-compute: the paper's figures next to ours\n\n"
      << "**Paper** (PARAMETERS.md): " << paper_claim("s8.3-compute") << "\n\n"
@@ -130,12 +132,22 @@ std::string compute_markdown(const fs::path& bench_json) {
                    " from " + std::to_string(g.from) + " to " + std::to_string(g.to) + " clusters)",
                g.exponent < 0.5 ? 1 : 0, 1);
   }
-  if (grown.contains("BM_Fuel") && grown.contains("BM_BmMcts10") &&
-      !std::isnan(grown["BM_Fuel"].exponent) && !std::isnan(grown["BM_BmMcts10"].exponent))
+  // Supp. Fig. 11: FUEL's cost matrix and tour against BM-MCTS's whole search. On the house
+  // map (the *Map families: FUEL's map search between every pair of viewpoints, each system's
+  // own caches, 3 new clusters per decision) where it was measured; the synthetic instances'
+  // straight-line lengths leave FUEL without its searches.
+  const bool on_map = grown.contains("BM_FuelMap") && grown.contains("BM_BmMcts10Map");
+  const std::string fuel = on_map ? "BM_FuelMap" : "BM_Fuel";
+  const std::string ours = on_map ? "BM_BmMcts10Map" : "BM_BmMcts10";
+  if (grown.contains(fuel) && grown.contains(ours) && !std::isnan(grown[fuel].exponent) &&
+      !std::isnan(grown[ours].exponent)) {
+    std::string how = on_map ? "house map, " : "synthetic instances (no map search), ";
+    how.append("exponent k of fuel (").append(f(grown[fuel].exponent, 2));
+    how.append(", x").append(f(grown[fuel].ratio, 1)).append(") above bm-mcts 10 it's (");
+    how.append(f(grown[ours].exponent, 2)).append(", x").append(f(grown[ours].ratio, 1)).append(")");
     checks.add("FUEL's decision time grows faster with the clusters than BM-MCTS's (Supp. Fig. 11)",
-               "exponent k of fuel (" + f(grown["BM_Fuel"].exponent, 2) +
-                   ") above bm-mcts 10 it's (" + f(grown["BM_BmMcts10"].exponent, 2) + ")",
-               grown["BM_Fuel"].exponent > grown["BM_BmMcts10"].exponent ? 1 : 0, 1);
+               how, grown[fuel].exponent > grown[ours].exponent ? 1 : 0, 1);
+  }
   md << checks.markdown();
   return md.str();
 }

@@ -67,7 +67,7 @@ Outcome run_compute(const ReproduceOptions& o) {
   const fs::path json = dir / "bench_planner.json";
   std::vector<std::string> argv = {bench.string(), "--benchmark_out=" + json.string(),
                                    "--benchmark_out_format=json"};
-  if (o.quick) argv.emplace_back("--benchmark_filter=BM_(BmMcts10|Nbv|Fuel|Tsp)/");
+  if (o.quick) argv.emplace_back("--benchmark_filter=BM_(BmMcts10|Nbv|Fuel|Tsp|BmMcts10Map|FuelMap)/");
   ChildProcess child(argv, dir / "bench_planner.log", {.wall_s = 3600, .memory_mb = 0});
   const auto outcome = child.wait();
   if (!outcome.ok() || !fs::exists(json)) {

@@ -63,6 +63,14 @@ class PathEstimator {
     return length(a, b, m);
   }
 
+  /// FUEL's pairwise search (lattice_astar.hpp): the length FUEL's cost matrix would hold for
+  /// a flight from `a` to `b`, a search on the map itself; its failures report a large fixed
+  /// length. The default, for estimators without a map, asks length(a, b, kAerial).
+  [[nodiscard]] virtual double lattice_length(const Eigen::Vector3d& a,
+                                              const Eigen::Vector3d& b) const {
+    return length(a, b, CostModality::kAerial);
+  }
+
   /// The conservative way home from `from`: the topo-graph path to the home station, each
   /// stretch in the modality recorded there (Supp. 4 ii).
   [[nodiscard]] virtual ReturnLegs return_home(const Eigen::Vector3d& from) const = 0;

@@ -26,11 +26,12 @@ struct ReplanOptions {
   /// large_two_story. Chosen: 2 s, with BmMctsOptions::goal_keep_margin 0.5; measured together
   /// in the README's chosen parameters (issue 12, 5 seeds per cell).
   double goal_covered_min_s = 2.0;
-  /// The same for a planner that follows a global tour (PlannerTraits::tour_follower: fuel).
-  /// Chosen: 0 s, as before. FUEL's own 0.5 s measured worse here (large_two_story E800/T100:
-  /// 0.597 against 0.649 at 0 s, 5 seeds; fuel is deterministic over planner seeds), and 2 s
-  /// cost it 0.11-0.12 (2026-12-16): a tour recomputed each time needs no goal memory.
-  double tour_goal_covered_min_s = 0.0;
+  /// The same for a planner that follows a global tour (PlannerTraits::tour_follower: fuel):
+  /// FUEL's own FSM value (exploration_fsm replan_thresh2 = 0.5 s: a covered frontier
+  /// triggers a replan only 0.5 s after the last one). With FUEL's pairwise search
+  /// (FuelOptions::pairwise_search) it also covers more than 0 s (large_two_story E800/T100:
+  /// 0.603 against 0.585; fuel is deterministic over planner seeds) in half the decisions.
+  double tour_goal_covered_min_s = 0.5;
   /// iii) "a predefined time interval" (not given): replan at least this often, sim s
   /// (chosen: 3 s, a few decisions per room at v_A = 1 m/s).
   double interval_s = 3.0;
@@ -56,7 +57,7 @@ struct ReplanOptions {
   void visit(Visitor&& v) {
     v("goal_covered_fraction", goal_covered_fraction, "Supp. 4 i (\"more than half\")");
     v("goal_covered_min_s", goal_covered_min_s, "chosen (issue 12; not in the paper): trigger i) only after this, s");
-    v("tour_goal_covered_min_s", tour_goal_covered_min_s, "chosen: the same for fuel (a global tour), s");
+    v("tour_goal_covered_min_s", tour_goal_covered_min_s, "FUEL's replan_thresh2: the same for fuel (a global tour), s");
     v("interval_s", interval_s, "Supp. 4 iii (interval not given; chosen 3 s)");
     v("retry_interval_s", retry_interval_s, "chosen: retry after a decision without trajectory");
     v("divergence_m", divergence_m, "chosen: replan when tracking diverges (issue 5)");

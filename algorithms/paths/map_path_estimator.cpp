@@ -25,6 +25,7 @@ void PathEstimateOptions::validate() const {
     throw std::invalid_argument("PathEstimateOptions.dis_thres_m = " + std::to_string(dis_thres_m) +
                                 ": must be >= 0");
   voxel.validate();
+  lattice.validate();
 }
 
 MapPathEstimator::MapPathEstimator(const InflatedViews& views, const TopoGraph& graph,
@@ -34,6 +35,7 @@ MapPathEstimator::MapPathEstimator(const InflatedViews& views, const TopoGraph& 
   if (&graph.grid() != &views.grid())
     throw std::invalid_argument("MapPathEstimator: the topo-graph belongs to another grid");
   voxel_ = std::make_unique<VoxelAstar>(views_, options_.voxel);
+  lattice_ = std::make_unique<LatticeAstar>(views_, options_.lattice);
   blocks_ = (views_.grid().dims().array() + kBlockCells - 1) / kBlockCells;
   block_changed_.assign(static_cast<std::size_t>(blocks_.prod()), 0);
 }
@@ -76,6 +78,10 @@ PathEstimate MapPathEstimator::estimate(const Eigen::Vector3d& a, const Eigen::V
   out.length_m = kInfeasibleLength;
   out.stage = EstimateStage::kInfeasible;
   return out;
+}
+
+double MapPathEstimator::lattice_length(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  return lattice_->search(a, b).length_m;
 }
 
 PathEstimate MapPathEstimator::stage_i(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

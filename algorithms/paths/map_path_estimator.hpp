@@ -43,6 +43,7 @@
 #include "algorithms/graph/topo_astar.hpp"
 #include "algorithms/graph/topo_graph.hpp"
 #include "algorithms/inflation/inflated_views.hpp"
+#include "algorithms/paths/lattice_astar.hpp"
 #include "algorithms/paths/voxel_astar.hpp"
 
 namespace tabv::algorithms {
@@ -52,6 +53,7 @@ struct PathEstimateOptions {
   /// (not given; 5 m: a few sensor ranges' worth of local detail).
   double dis_thres_m = 5.0;
   VoxelSearchOptions voxel;                        ///< stage i) budget and box
+  LatticeSearchOptions lattice;                    ///< FUEL's pairwise search (fuel only)
   Eigen::Vector3d home = Eigen::Vector3d::Zero();  ///< the home station p_H, m
 
   /// Throws std::invalid_argument naming the first bad field.
@@ -62,6 +64,7 @@ struct PathEstimateOptions {
   void visit(Visitor&& v) {
     v("dis_thres_m", dis_thres_m, "Supp. 3.2 dis_thres (not given; chosen 5 m)");
     v("voxel", voxel, "Supp. 3.2 stage i): the voxel search");
+    v("lattice", lattice, "FUEL's pairwise search for the fuel baseline's cost matrix");
   }
 };
 
@@ -96,6 +99,10 @@ class MapPathEstimator final : public PathEstimator {
   [[nodiscard]] double group_length(int cluster_a, const Eigen::Vector3d& a, int cluster_b,
                                     const Eigen::Vector3d& b, CostModality m) const override;
   [[nodiscard]] ReturnLegs return_home(const Eigen::Vector3d& from) const override;
+  /// FUEL's search (LatticeAstar) on the aerial view; uncached: FUEL keeps its costs per
+  /// frontier pair, and so does its planner (fuel_planner.hpp).
+  [[nodiscard]] double lattice_length(const Eigen::Vector3d& a,
+                                      const Eigen::Vector3d& b) const override;
 
   /// length() with the stage that answered (uncached).
   [[nodiscard]] PathEstimate estimate(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -164,6 +171,7 @@ class MapPathEstimator final : public PathEstimator {
   const TopoGraph& graph_;
   PathEstimateOptions options_;
   std::unique_ptr<VoxelAstar> voxel_;  ///< mutable scratch (const queries)
+  std::unique_ptr<LatticeAstar> lattice_;  ///< mutable scratch (const queries)
   mutable std::unordered_map<CacheKey, CacheEntry, CacheKeyHash> cache_;
   mutable std::int64_t cache_hits_ = 0;
   mutable std::unordered_multimap<std::size_t, StageI> stage_i_;

@@ -1,5 +1,6 @@
 #include "algorithms/planner/fuel_planner.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -40,9 +41,29 @@ Decision FuelPlanner::decide(const ExplorationState& state, const Budget& remain
   for (int c = 0; c < static_cast<int>(candidates.size()); ++c)
     members[candidates[c].group].push_back(c);
   auto rep = [&](int i) { return candidates[members[active[i]].front()].viewpoint->pose(); };
+  const CostModel& model = ctx.model();
+  // FUEL's computeCost over its searchPath (or the estimator's length, pairwise_search off).
   auto time = [&](const ViewPose& a, const ViewPose& b) {
-    return ctx.move(a, b, CostModality::kAerial).time_s;
+    if (!options_.pairwise_search) return ctx.move(a, b, CostModality::kAerial).time_s;
+    return model.time_s(state.paths->lattice_length(a.position, b.position),
+                        ctx.turn(a.yaw_rad, b.yaw_rad), CostModality::kAerial);
   };
+  auto between = [&](int i, int j) {
+    if (!options_.pairwise_search) return time(rep(i), rep(j));
+    const ViewPose pi = rep(i), pj = rep(j);
+    const double length = pair_length(state.groups[active[i]].cluster_id, pi.position,
+                                      state.groups[active[j]].cluster_id, pj.position, state);
+    return model.time_s(length, ctx.turn(pi.yaw_rad, pj.yaw_rad), CostModality::kAerial);
+  };
+  if (options_.pairwise_search) {  // FUEL drops the cost lists of removed frontiers
+    std::vector<int> present;
+    for (const ViewpointGroup& g : state.groups) present.push_back(g.cluster_id);
+    std::sort(present.begin(), present.end());
+    std::erase_if(pair_lengths_, [&](const auto& e) {
+      return !std::binary_search(present.begin(), present.end(), std::get<0>(e.first)) ||
+             !std::binary_search(present.begin(), present.end(), std::get<1>(e.first));
+    });
+  }
 
   // Global tour: open (home costs 0), minimising time.
   GuidanceCosts costs;
@@ -53,7 +74,7 @@ Decision FuelPlanner::decide(const ExplorationState& state, const Budget& remain
   for (int i = 0; i < n; ++i) {
     start_to[i] = time(state.robot, rep(i));
     for (int j = i + 1; j < n; ++j) {
-      const double t = time(rep(i), rep(j));
+      const double t = between(i, j);
       costs.between[i * n + j] = t;
       costs.between[j * n + i] = t;
     }
@@ -132,6 +153,20 @@ Decision FuelPlanner::decide(const ExplorationState& state, const Budget& remain
     at = candidates[c].viewpoint->pose();
   }
   return d;
+}
+
+double FuelPlanner::pair_length(int cluster_a, const Eigen::Vector3d& a, int cluster_b,
+                                const Eigen::Vector3d& b, const ExplorationState& state) {
+  // One entry per unordered pair: the smaller cluster id first (its point with it).
+  const bool swap = cluster_b < cluster_a;
+  const Eigen::Vector3d& p = swap ? b : a;
+  const Eigen::Vector3d& q = swap ? a : b;
+  const PairKey key{swap ? cluster_b : cluster_a, swap ? cluster_a : cluster_b,
+                    p.x(), p.y(), p.z(), q.x(), q.y(), q.z()};
+  if (const auto it = pair_lengths_.find(key); it != pair_lengths_.end()) return it->second;
+  const double length = state.paths->lattice_length(p, q);
+  pair_lengths_.emplace(key, length);
+  return length;
 }
 
 }  // namespace tabv::algorithms

@@ -49,5 +49,53 @@ TEST(FuelPlannerTest, IgnoresTheBudgetAndTerrestrialViewpoints) {
   EXPECT_EQ(none.reason, DecisionReason::kNoClusters);
 }
 
+/// Straight-line lengths, except FUEL's search (lattice_length), which it counts and which
+/// sees a detour of +10 m on every pair touching cluster 3's viewpoint at x = 1.
+class CountingLattice final : public PathEstimator {
+ public:
+  [[nodiscard]] double length(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                              CostModality m) const override {
+    return straight.length(a, b, m);
+  }
+  [[nodiscard]] ReturnLegs return_home(const Eigen::Vector3d& from) const override {
+    return straight.return_home(from);
+  }
+  [[nodiscard]] double lattice_length(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override {
+    ++calls;
+    const bool detour = std::abs(a.x() - 1.0) < 1e-9 || std::abs(b.x() - 1.0) < 1e-9;
+    return (a - b).norm() + (detour ? 10.0 : 0.0);
+  }
+  EuclideanPathEstimator straight;
+  mutable int calls = 0;
+};
+
+TEST(FuelPlannerTest, PricesTheTourByItsOwnSearchOncePerClusterPairAsFuelKeepsItsCostLists) {
+  // In straight lines the tour from the origin is 3, 1, 2 (3 at (1, 1) is nearest); FUEL's
+  // search finds 3 10 m further from everything: it comes last.
+  const std::vector<ViewpointGroup> groups = {
+      group(3, {aerial(1, 1, 1, 50)}, {}), group(1, {aerial(3, 0, 1, 50)}, {}),
+      group(2, {aerial(5, 0, 1, 50)}, {})};
+  const CountingLattice paths;
+  FuelPlanner fuel(PlannerCommonOptions{}, FuelOptions{});
+  const ExplorationState s = test::state_of(groups, paths, ViewPose{}, {700, 300});
+  const Decision d = fuel.decide(s, {700, 300});
+  ASSERT_TRUE(d.is_goto());
+  ASSERT_EQ(d.branch.size(), 3u);
+  EXPECT_EQ(d.branch.back().cluster_id, 3);
+  // Three pairs between clusters, searched once; the next decision on the same clusters
+  // searches only the robot's own moves again.
+  const int first = paths.calls;
+  EXPECT_GE(first, 3 + 3);  // the pairs and the moves from the robot
+  (void)fuel.decide(s, {700, 300});
+  EXPECT_EQ(paths.calls - first, first - 3);
+  // pairwise_search off: the estimator's lengths, no search at all.
+  FuelOptions estimates;
+  estimates.pairwise_search = false;
+  FuelPlanner plain(PlannerCommonOptions{}, estimates);
+  const int before = paths.calls;
+  EXPECT_EQ(plain.decide(s, {700, 300}).goal().cluster_id, 3);
+  EXPECT_EQ(paths.calls, before);
+}
+
 }  // namespace
 }  // namespace tabv::algorithms

@@ -424,6 +424,30 @@ TEST(PaperMarkdownTest, ComputeTimeComesFromTheBenchmarksJson) {
   EXPECT_TRUE(contains(line_of("| bm-mcts 10 it | 10 -> 200"), "1.53")) << md;
   EXPECT_TRUE(contains(line_of("BM-MCTS (10 it, the paper's setting) stays flat"), "does not hold")) << md;
   EXPECT_TRUE(contains(line_of("FUEL's decision time grows faster"), "does not hold")) << md;
+  EXPECT_TRUE(contains(line_of("FUEL's decision time grows faster"), "synthetic instances")) << md;
+}
+
+TEST(PaperMarkdownTest, FuelAgainstBmMctsIsJudgedOnTheHouseMapWhereItWasMeasured) {
+  // The house-map families (FUEL's own searches) decide the Supp. Fig. 11 verdict: there fuel
+  // grows x50 (k 1.31) against bm-mcts's x4 (k 0.46), while the synthetic families say the
+  // opposite.
+  TempDir dir;
+  const auto json = dir.path() / "bench.json";
+  std::ofstream(json) << R"({"benchmarks": [
+    {"name": "BM_BmMcts10/10", "run_type": "iteration", "cpu_time": 0.1, "time_unit": "ms"},
+    {"name": "BM_BmMcts10/200", "run_type": "iteration", "cpu_time": 10, "time_unit": "ms"},
+    {"name": "BM_Fuel/10", "run_type": "iteration", "cpu_time": 0.1, "time_unit": "ms"},
+    {"name": "BM_Fuel/200", "run_type": "iteration", "cpu_time": 1.0, "time_unit": "ms"},
+    {"name": "BM_BmMcts10Map/10", "run_type": "iteration", "cpu_time": 5, "time_unit": "ms"},
+    {"name": "BM_BmMcts10Map/200", "run_type": "iteration", "cpu_time": 20, "time_unit": "ms"},
+    {"name": "BM_FuelMap/10", "run_type": "iteration", "cpu_time": 2, "time_unit": "ms"},
+    {"name": "BM_FuelMap/200", "run_type": "iteration", "cpu_time": 100, "time_unit": "ms"}]})";
+  const std::string md = compute_markdown(json);
+  const std::string line = line_from(md, "FUEL's decision time grows faster");
+  EXPECT_TRUE(contains(line, "holds")) << md;
+  EXPECT_FALSE(contains(line, "does not hold")) << md;
+  EXPECT_TRUE(contains(line, "house map")) << md;
+  EXPECT_TRUE(contains(md, "| fuel (FUEL's pairwise search), house map | 10 -> 200 | x50.0 |")) << md;
 }
 
 TEST(ReproduceTest, QuickExtremeBudgetRunsEndToEndWithReportAndPaperComparison) {

@@ -1,0 +1,81 @@
+#pragma once
+// FUEL's pairwise path search (Zhou et al. 2021, the baseline of Supp. 8.1; FUEL's
+// ViewNode::searchPath and its coarse Astar): the straight segment when it is free, else an
+// A* over a coarse lattice anchored at the start (26 neighbours, each node and every grid cell
+// along each step free in the aerial inflated view), reaching the goal once within one lattice
+// step of it; a failed search reports a large fixed length, as FUEL does. FUEL's cost matrix
+// is one such search between every pair of cluster viewpoints, so its cost grows with the
+// square of the clusters (Supp. Fig. 11).
+//
+// Where FUEL stops a search after a wall-clock time (astar/max_search_time 1 ms), this one
+// stops after a node-expansion budget: the same answer on any machine (issue 3).
+// Not thread-safe: it keeps its scratch between searches.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "algorithms/inflation/inflated_views.hpp"
+
+namespace tabv::algorithms {
+
+struct LatticeSearchOptions {
+  double resolution_m = 0.4;       ///< FUEL ViewNode::searchPath: A* at 0.4 m
+  /// FUEL's loop over decreasing resolutions holds 0.4 m alone; its second step is our
+  /// choice: our doors (0.9 m, the aerial view inflated by 0.3 m) leave a corridor about
+  /// 0.3 m wide, which a 0.4 m lattice misses about half the time. 0: no second search.
+  double fine_resolution_m = 0.2;
+  double heuristic_weight = 1.0e4;  ///< FUEL algorithm.xml astar/lambda_heu (best-first)
+  /// Expansions before the search fails: FUEL's 1 ms budget at about 1 us per expansion.
+  int max_expansions = 1000;
+  double failure_length_m = 1000.0;  ///< FUEL's length when the search fails, m
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+
+  template <class Visitor>
+  void visit(Visitor&& v) {
+    v("resolution_m", resolution_m, "FUEL ViewNode::searchPath's lattice step, m (FUEL: 0.4)");
+    v("fine_resolution_m", fine_resolution_m,
+      "second, finer lattice step after a failed search, m (chosen; 0: none)");
+    v("heuristic_weight", heuristic_weight, "FUEL astar/lambda_heu (FUEL: 10000)");
+    v("max_expansions", max_expansions,
+      "expansions before a search fails (replaces FUEL's 1 ms astar/max_search_time)");
+    v("failure_length_m", failure_length_m, "length of a failed search, m (FUEL: 1000)");
+  }
+};
+
+struct LatticePath {
+  bool found = false;     ///< false: length_m is failure_length_m
+  bool straight = false;  ///< the straight segment was free
+  double length_m = 0.0;
+  int expansions = 0;
+};
+
+class LatticeAstar {
+ public:
+  /// `views` (and its grid) must outlive the searcher. Throws on bad options.
+  explicit LatticeAstar(const InflatedViews& views, const LatticeSearchOptions& options = {});
+
+  /// The straight segment, else the lattice at resolution_m, then at fine_resolution_m.
+  [[nodiscard]] LatticePath search(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+  [[nodiscard]] const LatticeSearchOptions& options() const { return options_; }
+
+ private:
+  /// One A* over the lattice of step `res` anchored at a; expansions add to out.expansions.
+  [[nodiscard]] bool lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double res,
+                             LatticePath& out);
+  /// Whether the step from p to q keeps to aerially free cells (q and samples every grid cell).
+  [[nodiscard]] bool step_free(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const;
+
+  const InflatedViews& views_;
+  LatticeSearchOptions options_;
+  // Per lattice node of the current search (a dense box over the map), valid where stamp_ is
+  // this search's generation: 2 gen open, 2 gen + 1 closed (no clearing per search).
+  std::vector<std::uint32_t> stamp_;
+  std::vector<float> g_;  ///< best cost so far, m
+  std::uint32_t generation_ = 0;
+};
+
+}  // namespace tabv::algorithms
