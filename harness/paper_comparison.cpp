@@ -190,7 +190,8 @@ void table12(std::ostringstream& md, const std::vector<CellView>& cells,
        << (c ? f(100 * c->m("coverage")) : "not run") << " | "
        << paper_val(pe.energy_used, pe.energy_used_up) << " | "
        << ours_val("energy_used", pe.energy_budget) << " | "
-       << paper_val(pe.time_taken_s, pe.time_used_up) << " | "
+       << paper_val(pe.time_taken_s, pe.time_used_up)
+       << (pe.time_in_table_1_s ? " (Table 1: " + f(*pe.time_in_table_1_s, 0) + ")" : "") << " | "
        << ours_val("time_used", pe.time_budget) << " | "
        << (c ? std::to_string(c->ok) + " / " + std::to_string(c->expected) : "–") << " |\n";
   }

@@ -6,18 +6,19 @@ namespace tabv::harness {
 
 // Copied from ../shared/PARAMETERS.md (beside the checkout), "Paper's Table 2" (coverage %, energy
 // used, time taken s; * = resource used up) and "Paper's Table 1" (FUEL 58.4 % at E300,T400 with an
-// energy shortage, 95.4 % at E800,T100).
+// energy shortage, 95.4 % at E800,T100), with FUEL's energy and time from the paper's Table 1 itself
+// (Supp. 8.1: 300* and 48 s; 700 and 100*). Table 1 also lists BM-MCTS ("Ours"): the same coverage
+// and energy as Table 2, and the same time in case 2, but 152 s in case 1 where Table 2 says 48 s.
 const std::vector<PaperTableEntry>& paper_tables_1_2() {
   static const std::vector<PaperTableEntry> kEntries = {
       // case 1: E = 300, T = 400
-      {"fuel", 300, 400, 58.4, std::nullopt, std::nullopt, false, false,
-       "Table 1: energy shortage"},
+      {"fuel", 300, 400, 58.4, 300, 48, true, false, "Table 1: energy shortage"},
       {"uav-only", 300, 400, 65.1, 300, 43, true, false, ""},
       {"ugv-only", 300, 400, 61.5, 90, 90, false, false, ""},
       {"ugv-cross", 300, 400, 92.1, 236, 67, true, false, ""},
-      {"bm-mcts", 300, 400, 93.2, 282, 48, true, false, ""},
+      {"bm-mcts", 300, 400, 93.2, 282, 48, true, false, "", 152},
       // case 2: E = 800, T = 100
-      {"fuel", 800, 100, 95.4, std::nullopt, std::nullopt, false, false, "Table 1"},
+      {"fuel", 800, 100, 95.4, 700, 100, false, true, "Table 1"},
       {"uav-only", 800, 100, 94.6, 460, 94, false, true, ""},
       {"ugv-only", 800, 100, 61.5, 96, 96, false, true, ""},
       {"ugv-cross", 800, 100, 66.4, 136, 100, false, true, ""},

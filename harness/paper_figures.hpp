@@ -10,17 +10,20 @@
 namespace tabv::harness {
 
 /// One planner in one budget case of Table 2 (UAV-only, UGV-only, UGV-cross, BM-MCTS) or Table 1
-/// (FUEL-like: coverage only). `*_used_up` is the paper's "*" (the resource ran out).
+/// (FUEL). `*_used_up` is the paper's "*" (the resource ran out).
 struct PaperTableEntry {
   std::string planner;                 ///< our planner name (fuel, uav-only, ...)
   double energy_budget = 0;            ///< E_all of the case (energy units)
   double time_budget = 0;              ///< T_all of the case (s)
   double coverage_pct = 0;             ///< coverage, percent
-  std::optional<double> energy_used;   ///< energy units; not given for FUEL
-  std::optional<double> time_taken_s;  ///< s; not given for FUEL
+  std::optional<double> energy_used;   ///< energy units
+  std::optional<double> time_taken_s;  ///< s
   bool energy_used_up = false;
   bool time_used_up = false;
   std::string note;  ///< e.g. Table 1's "energy shortage"
+  /// Where the paper's two tables disagree on the time taken (BM-MCTS, case 1: Table 2 says
+  /// 48 s, Table 1 152 s), the other table's figure.
+  std::optional<double> time_in_table_1_s;
 };
 
 /// Tables 1-2 (PARAMETERS.md "Paper's Table 2" and "Paper's Table 1"), case 1 then case 2.

@@ -129,6 +129,13 @@ TEST(PaperMarkdownTest, TablesOneAndTwoShowThePapersNumbersNextToOurs) {
   for (const char* paper : {"93.2", "282*", "48", "65.1", "300*", "92.1", "236*", "94.6", "460",
                             "94*", "61.5", "66.4", "58.4", "95.4", "energy shortage"})
     EXPECT_TRUE(contains(md, paper)) << paper << "\n" << md;
+  // FUEL's energy and time from Table 1; where Tables 1 and 2 disagree (BM-MCTS's case 1 time)
+  // both are shown.
+  EXPECT_TRUE(contains(line_from(md, "| E300, T400 | fuel |"), "| 300* |")) << md;
+  EXPECT_TRUE(contains(line_from(md, "| E300, T400 | fuel |"), "| 48 |")) << md;
+  EXPECT_TRUE(contains(line_from(md, "| E800, T100 | fuel |"), "| 100* |")) << md;
+  EXPECT_TRUE(contains(line_from(md, "| E300, T400 | bm-mcts |"), "| 48 (Table 1: 152) |")) << md;
+  EXPECT_FALSE(contains(md, "not given")) << md;
   EXPECT_TRUE(contains(md, "87.7")) << md;  // ours, as a percentage
   EXPECT_TRUE(contains(md, "290*")) << md;  // >= 95% of E = 300 used
   EXPECT_TRUE(contains(md, "not run")) << md;
