@@ -119,6 +119,8 @@ const char* to_string(ReplanTrigger t) {
       return "budget_check";
     case ReplanTrigger::kDiverged:
       return "diverged";
+    case ReplanTrigger::kLanded:
+      return "landed";
   }
   return "?";
 }
@@ -210,6 +212,18 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
   const double since = t - last_decision_t_;
 
   if (returning_) {
+    // A vehicle that may only roll and found no group within reach while it hovered (a preset
+    // flight leaves it over floor its camera has not seen, so no rolling path is known) decides
+    // again once, when the return has brought it down: from the floor it sees where it can
+    // roll. Every budget rule of the decision applies as before.
+    if (options_.ret.redecide_on_landing && reason_ == DecisionReason::kNoValidNode &&
+        return_began_airborne_ &&
+        traits_.modalities == ModalitySet::kTerrestrialOnly && robot.modality == Modality::kTerrestrial) {
+      returning_ = false;
+      return_began_airborne_ = false;
+      decide(robot, ReplanTrigger::kLanded, out);
+      return out;
+    }
     // Re-plan the way home when it ended short of home, or tracking diverged.
     const double wait = trajectory_ ? options_.replan.interval_s : options_.replan.retry_interval_s;
     if (((finished && since >= wait) || diverged) &&
@@ -448,6 +462,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     if (r.kind == DecisionKind::kReturnHome) {
       returning_ = true;
       reason_ = r.reason;
+      return_began_airborne_ = robot.modality == Modality::kAerial;
       plan_home(robot, r);
       out.push_back(std::move(r));
       return;

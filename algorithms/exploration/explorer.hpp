@@ -56,6 +56,9 @@ enum class ReplanTrigger : std::uint8_t {
   kInterval,            ///< iii) the interval elapsed (or the retry interval after a failure)
   kBudgetCheck,         ///< the return check was due (ReturnPolicy::min_budget_check_s)
   kDiverged,            ///< tracking diverged (ReplanOptions::divergence_m)
+  /// A terrestrial-only vehicle that began a return for no_valid_node in the air has landed:
+  /// from the floor it sees the ground it may roll on (Explorer::tick).
+  kLanded,
 };
 [[nodiscard]] const char* to_string(ReplanTrigger t);
 
@@ -181,6 +184,7 @@ class Explorer {
   TrajectorySample hold_;
   bool returning_ = false;
   DecisionReason reason_ = DecisionReason::kNoClusters;  ///< of the return decision
+  bool return_began_airborne_ = false;  ///< the vehicle was in the air when the return began
   double last_decision_t_ = -1e9;
   double budget_check_t_ = 1e18;                 ///< the next decision must come by then (decide())
   std::optional<FrontierCluster> goal_cluster_;  ///< as it was at the decision (trigger i)

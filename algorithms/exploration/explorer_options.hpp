@@ -111,6 +111,11 @@ struct ReturnPolicy {
   /// the estimate, x factor plus a take-off and landing per flight, sent uav-only home from
   /// the large house's case 2 with 16.5 of its 100 s unused). Chosen.
   bool plan_before_return = true;
+  /// A vehicle that may only roll, returning because no group was within reach while it was in
+  /// the air (single_path_elevated and one_way: the preset flight ends over floor its camera
+  /// has not seen, so no rolling path is known), decides again once the return has landed it.
+  /// Chosen: a UGV-only system starts on the floor; ours is put in the air by the preset.
+  bool redecide_on_landing = true;
 
   void validate() const;
 
@@ -128,6 +133,8 @@ struct ReturnPolicy {
     v("max_home_attempts", max_home_attempts, "chosen");
     v("plan_before_return", plan_before_return,
       "chosen (issue 12): plan the real way home before a budget return");
+    v("redecide_on_landing", redecide_on_landing,
+      "chosen: a rolling-only vehicle returning from the air for no_valid_node decides again once landed");
   }
 };
 

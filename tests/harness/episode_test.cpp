@@ -184,6 +184,39 @@ TEST(EpisodeTest, UgvOnlyNeverCrossesThePartitionAndNeverFlies) {
   expect_energy_identity(r);
 }
 
+// single_path_elevated's preset flight leaves ugv-only hovering over floor its camera has not
+// seen: no rolling path is known, no group is within reach and it turns home. Once the return
+// has landed it (return.redecide_on_landing) it decides again from the floor and rolls on:
+// more ground time and more coverage than turning home for good, home both ways.
+TEST(EpisodeTest, ARollingOnlyVehicleLeftInTheAirByThePresetDecidesAgainOnceLanded) {
+  auto with = [](bool redecide) {
+    EpisodeOptions o;
+    o.params.scene = "single_path_elevated";
+    o.params.planner = "ugv-only";
+    o.params.energy = 300;
+    o.params.time = 400;
+    o.params.options = apply_options(
+        o.options, {{"return.redecide_on_landing", redecide ? "true" : "false"}}, "test");
+    return run_episode(o);
+  };
+  const EpisodeResult again = with(true), home = with(false);
+  ASSERT_EQ(again.summary.status, "ok") << again.summary.error;
+  ASSERT_EQ(home.summary.status, "ok") << home.summary.error;
+  EXPECT_TRUE(again.summary.returned_home);
+  EXPECT_TRUE(home.summary.returned_home);
+  bool landed_then_goto = false;
+  for (std::size_t i = 0; i + 1 <= again.decisions.size(); ++i)
+    landed_then_goto = landed_then_goto ||
+                       (again.decisions[i].trigger == algorithms::ReplanTrigger::kLanded &&
+                        again.decisions[i].kind == algorithms::DecisionKind::kGoto);
+  EXPECT_TRUE(landed_then_goto);
+  for (const auto& d : home.decisions) EXPECT_NE(d.trigger, algorithms::ReplanTrigger::kLanded);
+  EXPECT_GT(again.summary.ground_time, home.summary.ground_time + 30.0);
+  EXPECT_GT(again.summary.coverage, home.summary.coverage);
+  EXPECT_GE(again.summary.energy_remaining, 0.0);
+  expect_energy_identity(again.summary);
+}
+
 // The bimodal planner crosses it by flying, and explores both halves.
 TEST(EpisodeTest, BmMctsFliesOverThePartitionAndExploresBothHalves) {
   const EpisodeResult e = run("small_partition.toml", "bm-mcts", 900, 900);
