@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numeric>
 
 #include "harness/stats.hpp"
 
@@ -16,10 +15,6 @@ std::string num(double v, const char* fmt = "%.3g") {
   char buf[40];
   std::snprintf(buf, sizeof(buf), fmt, v);
   return buf;
-}
-
-double mean(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
 }
 
 double median(std::vector<double> v) {
@@ -107,7 +102,7 @@ std::string Verdict::text(bool with_test) const {
 Verdict claim_greater(const std::vector<double>& a, const std::vector<double>& b,
                       double min_effect, const ClaimOptions& o) {
   Verdict v = on(a, b);
-  v.effect = mean(a) - mean(b);
+  v.effect = summarize(a).mean - summarize(b).mean;
   // Infinite values (a run that never flew has an infinite modality ratio): the medians'
   // difference, and where that is undefined too (both infinite) the ranks alone decide.
   bool ranks_only = false;
@@ -143,7 +138,7 @@ Verdict claim_not_less(const std::vector<double>& a, const std::vector<double>& 
   Verdict v = on(a, b);
   const ShiftTestResult t = welch_greater(a, b, -margin);
   v.test = "non-inferiority (Welch one-sided), margin " + num(margin);
-  v.effect = mean(a) - mean(b);
+  v.effect = summarize(a).mean - summarize(b).mean;
   v.statistic = t.t;
   v.statistic_name = "t";
   v.p_value = v.p_adjusted = t.p_value;
@@ -158,7 +153,7 @@ Verdict claim_equivalent(const std::vector<double>& a, const std::vector<double>
   const ShiftTestResult lower = welch_greater(a, b, -margin);  // a - b > -margin
   const ShiftTestResult upper = welch_greater(b, a, -margin);  // a - b < +margin
   v.test = "equivalence (TOST, Welch), margin " + num(margin);
-  v.effect = mean(a) - mean(b);
+  v.effect = summarize(a).mean - summarize(b).mean;
   v.statistic = lower.p_value > upper.p_value ? lower.t : upper.t;
   v.statistic_name = "t";
   v.p_value = v.p_adjusted = std::max(lower.p_value, upper.p_value);
@@ -185,7 +180,7 @@ Verdict claim_level(const std::vector<double>& a, double target, double toleranc
   for (const double x : shifted) negated.push_back(-x);
   const ShiftTestResult below = one_sample_greater(negated, -tolerance);
   v.test = "level (one-sample TOST) against the " + v.target + ", tolerance " + num(tolerance);
-  v.effect = mean(a) - aim;
+  v.effect = summarize(a).mean - aim;
   v.statistic = above.p_value > below.p_value ? above.t : below.t;
   v.statistic_name = "t";
   v.p_value = v.p_adjusted = std::max(above.p_value, below.p_value);

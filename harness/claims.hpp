@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace tabv::harness {
@@ -28,7 +29,7 @@ struct Verdict {
   std::string test;         ///< "Mann-Whitney U one-sided (exact)", "TOST (Welch)", ...
   std::size_t n_a = 0, n_b = 0;
   double statistic = 0;     ///< U, t, or the TOST's larger p's t
-  std::string statistic_name;  ///< "U" or "t" (printed beside its value); empty: none
+  std::string_view statistic_name;  ///< "U" or "t" (printed beside its value); empty: none
   double effect = 0;        ///< mean(a) - mean(b), or mean - target for a level
   double p_value = 1;       ///< the test's own p
   double p_adjusted = 1;    ///< after holm() (= p_value before)

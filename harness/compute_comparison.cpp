@@ -82,8 +82,8 @@ std::string compute_markdown(const fs::path& bench_json) {
       ++total;
       const double g = nx->second / it->second;
       holds += g >= 4.0;
-      how +=
-          " " + std::to_string(it->first) + "→" + std::to_string(nx->first) + " ×" + f(g, 1) + ";";
+      how.append(" ").append(std::to_string(it->first)).append("→");  // no + chain: GCC 12
+      how.append(std::to_string(nx->first)).append(" ×").append(f(g, 1)).append(";");
     }
     checks.add("TSP-2^n explodes", "each +2 clusters (from 6) multiplies the time by ≥ 4; " + how,
                holds, total);

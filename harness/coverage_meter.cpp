@@ -1,28 +1,33 @@
 #include "harness/coverage_meter.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 namespace tabv::harness {
+namespace {
 
-CoverageMeter::CoverageMeter(const scenarios::GroundTruth& truth,
-                             const algorithms::OccupancyGrid& map)
-    : weight_(static_cast<std::size_t>(map.cell_count()), 0),
-      counted_(static_cast<std::size_t>(map.cell_count()), 0),
-      total_(static_cast<std::int64_t>(truth.explorable_count)) {
+/// Calls f(centre) for the centre of every explorable truth voxel.
+template <class F>
+void for_each_explorable_centre(const scenarios::GroundTruth& truth, F&& f) {
   const double r = truth.resolution_m;
   for (int z = 0; z < truth.dims.z(); ++z)
     for (int y = 0; y < truth.dims.y(); ++y)
       for (int x = 0; x < truth.dims.x(); ++x) {
         const std::size_t i = x + static_cast<std::size_t>(truth.dims.x()) *
                                       (y + static_cast<std::size_t>(truth.dims.y()) * z);
-        if (!truth.explorable[i]) continue;
-        const Eigen::Vector3d centre =
-            truth.origin + r * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-        // A voxel outside the map's box can never be observed: it stays in the denominator.
-        if (const auto cell = map.coord_to_index(centre))
-          ++weight_[static_cast<std::size_t>(*cell)];
+        if (truth.explorable[i])
+          f(Eigen::Vector3d(truth.origin + r * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5)));
       }
+}
+
+}  // namespace
+
+CoverageMeter::CoverageMeter(const scenarios::GroundTruth& truth,
+                             const algorithms::OccupancyGrid& map)
+    : weight_(static_cast<std::size_t>(map.cell_count()), 0),
+      counted_(static_cast<std::size_t>(map.cell_count()), 0),
+      total_(static_cast<std::int64_t>(truth.explorable_count)) {
+  for_each_explorable_centre(truth, [&](const Eigen::Vector3d& centre) {
+    // A voxel outside the map's box can never be observed: it stays in the denominator.
+    if (const auto cell = map.coord_to_index(centre)) ++weight_[static_cast<std::size_t>(*cell)];
+  });
 }
 
 void CoverageMeter::add(const algorithms::MapUpdate& update, const algorithms::OccupancyGrid& map) {
@@ -36,25 +41,13 @@ void CoverageMeter::add(const algorithms::MapUpdate& update, const algorithms::O
 
 RegionCount region_count(const scenarios::GroundTruth& truth,
                          const algorithms::OccupancyGrid& map, const Eigen::AlignedBox3d& box) {
-  const double r = truth.resolution_m;
-  // The voxel range whose centres can lie in the box (clamped to the grid).
-  auto first = [&](double lo, double origin) { return std::max(0, static_cast<int>(std::floor((lo - origin) / r - 0.5))); };
-  auto last = [&](double hi, double origin, int dim) {
-    return std::min(dim - 1, static_cast<int>(std::ceil((hi - origin) / r - 0.5)));
-  };
-  std::int64_t all = 0, seen = 0;
-  for (int z = first(box.min().z(), truth.origin.z()); z <= last(box.max().z(), truth.origin.z(), truth.dims.z()); ++z)
-    for (int y = first(box.min().y(), truth.origin.y()); y <= last(box.max().y(), truth.origin.y(), truth.dims.y()); ++y)
-      for (int x = first(box.min().x(), truth.origin.x()); x <= last(box.max().x(), truth.origin.x(), truth.dims.x()); ++x) {
-        const std::size_t i = x + static_cast<std::size_t>(truth.dims.x()) *
-                                      (y + static_cast<std::size_t>(truth.dims.y()) * z);
-        if (!truth.explorable[i]) continue;
-        const Eigen::Vector3d centre = truth.origin + r * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-        if (!box.contains(centre)) continue;
-        ++all;
-        if (const auto cell = map.coord_to_index(centre); cell && map.is_known(*cell)) ++seen;
-      }
-  return {all, seen};
+  RegionCount c;
+  for_each_explorable_centre(truth, [&](const Eigen::Vector3d& centre) {
+    if (!box.contains(centre)) return;
+    ++c.explorable;
+    if (const auto cell = map.coord_to_index(centre); cell && map.is_known(*cell)) ++c.observed;
+  });
+  return c;
 }
 
 std::optional<double> region_coverage(const scenarios::GroundTruth& truth,

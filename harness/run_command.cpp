@@ -118,7 +118,7 @@ std::string metrics_csv(const EpisodeResult& r) {
 }
 
 std::string stages_csv(const EpisodeStageTimes& t, double wall_s) {
-  std::vector<std::pair<const char*, double>> rows = {{"scene", t.scene_s},
+  const std::vector<std::pair<const char*, double>> rows = {{"scene", t.scene_s},
                                                             {"sensing", t.sensing_s},
                                                             {"map", t.stack.map_s},
                                                             {"frontiers", t.stack.frontiers_s},

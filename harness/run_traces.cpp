@@ -11,11 +11,26 @@ namespace tabv::harness {
 
 namespace fs = std::filesystem;
 
-std::optional<double> farthest_from_start(const fs::path& run_dir) {
-  const fs::path file = run_dir / "trajectory.csv";
+namespace {
+
+/// The run's own CSV file `name`, parsed; nullopt when it is missing or unreadable.
+std::optional<CsvTable> read_run_csv(const fs::path& run_dir, const char* name) {
+  const fs::path file = run_dir / name;
   if (!fs::exists(file)) return std::nullopt;
   try {
-    const CsvTable t = parse_csv(read_text(file));
+    return parse_csv(read_text(file));
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+std::optional<double> farthest_from_start(const fs::path& run_dir) {
+  const auto table = read_run_csv(run_dir, "trajectory.csv");
+  if (!table) return std::nullopt;
+  try {
+    const CsvTable& t = *table;
     const int x = t.column("x"), y = t.column("y");
     if (x < 0 || y < 0 || t.rows.empty()) return std::nullopt;
     const double x0 = std::stod(t.rows.front()[x]), y0 = std::stod(t.rows.front()[y]);
@@ -29,10 +44,10 @@ std::optional<double> farthest_from_start(const fs::path& run_dir) {
 }
 
 std::optional<double> run_metric(const fs::path& run_dir, const std::string& metric) {
-  const fs::path file = run_dir / "metrics.csv";
-  if (!fs::exists(file)) return std::nullopt;
+  const auto table = read_run_csv(run_dir, "metrics.csv");
+  if (!table) return std::nullopt;
   try {
-    const CsvTable t = parse_csv(read_text(file));
+    const CsvTable& t = *table;
     const int name = t.column("metric"), value = t.column("value");
     if (name < 0 || value < 0) return std::nullopt;
     for (const auto& r : t.rows)
@@ -43,10 +58,10 @@ std::optional<double> run_metric(const fs::path& run_dir, const std::string& met
 }
 
 std::optional<std::vector<Phase>> phases_of(const fs::path& run_dir) {
-  const fs::path file = run_dir / "trajectory.csv";
-  if (!fs::exists(file)) return std::nullopt;
+  const auto table = read_run_csv(run_dir, "trajectory.csv");
+  if (!table) return std::nullopt;
   try {
-    const CsvTable t = parse_csv(read_text(file));
+    const CsvTable& t = *table;
     const int tc = t.column("t"), mc = t.column("mode");
     if (tc < 0 || mc < 0) return std::nullopt;
     std::vector<Phase> out;

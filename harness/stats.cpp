@@ -10,6 +10,29 @@
 
 namespace tabv::harness {
 
+namespace {
+
+/// Mid-ranks (1-based) of the pooled values; the tie term sum(t^3 - t) through `tie_term`.
+std::vector<double> mid_ranks(const std::vector<double>& v, double& tie_term) {
+  const std::size_t n = v.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return v[a] < v[b]; });
+  std::vector<double> rank(n);
+  tie_term = 0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j + 1 < n && v[order[j + 1]] == v[order[i]]) ++j;
+    for (std::size_t k = i; k <= j; ++k) rank[order[k]] = (i + j) / 2.0 + 1.0;
+    const double t = static_cast<double>(j - i + 1);
+    tie_term += t * t * t - t;
+    i = j + 1;
+  }
+  return rank;
+}
+
+}  // namespace
+
 Summary summarize(const std::vector<double>& values) {
   Summary s;
   s.n = values.size();
@@ -19,7 +42,8 @@ Summary summarize(const std::vector<double>& values) {
   if (s.n < 2) return s;
   double ss = 0;
   for (double v : values) ss += (v - s.mean) * (v - s.mean);
-  s.std = std::sqrt(ss / (s.n - 1));
+  s.var = ss / (s.n - 1);
+  s.std = std::sqrt(s.var);
   const boost::math::students_t t(static_cast<double>(s.n - 1));
   const double half = boost::math::quantile(t, 0.975) * s.std / std::sqrt(static_cast<double>(s.n));
   s.ci95_low = s.mean - half;
@@ -39,26 +63,12 @@ SignedRankResult wilcoxon_signed_rank(const std::vector<double>& before,
   if (d.empty()) return r;
   const std::size_t n = d.size();
 
-  // Mid-ranks of |d|.
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](auto a, auto b) { return std::abs(d[a]) < std::abs(d[b]); });
-  std::vector<double> rank(n);
-  bool ties = false;
+  // Mid-ranks of |d|; ties make the null distribution non-integer: the normal approximation.
+  std::vector<double> magnitude(n);
+  for (std::size_t i = 0; i < n; ++i) magnitude[i] = std::abs(d[i]);
   double tie_term = 0;  // sum of (t^3 - t) over tie groups
-  for (std::size_t i = 0; i < n;) {
-    std::size_t j = i;
-    while (j + 1 < n && std::abs(d[order[j + 1]]) == std::abs(d[order[i]])) ++j;
-    const double mid = (i + j) / 2.0 + 1.0;
-    for (std::size_t k = i; k <= j; ++k) rank[order[k]] = mid;
-    const double t = static_cast<double>(j - i + 1);
-    if (t > 1) {
-      ties = true;
-      tie_term += t * t * t - t;
-    }
-    i = j + 1;
-  }
+  const std::vector<double> rank = mid_ranks(magnitude, tie_term);
+  const bool ties = tie_term > 0;
   for (std::size_t i = 0; i < n; ++i)
     if (d[i] > 0) r.w_plus += rank[i];
 
@@ -104,25 +114,6 @@ std::vector<double> holm_adjust(const std::vector<double>& p) {
 }
 
 namespace {
-
-/// Mid-ranks (1-based) of the pooled values; the tie term sum(t^3 - t) through `tie_term`.
-std::vector<double> mid_ranks(const std::vector<double>& v, double& tie_term) {
-  const std::size_t n = v.size();
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return v[a] < v[b]; });
-  std::vector<double> rank(n);
-  tie_term = 0;
-  for (std::size_t i = 0; i < n;) {
-    std::size_t j = i;
-    while (j + 1 < n && v[order[j + 1]] == v[order[i]]) ++j;
-    for (std::size_t k = i; k <= j; ++k) rank[order[k]] = (i + j) / 2.0 + 1.0;
-    const double t = static_cast<double>(j - i + 1);
-    tie_term += t * t * t - t;
-    i = j + 1;
-  }
-  return rank;
-}
 
 /// C(n, k) as a double (small arguments).
 double choose(std::size_t n, std::size_t k) {
@@ -179,23 +170,6 @@ RankSumResult mann_whitney_greater(const std::vector<double>& a, const std::vect
 
 namespace {
 
-struct Moments {
-  double mean = 0, var = 0;
-  std::size_t n = 0;
-};
-Moments moments(const std::vector<double>& v) {
-  Moments m;
-  m.n = v.size();
-  if (m.n == 0) return m;
-  m.mean = std::accumulate(v.begin(), v.end(), 0.0) / m.n;
-  if (m.n > 1) {
-    double ss = 0;
-    for (const double x : v) ss += (x - m.mean) * (x - m.mean);
-    m.var = ss / (m.n - 1);
-  }
-  return m;
-}
-
 /// P(T > t) for a Student t with df degrees of freedom; a spread of zero is exact.
 ShiftTestResult shift_p(double difference, double delta, double se2, double df) {
   ShiftTestResult r;
@@ -221,7 +195,7 @@ ShiftTestResult shift_p(double difference, double delta, double se2, double df) 
 
 ShiftTestResult welch_greater(const std::vector<double>& a, const std::vector<double>& b,
                               double delta) {
-  const Moments ma = moments(a), mb = moments(b);
+  const Summary ma = summarize(a), mb = summarize(b);
   if (ma.n < 2 || mb.n < 2) return {};
   const double va = ma.var / ma.n, vb = mb.var / mb.n;
   const double se2 = va + vb;
@@ -231,7 +205,7 @@ ShiftTestResult welch_greater(const std::vector<double>& a, const std::vector<do
 }
 
 ShiftTestResult one_sample_greater(const std::vector<double>& a, double delta) {
-  const Moments m = moments(a);
+  const Summary m = summarize(a);
   if (m.n < 2) return {};
   return shift_p(m.mean, delta, m.var / m.n, static_cast<double>(m.n - 1));
 }

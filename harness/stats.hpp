@@ -10,6 +10,7 @@ namespace tabv::harness {
 struct Summary {
   std::size_t n = 0;
   double mean = 0;
+  double var = 0;       ///< sample variance (n - 1); 0 for n < 2
   double std = 0;       ///< sample standard deviation (n - 1); 0 for n < 2
   double ci95_low = 0;  ///< mean -+ t_{0.975, n-1} std / sqrt(n); equal to mean for n < 2
   double ci95_high = 0;

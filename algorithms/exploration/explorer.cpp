@@ -217,10 +217,9 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
     // again once, when the return has brought it down: from the floor it sees where it can
     // roll. Every budget rule of the decision applies as before.
     if (options_.ret.redecide_on_landing && reason_ == DecisionReason::kNoValidNode &&
-        return_began_airborne_ &&
-        traits_.modalities == ModalitySet::kTerrestrialOnly && robot.modality == Modality::kTerrestrial) {
-      returning_ = false;
-      return_began_airborne_ = false;
+        return_began_airborne_ && traits_.modalities == ModalitySet::kTerrestrialOnly &&
+        robot.modality == Modality::kTerrestrial) {
+      returning_ = false;  // decide() sets return_began_airborne_ again if it returns
       decide(robot, ReplanTrigger::kLanded, out);
       return out;
     }

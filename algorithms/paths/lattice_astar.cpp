@@ -8,20 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/paths/octile.hpp"
+
 namespace tabv::algorithms {
-namespace {
-
-/// FUEL's getDiagHeu: the 3-D octile distance, m.
-double diagonal(const Eigen::Vector3d& d) {
-  double a = std::abs(d.x()), b = std::abs(d.y()), c = std::abs(d.z());
-  if (a < b) std::swap(a, b);
-  if (b < c) std::swap(b, c);
-  if (a < b) std::swap(a, b);  // a >= b >= c
-  return (std::sqrt(3.0) - std::sqrt(2.0)) * c + (std::sqrt(2.0) - 1.0) * b + a;
-}
-
-}  // namespace
-
 void LatticeSearchOptions::validate() const {
   if (!(resolution_m > 0.0))
     throw std::invalid_argument("lattice resolution_m must be > 0, got " + std::to_string(resolution_m));
@@ -118,7 +107,7 @@ bool LatticeAstar::lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, d
   if (!inside(start)) return false;
   stamp_[index(start)] = opened;
   g_[index(start)] = 0.0F;
-  open.push({options_.heuristic_weight * diagonal(b - a), 0.0, index(start)});
+  open.push({options_.heuristic_weight * octile_distance(b - a), 0.0, index(start)});
   int expansions = 0;
   while (!open.empty()) {
     const Entry e = open.top();
@@ -149,7 +138,7 @@ bool LatticeAstar::lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, d
           if (!step_free(p, q)) continue;
           stamp_[ni] = opened;
           g_[ni] = static_cast<float>(ng);
-          open.push({ng + options_.heuristic_weight * diagonal(b - q), ng, ni});
+          open.push({ng + options_.heuristic_weight * octile_distance(b - q), ng, ni});
         }
   }
   return false;

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "algorithms/paths/octile.hpp"
+
 namespace tabv::algorithms {
 
 const char* to_string(SearchStatus s) {
@@ -95,11 +97,7 @@ namespace {
 /// in free space, hence a consistent A* heuristic for the aerial moves (and for terrestrial
 /// moves when steps are at most one cell, a subset of them).
 float octile_3d(const Eigen::Vector3i& d) {
-  int a = std::abs(d.x()), b = std::abs(d.y()), c = std::abs(d.z());
-  if (a < b) std::swap(a, b);
-  if (b < c) std::swap(b, c);
-  if (a < b) std::swap(a, b);
-  return static_cast<float>(c * std::sqrt(3.0) + (b - c) * std::sqrt(2.0) + (a - b));
+  return static_cast<float>(octile_distance(d.cast<double>()));
 }
 
 /// A lower bound for terrestrial moves with steps over one cell: the xy 8-connected optimum

@@ -41,19 +41,22 @@ Decision FuelPlanner::decide(const ExplorationState& state, const Budget& remain
   for (int c = 0; c < static_cast<int>(candidates.size()); ++c)
     members[candidates[c].group].push_back(c);
   auto rep = [&](int i) { return candidates[members[active[i]].front()].viewpoint->pose(); };
-  const CostModel& model = ctx.model();
-  // FUEL's computeCost over its searchPath (or the estimator's length, pairwise_search off).
+  // FUEL's computeCost: max(length / v_A, |dyaw| / omega_A).
+  auto flight_time = [&](double length, const ViewPose& a, const ViewPose& b) {
+    return ctx.model().time_s(length, ctx.turn(a.yaw_rad, b.yaw_rad), CostModality::kAerial);
+  };
+  // Over FUEL's searchPath (or the estimator's length, pairwise_search off).
   auto time = [&](const ViewPose& a, const ViewPose& b) {
     if (!options_.pairwise_search) return ctx.move(a, b, CostModality::kAerial).time_s;
-    return model.time_s(state.paths->lattice_length(a.position, b.position),
-                        ctx.turn(a.yaw_rad, b.yaw_rad), CostModality::kAerial);
+    return flight_time(state.paths->lattice_length(a.position, b.position), a, b);
   };
+  // Between two clusters: the same, each pair searched once (FUEL's cost lists).
   auto between = [&](int i, int j) {
-    if (!options_.pairwise_search) return time(rep(i), rep(j));
     const ViewPose pi = rep(i), pj = rep(j);
-    const double length = pair_length(state.groups[active[i]].cluster_id, pi.position,
-                                      state.groups[active[j]].cluster_id, pj.position, state);
-    return model.time_s(length, ctx.turn(pi.yaw_rad, pj.yaw_rad), CostModality::kAerial);
+    if (!options_.pairwise_search) return time(pi, pj);
+    return flight_time(pair_length(state.groups[active[i]].cluster_id, pi.position,
+                                   state.groups[active[j]].cluster_id, pj.position, state),
+                       pi, pj);
   };
   if (options_.pairwise_search) {  // FUEL drops the cost lists of removed frontiers
     std::vector<int> present;

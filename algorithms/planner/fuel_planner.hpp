@@ -40,7 +40,8 @@ struct FuelOptions {
 /// first AS viewpoint (the greedy's most informative), edge cost FUEL's
 /// max(length / v_A, |dyaw| / omega_A), no return leg. The lengths come from FUEL's pairwise
 /// search (FuelOptions::pairwise_search): between clusters, searched once per pair of
-/// cluster ids and viewpoints, as FUEL keeps each frontier's cost list until it changes. Refinement: over the first clusters of
+/// cluster ids and viewpoints, as FUEL keeps each frontier's cost list until it changes.
+/// Refinement: over the first clusters of
 /// the tour within refine_radius_m (at least one), one viewpoint per cluster among its AS set,
 /// the choice of least total time to the next tour cluster (a layered shortest path). Returns
 /// home only when no clusters remain; budgets are never checked (the episode stops it when
