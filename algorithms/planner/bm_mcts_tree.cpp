@@ -123,7 +123,8 @@ void BmMctsTree::compute_potentials(int node) {
 }
 
 // Expansion (Sec. V-B): a random unexpanded potential child; E_R, T_R by eq. (7) with the
-// child's modality; children with E_R - E(G_i, p_H) < 0 are pruned (Sec. V-E) and never
+// child's modality; children with E_R - E(G_i, p_H) < 0 (or T_R - T(G_i, p_H) < 0: Supp. 4 i)
+// are pruned (Sec. V-E) and never
 // become nodes, so the draw continues until a valid child or none is left.
 int BmMctsTree::expand(int node) {
   if (!nodes_[node].potentials_ready) compute_potentials(node);
@@ -145,7 +146,9 @@ int BmMctsTree::expand(int node) {
                           : ctx_.move(nodes_[node].pose, cand);
     const double energy = nodes_[node].energy_at_arrival - move.energy;
     const double time = nodes_[node].time_at_arrival_s - move.time_s;
-    if (energy - ctx_.group_return(cand.group).energy < 0.0) {  // eq. (9)
+    const Cost& back = ctx_.group_return(cand.group);
+    if (energy - back.energy < 0.0 ||                           // eq. (9)
+        (options_.prune_time && time - back.time_s < 0.0)) {  // Supp. 4 (i): and time
       ++pruned_;
       continue;
     }

@@ -51,6 +51,12 @@ struct BmMctsOptions {
   /// modality follows the vehicle's (issue 12). The return rule and the exact home check price
   /// every switch either way.
   bool price_switches = true;
+  /// Whether the prune also rejects a child whose T_R cannot pay the conservative way home:
+  /// T_R(v_i) - T(G_i, p_H) < 0. Eq. (9) names energy only; Supp. 4 (i) says a node is pruned
+  /// when no cluster "can be visited while still preserving sufficient energy and time to
+  /// return", so the time half is the paper's too. false: eq. (9) literally (the time budget is
+  /// then enforced only by the explorer's return check, Supp. 4 ii).
+  bool prune_time = true;
 
   /// Throws std::invalid_argument naming a value out of range.
   void validate() const;
@@ -64,6 +70,7 @@ struct BmMctsOptions {
     v("goal_keep_margin", goal_keep_margin, "chosen (issue 12): G margin that keeps the current goal");
     v("goal_keep_radius_m", goal_keep_radius_m, "chosen (issue 12): a viewpoint this close continues the goal, m");
     v("price_switches", price_switches, "eq. (7) plus a take-off/landing where the modality changes (chosen)");
+    v("prune_time", prune_time, "Supp. 4 (i): the prune of eq. (9) also on time, T_R - T(G_i, p_H) < 0");
   }
 };
 

@@ -252,6 +252,16 @@ TEST(BmMctsTest, ReturnsHomeWithTheReasonOfSupp4) {
   EXPECT_EQ(pruned.kind, DecisionKind::kReturnHome);
   EXPECT_EQ(pruned.reason, DecisionReason::kNoValidNode);
   EXPECT_GT(pruned.diagnostics.pruned, 0);
+  // Energy to spare but 40 s: the 30 m flight leaves under 10 s for a way home of 30 m or more,
+  // so Supp. 4 (i) prunes it on time; eq. (9) alone (prune_time false) would go.
+  EXPECT_EQ(decide_once(far, paths, {700, 300}, {700, 40}, 10, 1).reason,
+            DecisionReason::kNoValidNode);
+  BmMctsOptions literal;
+  literal.iterations = 10;
+  literal.prune_time = false;
+  BmMctsPlanner energy_only("bm-mcts", PlannerCommonOptions{}, literal, ModalitySet::kBimodal, 1);
+  EXPECT_TRUE(energy_only.decide(test::state_of(far, paths, ViewPose{}, {700, 300}), {700, 40})
+                  .is_goto());
   // Remaining energy not above the cost home from the robot's pose.
   BmMctsPlanner planner("bm-mcts", PlannerCommonOptions{}, BmMctsOptions{}, ModalitySet::kBimodal,
                         1);

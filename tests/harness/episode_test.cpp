@@ -124,7 +124,11 @@ TEST(EpisodeTest, NoValidNodeExitAlsoEndsHomeWithEnergyRemaining) {
 // Time is soft (paper-gaps): a tight time budget also returns, with the overrun visible.
 TEST(EpisodeTest, TightTimeBudgetReturnsHome) {
   const EpisodeResult e = run("two_rooms.toml", "bm-mcts", 900, 25);
-  EXPECT_EQ(e.summary.exit_reason, "budget_return");
+  // Time ends the exploration, not the rooms: every node pruned on time (Supp. 4 i,
+  // bm_mcts.prune_time) or the return check (Supp. 4 ii), whichever comes first.
+  EXPECT_TRUE(e.summary.exit_reason == "no_valid_node" || e.summary.exit_reason == "budget_return")
+      << e.summary.exit_reason;
+  EXPECT_LE(e.summary.time_used, 1.02 * 25);
   EXPECT_TRUE(e.summary.returned_home);
   expect_energy_identity(e.summary);
 }
