@@ -137,8 +137,15 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
   const double air_extra = std::max(0.0, per_m_air - h_per_m);
   const double w = options_.heuristic_weight;  // > 1: weighted A*
   const bool reopen_never = w > 1.0;
+  // A vehicle that only flies lands nowhere but on its goal (below): from the air, the rest is
+  // flown to the take-off cell above the goal and landed there. The general bound prices that
+  // flight at the rolling rate, 3.6x under it by energy, and the search floods the house.
+  const bool lands_only_on_goal = options_.modalities == ModalitySet::kAerialOnly && goal_rolls;
+  const Eigen::Vector3i goal_top = goal_c + Eigen::Vector3i(0, 0, takeoff_cells_);
   const auto heuristic = [&](std::int32_t cell, Modality m) {
     const Eigen::Vector3i c = map_.index_to_cell(cell);
+    if (lands_only_on_goal && m == Modality::kAerial)
+      return w * ((c - goal_top).cast<double>().norm() * res * per_m_air + landing_cost);
     const double h = (c - goal_c).cast<double>().norm() * res * h_per_m;
     if (!goal_rolls) return w * h;
     if (m == Modality::kAerial) {

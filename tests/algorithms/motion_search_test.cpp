@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <queue>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -188,6 +190,84 @@ TEST(MotionSearchTest, AerialMovesArePenalisedOnlyTowardTerrestrialTargets) {
   EXPECT_EQ(a.path.front().modality, Modality::kTerrestrial);
   for (std::size_t i = 1; i < a.path.size(); ++i) EXPECT_EQ(a.path[i].modality, Modality::kAerial);
   EXPECT_EQ(a.path[1].cell, search.takeoff_cell(g));
+}
+
+// A vehicle that only flies lands on nothing but its goal, so its search toward a terrestrial
+// goal bounds the rest by the flight to the take-off cell above the goal (not by rolling).
+// Checked against Dijkstra over the flyable cells (26 neighbours, lengths): at w = 1 the
+// flown part is the shortest flight, and at the default weight within it times w.
+TEST(MotionSearchTest, AnAerialOnlyWayHomeIsTheShortestFlightThenOneLanding) {
+  const auto w = partition_world();
+  const auto& grid = w->grid();
+  const double res = grid.resolution();
+  MotionPlannerOptions o;
+  o.modalities = algorithms::ModalitySet::kAerialOnly;
+  const std::int32_t goal = w->index({35, 15, 1});  // beyond the wall, on the floor
+  const algorithms::BimodalSearch probe(grid, w->ground(), w->views(), w->params(), o);
+  const std::int32_t top = probe.takeoff_cell(goal);
+  ASSERT_GE(top, 0);
+  // Dijkstra from `top` over flyable cells: the exact shortest flight to it from anywhere.
+  std::vector<double> dist(grid.cell_count(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, std::int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  dist[top] = 0.0;
+  open.push({0.0, top});
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (d > dist[i]) continue;
+    const Eigen::Vector3i c = grid.index_to_cell(i);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Eigen::Vector3i n = c + Eigen::Vector3i(dx, dy, dz);
+          if ((dx == 0 && dy == 0 && dz == 0) || !grid.contains_cell(n)) continue;
+          const std::int32_t ni = grid.cell_to_index(n);
+          if (!probe.flyable(ni)) continue;
+          const double nd = d + res * std::sqrt(double(dx * dx + dy * dy + dz * dz));
+          if (nd < dist[ni]) {
+            dist[ni] = nd;
+            open.push({nd, ni});
+          }
+        }
+  }
+  auto flown = [&](const algorithms::SearchResult& r) {
+    double length = 0.0;
+    for (std::size_t k = 1; k + 1 < r.path.size(); ++k)
+      length += res * (grid.index_to_cell(r.path[k].cell) - grid.index_to_cell(r.path[k - 1].cell))
+                          .cast<double>()
+                          .norm();
+    return length;
+  };
+  int checked = 0;
+  for (const Eigen::Vector3i start : {Eigen::Vector3i(8, 8, 8), Eigen::Vector3i(10, 22, 14),
+                                      Eigen::Vector3i(15, 12, 6), Eigen::Vector3i(6, 20, 12)}) {
+    const std::int32_t s = grid.cell_to_index(start);
+    ASSERT_TRUE(probe.flyable(s));
+    for (const double weight : {1.0, MotionPlannerOptions{}.heuristic_weight}) {
+      o.heuristic_weight = weight;
+      const algorithms::BimodalSearch search(grid, w->ground(), w->views(), w->params(), o);
+      const auto r = search.search({s, Modality::kAerial}, {goal, Modality::kTerrestrial}, false);
+      ASSERT_EQ(r.status, MotionStatus::kOk);
+      // Flown all the way to the cell above the goal, then the one landing onto it.
+      ASSERT_GE(r.path.size(), 3u);
+      EXPECT_EQ(r.path.back().cell, goal);
+      EXPECT_EQ(r.path.back().modality, Modality::kTerrestrial);
+      EXPECT_EQ(r.path[r.path.size() - 2].cell, top);
+      for (std::size_t k = 0; k + 1 < r.path.size(); ++k)
+        EXPECT_EQ(r.path[k].modality, Modality::kAerial);
+      const double shortest = dist[s];
+      EXPECT_GE(flown(r), shortest - 1e-6);
+      // Weighted A*'s bound on the whole cost, the landing (in metres of flight) included.
+      const MotionPlannerOptions defaults;
+      const double landing_m = defaults.mode_switch_cost_s * w->params().max_speed_aerial_mps +
+                               defaults.takeoff_height_m;
+      EXPECT_LE(flown(r), weight * (shortest + landing_m) - landing_m + 1e-4) << "weight " << weight;
+      if (weight == 1.0) EXPECT_NEAR(flown(r), shortest, 1e-4);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 8);
 }
 
 /// Random drivable ground cells and flyable cells of a world.

@@ -9,6 +9,8 @@
 //   BM_Plan/terrestrial_over_wall   rolling B1 -> B2: flies over the 1 m partition
 //   BM_Plan/aerial_cross_room       flying A -> an aerial viewpoint in D through the doors
 //   BM_Plan/takeoff_cross_room      rolling A -> an aerial viewpoint in D (take-off, then air)
+//   BM_Plan/aerial_only_home        an aerial-only vehicle (uav-only, fuel) flying A -> home, a
+//                                   terrestrial goal in D: it flies there and lands on it
 // The second argument is MotionPlannerOptions::heuristic_weight x 10 (10: optimal A*; 15: the
 // default; 20). Counters: expansions, trajectory duration (s) and its aerial part (s).
 // Run: build/bench_motion --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
@@ -98,10 +100,14 @@ Query query(int which) {
       return {"aerial_cross_room",
               {{2.05, 2.05, 1.55}, {}, 0.0, Modality::kAerial},
               {Eigen::Vector3d(12.55, 12.55, 1.55) + sensor * z, 1.0, Modality::kAerial}};
-    default:
+    case 3:
       return {"takeoff_cross_room",
               {h.rest(2.05, 2.05), {}, 0.0, Modality::kTerrestrial},
               {Eigen::Vector3d(12.55, 12.55, 1.55) + sensor * z, 1.0, Modality::kAerial}};
+    default:
+      return {"aerial_only_home",
+              {{2.05, 2.05, 1.55}, {}, 0.0, Modality::kAerial},
+              {h.rest(12.55, 12.55) + sensor * z, 1.0, Modality::kTerrestrial}};
   }
 }
 
@@ -110,6 +116,7 @@ void BM_Plan(benchmark::State& state) {
   const Query q = query(static_cast<int>(state.range(0)));
   alg::MotionPlannerOptions options;
   options.heuristic_weight = static_cast<double>(state.range(1)) / 10.0;
+  if (state.range(0) == 4) options.modalities = alg::ModalitySet::kAerialOnly;
   const alg::BimodalMotionPlanner planner(h.grid, *h.ground, *h.views, h.params, options);
   alg::MotionPlan plan;
   for (auto _ : state) {
@@ -130,8 +137,8 @@ void BM_Plan(benchmark::State& state) {
                  alg::to_string(plan.status) + ")");
 }
 BENCHMARK(BM_Plan)
-    ->ArgsProduct({{0, 1, 2, 3}, {10}})
-    ->ArgsProduct({{0, 1, 2, 3}, {15, 20}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {10}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {15, 20}})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
