@@ -4,11 +4,13 @@
 #include <array>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "algorithms/cost/normalization.hpp"
+#include "algorithms/planner/assignment_held_karp.hpp"
 #include "algorithms/planner/decision_context.hpp"
 #include "algorithms/planner/exit_check.hpp"
 #include "algorithms/planner/guidance_path.hpp"
@@ -105,6 +107,26 @@ Decision TspPlanner::decide(const ExplorationState& state, const Budget& remaini
             leg[slot(i, s) * 2 * k + slot(j, t)] =
                 ctx.move(options[i][s].pose, options[j][t].pose, options[j][t].entry);
 
+  // Up to the exact size, every assignment's Held-Karp tour comes from one shared table (the
+  // same tours as a table per assignment, in a tenth of the work at k = 10).
+  const bool shared_exact = k <= std::min(common_.guidance.exact_max_groups,
+                                          AssignmentHeldKarp::kMaxGroups);
+  std::optional<AssignmentHeldKarp> exact;
+  if (shared_exact) {
+    std::vector<double> between(leg.size(), 0.0), home(static_cast<std::size_t>(2) * k, 0.0);
+    for (int j = 0; j < k; ++j)
+      for (int t = 0; t < 2; ++t) {
+        if (!options[j][t].valid) continue;
+        home[slot(j, t)] = options[j][t].home.time_s;
+        for (int i = 0; i < k; ++i)
+          for (int s = 0; s < 2; ++s)
+            if (i != j && options[i][s].valid)
+              between[slot(i, s) * 2 * k + slot(j, t)] =
+                  leg[slot(i, s) * 2 * k + slot(j, t)].time_s + options[j][t].inside.time_s;
+      }
+    exact.emplace(k, between, home);
+  }
+
   // Every assignment: bit i of the mask set = cluster i under HS.
   std::vector<Scored> scored;
   GuidanceCosts costs;
@@ -125,6 +147,7 @@ Decision TspPlanner::decide(const ExplorationState& state, const Budget& remaini
     for (int j = 0; j < k; ++j) {
       const Option& oj = options[j][s_of(j)];
       start_to[j] = oj.from_robot.time_s + oj.inside.time_s;
+      if (shared_exact) continue;
       costs.home[j] = oj.home.time_s;
       for (int i = 0; i < k; ++i)
         if (i != j)
@@ -132,7 +155,8 @@ Decision TspPlanner::decide(const ExplorationState& state, const Budget& remaini
               leg[slot(i, s_of(i)) * 2 * k + slot(j, s_of(j))].time_s + oj.inside.time_s;
     }
     const GuidanceStart start{start_to, ctx.robot_return().time_s};
-    GuidancePath tour = solve_guidance_path(costs, start, all, common_.guidance);
+    GuidancePath tour = shared_exact ? exact->best_path(mask, start)
+                                     : solve_guidance_path(costs, start, all, common_.guidance);
     // Energy and time along the tour, and IG_d of its viewpoint sequence (Supp. eq. 3).
     Cost used;
     double ig_sum = 0.0;
