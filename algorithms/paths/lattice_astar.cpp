@@ -33,8 +33,7 @@ LatticeAstar::LatticeAstar(const InflatedViews& views, const LatticeSearchOption
   options_.validate();
 }
 
-bool LatticeAstar::step_free(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const {
-  if (!views_.aerial_free(q)) return false;
+bool LatticeAstar::between_free(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const {
   // FUEL samples the step every 0.1 m (its map's resolution): the same with ours.
   const double res = views_.grid().resolution();
   const Eigen::Vector3d d = q - p;
@@ -69,10 +68,13 @@ bool LatticeAstar::lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, d
   if (stamp_.size() < size) {
     stamp_.assign(size, 0);
     g_.resize(size);
+    free_stamp_.assign(size, 0);
+    free_.resize(size);
     generation_ = 0;
   }
   if (generation_ >= 0x7ffffffe) {
     std::fill(stamp_.begin(), stamp_.end(), 0);
+    std::fill(free_stamp_.begin(), free_stamp_.end(), 0);
     generation_ = 0;
   }
   ++generation_;
@@ -135,7 +137,11 @@ bool LatticeAstar::lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, d
           const double ng = e.g + res * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz));
           if (stamp_[ni] == opened && ng >= g_[ni]) continue;
           const Eigen::Vector3d q = position(n);
-          if (!step_free(p, q)) continue;
+          if (free_stamp_[ni] != generation_) {
+            free_stamp_[ni] = generation_;
+            free_[ni] = views_.aerial_free(q) ? 1 : 0;
+          }
+          if (free_[ni] == 0 || !between_free(p, q)) continue;
           stamp_[ni] = opened;
           g_[ni] = static_cast<float>(ng);
           open.push({ng + options_.heuristic_weight * octile_distance(b - q), ng, ni});

@@ -66,8 +66,9 @@ class LatticeAstar {
   /// One A* over the lattice of step `res` anchored at a; expansions add to out.expansions.
   [[nodiscard]] bool lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double res,
                              LatticePath& out);
-  /// Whether the step from p to q keeps to aerially free cells (q and samples every grid cell).
-  [[nodiscard]] bool step_free(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const;
+  /// Whether the samples of the step from p to q (every grid cell's length, q excluded: see
+  /// node_free) are aerially free.
+  [[nodiscard]] bool between_free(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const;
 
   const InflatedViews& views_;
   LatticeSearchOptions options_;
@@ -75,6 +76,10 @@ class LatticeAstar {
   // this search's generation: 2 gen open, 2 gen + 1 closed (no clearing per search).
   std::vector<std::uint32_t> stamp_;
   std::vector<float> g_;  ///< best cost so far, m
+  /// Whether the node's point is aerially free, valid where free_stamp_ is the generation: a
+  /// node is the end of up to 26 steps, its own test is made once.
+  std::vector<std::uint32_t> free_stamp_;
+  std::vector<std::uint8_t> free_;
   std::uint32_t generation_ = 0;
 };
 
