@@ -66,8 +66,8 @@ class LatticeAstar {
   /// One A* over the lattice of step `res` anchored at a; expansions add to out.expansions.
   [[nodiscard]] bool lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double res,
                              LatticePath& out);
-  /// Whether the samples of the step from p to q (every grid cell's length, q excluded: see
-  /// node_free) are aerially free.
+  /// Whether the samples of the step from p to q (every grid cell's length; q itself is tested
+  /// once per search, free_) are aerially free.
   [[nodiscard]] bool between_free(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const;
 
   const InflatedViews& views_;

@@ -77,8 +77,7 @@ GuidancePath AssignmentHeldKarp::best_path(std::uint32_t assignment,
     return path;
   }
   const auto kk = static_cast<std::size_t>(k_);
-  std::uint32_t set = (1u << k_) - 1u;
-  std::size_t t = state(set, assignment);
+  std::size_t t = state((1u << k_) - 1u, assignment);
   double best = std::numeric_limits<double>::infinity();
   int first = -1;
   for (int j = 0; j < k_; ++j) {
@@ -92,8 +91,7 @@ GuidancePath AssignmentHeldKarp::best_path(std::uint32_t assignment,
   for (int j = first; j >= 0;) {
     path.order.push_back(j);
     const int nxt = next_[t * kk + j];
-    t -= (1 + ((assignment >> j) & 1u)) * pow3_[j];
-    set &= ~(1u << j);
+    t -= (1 + ((assignment >> j) & 1u)) * pow3_[j];  // the rest of the set
     j = nxt;
   }
   return path;

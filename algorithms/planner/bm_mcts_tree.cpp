@@ -124,8 +124,8 @@ void BmMctsTree::compute_potentials(int node) {
 
 // Expansion (Sec. V-B): a random unexpanded potential child; E_R, T_R by eq. (7) with the
 // child's modality; children with E_R - E(G_i, p_H) < 0 (or T_R - T(G_i, p_H) < 0: Supp. 4 i)
-// are pruned (Sec. V-E) and never
-// become nodes, so the draw continues until a valid child or none is left.
+// are pruned (Sec. V-E) and never become nodes, so the draw continues until a valid child or
+// none is left.
 int BmMctsTree::expand(int node) {
   if (!nodes_[node].potentials_ready) compute_potentials(node);
   const auto candidates = ctx_.candidates();
