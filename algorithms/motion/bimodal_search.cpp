@@ -1,6 +1,7 @@
 #include "algorithms/motion/bimodal_search.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <queue>
 
@@ -21,15 +22,21 @@ Modality node_modality(std::int32_t id) {
   return (id & 1) ? Modality::kAerial : Modality::kTerrestrial;
 }
 
+// The open list's order: smaller f first, on ties the larger g (deeper first), then the smaller
+// id (deterministic). f and g are finite and >= +0, whose IEEE bit patterns order as their
+// values do, so one integer compare of (f, not g) decides as the float compares would, without
+// them in the heap's sift loops.
 struct Entry {
-  float f;
-  float g;
+  std::uint64_t key;  ///< f's bits above the complement of g's
   std::int32_t id;
-  bool operator>(const Entry& o) const {
-    if (f != o.f) return f > o.f;
-    if (g != o.g) return g < o.g;  // deeper first on ties
-    return id > o.id;              // deterministic order
+  Entry(float f, float g, std::int32_t i)
+      : key(static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(f)) << 32 |
+            static_cast<std::uint32_t>(~std::bit_cast<std::uint32_t>(g))),
+        id(i) {}
+  [[nodiscard]] float g() const {
+    return std::bit_cast<float>(~static_cast<std::uint32_t>(key & 0xffffffffu));
   }
+  bool operator>(const Entry& o) const { return key != o.key ? key > o.key : id > o.id; }
 };
 
 }  // namespace
@@ -192,8 +199,12 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
               {{dx, dy, dz}, res * std::sqrt(double(dx * dx + dy * dy + dz * dz)) * per_m_air});
 
   while (!open.empty()) {
-    const Entry e = open.top();
+    const Entry top = open.top();
     open.pop();
+    const struct {
+      std::int32_t id;
+      float g;
+    } e{top.id, top.g()};
     if (nodes.closed(e.id) || e.g > nodes.g(e.id)) continue;  // a stale entry
     nodes.close(e.id);
     if (e.id == goal_id) break;

@@ -1,6 +1,7 @@
 #include "algorithms/paths/lattice_astar.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <queue>
@@ -94,14 +95,18 @@ bool LatticeAstar::lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, d
     return Eigen::Vector3i(r % dims.x(), r / dims.x(), z) + lo;
   };
   // (f, g, node): f ties go to the larger g (deeper first), then to the smaller index: a total
-  // order, so the search is the same on every run.
+  // order, so the search is the same on every run. f and g are finite and >= +0, whose IEEE bit
+  // patterns order as their values do: the heap compares integers (as VoxelAstar's does).
   struct Entry {
-    double f, g;
+    std::uint64_t f_bits, g_bits;
     std::int64_t i;
+    Entry(double f, double g, std::int64_t node)
+        : f_bits(std::bit_cast<std::uint64_t>(f)), g_bits(std::bit_cast<std::uint64_t>(g)), i(node) {}
+    [[nodiscard]] double g() const { return std::bit_cast<double>(g_bits); }
   };
   auto worse = [](const Entry& x, const Entry& y) {
-    if (x.f != y.f) return x.f > y.f;
-    if (x.g != y.g) return x.g < y.g;
+    if (x.f_bits != y.f_bits) return x.f_bits > y.f_bits;
+    if (x.g_bits != y.g_bits) return x.g_bits < y.g_bits;
     return x.i > y.i;
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> open(worse);
@@ -118,7 +123,7 @@ bool LatticeAstar::lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, d
     const Eigen::Vector3i k = cell_of(e.i);
     if ((k - goal).cwiseAbs().maxCoeff() <= 1) {  // FUEL's reach_end: within one step
       out.found = true;
-      out.length_m = e.g + (position(k) - b).norm();
+      out.length_m = e.g() + (position(k) - b).norm();
       return true;
     }
     if (expansions >= options_.max_expansions) break;
@@ -134,7 +139,7 @@ bool LatticeAstar::lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, d
           if (!inside(n)) continue;
           const std::int64_t ni = index(n);
           if (stamp_[ni] == closed) continue;
-          const double ng = e.g + res * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz));
+          const double ng = e.g() + res * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz));
           if (stamp_[ni] == opened && ng >= g_[ni]) continue;
           const Eigen::Vector3d q = position(n);
           if (free_stamp_[ni] != generation_) {
