@@ -1,13 +1,13 @@
 #include "algorithms/motion/bimodal_search.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <queue>
 
 #include "algorithms/ground/ground_segments.hpp"
 #include "algorithms/inflation/inflated_views.hpp"
 #include "algorithms/map/occupancy_grid.hpp"
+#include "algorithms/paths/open_key.hpp"
 
 namespace tabv::algorithms {
 namespace {
@@ -23,19 +23,12 @@ Modality node_modality(std::int32_t id) {
 }
 
 // The open list's order: smaller f first, on ties the larger g (deeper first), then the smaller
-// id (deterministic). f and g are finite and >= +0, whose IEEE bit patterns order as their
-// values do, so one integer compare of (f, not g) decides as the float compares would, without
-// them in the heap's sift loops.
+// id (deterministic); (f, g) as one integer key (open_key.hpp).
 struct Entry {
-  std::uint64_t key;  ///< f's bits above the complement of g's
+  std::uint64_t key;
   std::int32_t id;
-  Entry(float f, float g, std::int32_t i)
-      : key(static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(f)) << 32 |
-            static_cast<std::uint32_t>(~std::bit_cast<std::uint32_t>(g))),
-        id(i) {}
-  [[nodiscard]] float g() const {
-    return std::bit_cast<float>(~static_cast<std::uint32_t>(key & 0xffffffffu));
-  }
+  Entry(float f, float g, std::int32_t i) : key(open_key(f, g)), id(i) {}
+  [[nodiscard]] float g() const { return open_key_g(key); }
   bool operator>(const Entry& o) const { return key != o.key ? key > o.key : id > o.id; }
 };
 

@@ -1,7 +1,6 @@
 #include "algorithms/paths/voxel_astar.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -10,6 +9,7 @@
 #include <string>
 
 #include "algorithms/paths/octile.hpp"
+#include "algorithms/paths/open_key.hpp"
 
 namespace tabv::algorithms {
 
@@ -123,17 +123,12 @@ VoxelPath VoxelAstar::search(std::int32_t start, std::int32_t goal, const CellBo
   const auto res = static_cast<float>(grid.resolution());
   auto h = [&](const Eigen::Vector3i& c) { return res * heuristic_cells(goal_c - c); };
 
-  // Min-heap on f; among equal f the larger g first (deeper nodes: fewer ties expanded). f and g
-  // are finite and >= +0, whose IEEE bit patterns order as their values do, so one integer
-  // compare of (f, not g) decides exactly as `f != o.f ? f > o.f : g < o.g` would: the heap,
-  // and so the search, is the same, without float compares in its sift loops (its hot spot).
+  // Min-heap on f; among equal f the larger g first (deeper nodes: fewer ties expanded), as one
+  // integer key (open_key.hpp).
   struct Item {
-    std::uint64_t key;  ///< f's bits above the complement of g's: smaller first
+    std::uint64_t key;
     std::int32_t cell;
-    Item(float f, float g, std::int32_t c)
-        : key(static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(f)) << 32 |
-              static_cast<std::uint32_t>(~std::bit_cast<std::uint32_t>(g))),
-          cell(c) {}
+    Item(float f, float g, std::int32_t c) : key(open_key(f, g)), cell(c) {}
     bool operator<(const Item& o) const { return key > o.key; }
   };
   std::priority_queue<Item> open;
