@@ -25,6 +25,18 @@ EpisodeResult run(const std::string& scene, const std::string& planner, double e
   return run_episode(o);
 }
 
+// A built-in scene's episode with one bool option on or off: the on/off comparisons below.
+EpisodeResult run_builtin_with(const std::string& scene, const std::string& planner, double energy,
+                               double time, const std::string& option, bool on) {
+  EpisodeOptions o;
+  o.params.scene = scene;
+  o.params.planner = planner;
+  o.params.energy = energy;
+  o.params.time = time;
+  o.params.options = apply_options(o.options, {{option, on ? "true" : "false"}}, "test");
+  return run_episode(o);
+}
+
 // energy_used == P_T x ground_time + P_A x air_time (+- 0.5%), the meter against its own clock.
 void expect_energy_identity(const SummaryRow& r) {
   const double expected = 1.0 * r.ground_time + 7.0 * r.air_time;
@@ -156,13 +168,8 @@ TEST(EpisodeTest, ShortTimeWithAmpleEnergyEndsHomeWithinTheTimeBudget) {
 // robot explore on and still come back within the budget: more of T used, home, within T.
 TEST(EpisodeTest, PlanningTheWayHomeBeforeABudgetReturnUsesMoreOfTheBudgetAndStillEndsHome) {
   auto with = [](bool plan) {
-    EpisodeOptions o;
-    o.params.scene = "two_story_house";
-    o.params.energy = 2000;
-    o.params.time = 60;
-    o.params.options = apply_options(
-        o.options, {{"return.plan_before_return", plan ? "true" : "false"}}, "test");
-    return run_episode(o);
+    return run_builtin_with("two_story_house", "bm-mcts", 2000, 60, "return.plan_before_return",
+                            plan);
   };
   const EpisodeResult planned = with(true), estimated = with(false);
   ASSERT_EQ(planned.summary.status, "ok") << planned.summary.error;
@@ -194,26 +201,18 @@ TEST(EpisodeTest, UgvOnlyNeverCrossesThePartitionAndNeverFlies) {
 // more ground time and more coverage than turning home for good, home both ways.
 TEST(EpisodeTest, ARollingOnlyVehicleLeftInTheAirByThePresetDecidesAgainOnceLanded) {
   auto with = [](bool redecide) {
-    EpisodeOptions o;
-    o.params.scene = "single_path_elevated";
-    o.params.planner = "ugv-only";
-    o.params.energy = 300;
-    o.params.time = 400;
-    o.params.options = apply_options(
-        o.options, {{"return.redecide_on_landing", redecide ? "true" : "false"}}, "test");
-    return run_episode(o);
+    return run_builtin_with("single_path_elevated", "ugv-only", 300, 400,
+                            "return.redecide_on_landing", redecide);
   };
   const EpisodeResult again = with(true), home = with(false);
   ASSERT_EQ(again.summary.status, "ok") << again.summary.error;
   ASSERT_EQ(home.summary.status, "ok") << home.summary.error;
   EXPECT_TRUE(again.summary.returned_home);
   EXPECT_TRUE(home.summary.returned_home);
-  bool landed_then_goto = false;
-  for (std::size_t i = 0; i + 1 <= again.decisions.size(); ++i)
-    landed_then_goto = landed_then_goto ||
-                       (again.decisions[i].trigger == algorithms::ReplanTrigger::kLanded &&
-                        again.decisions[i].kind == algorithms::DecisionKind::kGoto);
-  EXPECT_TRUE(landed_then_goto);
+  EXPECT_TRUE(std::any_of(again.decisions.begin(), again.decisions.end(), [](const auto& d) {
+    return d.trigger == algorithms::ReplanTrigger::kLanded &&
+           d.kind == algorithms::DecisionKind::kGoto;
+  }));
   for (const auto& d : home.decisions) EXPECT_NE(d.trigger, algorithms::ReplanTrigger::kLanded);
   EXPECT_GT(again.summary.ground_time, home.summary.ground_time + 30.0);
   EXPECT_GT(again.summary.coverage, home.summary.coverage);
