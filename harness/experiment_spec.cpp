@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "harness/csv.hpp"
 #include "harness/input_limits.hpp"
@@ -118,10 +119,16 @@ std::vector<RunParams> ExperimentSpec::expand() const {
   std::vector<RunParams> runs;
   const auto dir = file.parent_path();
   const auto cells = budgets();
+  // A case that names a scene runs on that scene only.
+  auto on_scene = [&](std::size_t cell, const std::string& scene) {
+    return budget_cases.empty() || case_scenes[cell].empty() || case_scenes[cell] == scene;
+  };
   for (const auto& scene : scenes)
     for (long long scene_seed : scene_seeds)
       for (const auto& planner : planners)
-        for (const auto& [energy, time] : cells)
+        for (std::size_t cell = 0; cell < cells.size(); ++cell) {
+          if (!on_scene(cell, scene)) continue;
+          const auto [energy, time] = cells[cell];
           for (int iters : iterations)
             for (const auto& sensor : sensors)
               for (const auto& engine : sensor_engines)
@@ -142,6 +149,7 @@ std::vector<RunParams> ExperimentSpec::expand() const {
                     p.options = cell_options;
                     runs.push_back(std::move(p));
                   }
+        }
   return runs;
 }
 
@@ -239,7 +247,7 @@ ExperimentSpec parse_experiment_spec(std::string text, const std::filesystem::pa
     for (std::size_t i = 0; i < arr->size(); ++i) {
       const auto& c = *arr->get(i)->as_table();
       const std::string at = "cases[" + std::to_string(i) + "].";
-      r.reject_unknown(c, at, {"energy", "time"});
+      r.reject_unknown(c, at, {"energy", "time", "scene"});
       double value[2] = {0, 0};
       int k = 0;
       for (const char* key : {"energy", "time"}) {
@@ -248,11 +256,30 @@ ExperimentSpec parse_experiment_spec(std::string text, const std::filesystem::pa
         value[k] = *n->value<double>();
         require_positive_at_most(value[k++], kMaxBudget, fname, at + key);
       }
+      std::string scene;
+      if (const toml::node* n = c.get("scene")) {
+        if (!n->is_string() || n->value<std::string>()->empty())
+          r.fail(at + "scene", "expected the name of a scene of grid.scene");
+        scene = *n->value<std::string>();
+        if (std::find(spec.scenes.begin(), spec.scenes.end(), scene) == spec.scenes.end())
+          r.fail(at + "scene", "'" + scene + "' is not in grid.scene");
+      }
       spec.budget_cases.emplace_back(value[0], value[1]);
+      spec.case_scenes.push_back(std::move(scene));
     }
-    if (std::set(spec.budget_cases.begin(), spec.budget_cases.end()).size() !=
-        spec.budget_cases.size())
-      r.fail("cases", "lists a budget pair twice");
+    std::set<std::tuple<std::string, double, double>> seen;
+    for (std::size_t i = 0; i < spec.budget_cases.size(); ++i)
+      seen.emplace(spec.case_scenes[i], spec.budget_cases[i].first, spec.budget_cases[i].second);
+    bool twice = seen.size() != spec.budget_cases.size();
+    for (std::size_t i = 0; i < spec.budget_cases.size(); ++i)  // also once for every scene
+      twice = twice || (!spec.case_scenes[i].empty() &&
+                        seen.contains({"", spec.budget_cases[i].first, spec.budget_cases[i].second}));
+    if (twice) r.fail("cases", "lists a budget pair twice");
+    for (std::size_t i = 0; i < spec.scenes.size(); ++i)
+      if (std::none_of(spec.case_scenes.begin(), spec.case_scenes.end(),
+                       [&](const std::string& c) { return c.empty() || c == spec.scenes[i]; }))
+        r.fail("grid.scene[" + std::to_string(i) + "]",
+               "'" + spec.scenes[i] + "' has no [[cases]] entry to run");
   } else {
     spec.energies = r.list<double>(*grid, "grid.", "energy", true);
     spec.times = r.list<double>(*grid, "grid.", "time", true);

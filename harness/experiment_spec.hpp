@@ -29,6 +29,10 @@ struct ExperimentSpec {
   /// [[cases]]: (energy, time) pairs run instead of the energies x times product (the paper's
   /// budget cases, e.g. Table 2's (300, 400) and (800, 100)); empty: the product.
   std::vector<std::pair<double, double>> budget_cases;
+  /// Per case, the one scene of grid.scene it runs on (`scene = "..."` in the case); empty:
+  /// every scene. So one spec can hold each scene's own budget cells (e.g. every scene's
+  /// energy-tight and time-tight cell: harness/experiments/every_scene.toml).
+  std::vector<std::string> case_scenes;
   std::vector<int> iterations{0};
   std::vector<std::string> sensors{""};
   std::vector<std::string> sensor_engines{""};
@@ -43,7 +47,8 @@ struct ExperimentSpec {
   /// The runs, in a stable order: scene, scene_seed, planner, energy, time (or the case),
   /// iterations, sensor, sensor_engine, option cell, seed (the last varies fastest).
   [[nodiscard]] std::vector<RunParams> expand() const;
-  /// The (energy, time) budgets the runs use: budget_cases, or every energy with every time.
+  /// The (energy, time) budgets the runs use: budget_cases (each on its case's scene, or on
+  /// every scene), or every energy with every time.
   [[nodiscard]] std::vector<std::pair<double, double>> budgets() const;
 };
 

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <set>
+#include <tuple>
 
 #include "harness/sweep.hpp"
 #include "scenarios/input_error.hpp"
@@ -14,6 +15,10 @@ namespace {
 
 const ExperimentVocabulary kVocab{.planners = {"bm-mcts", "nbv"},
                                   .builtin_scenes = {"office_partition", "two_story_house"}};
+const ExperimentVocabulary kEveryScene{
+    .planners = {"bm-mcts", "nbv"},
+    .builtin_scenes = {"large_two_story", "office_partition", "one_way", "single_path_elevated",
+                       "two_story_house", "parking_garage"}};
 
 std::filesystem::path write_spec(const test::TempDir& dir, const std::string& text) {
   const auto p = dir.path() / "exp.toml";
@@ -96,6 +101,47 @@ time = 100
   EXPECT_EQ(runs[2].energy, 800);  // per planner: case by case, seeds fastest
 }
 
+// A case that names a scene runs on that scene only; one without runs on every scene.
+TEST(ExperimentSpecTest, ACaseWithASceneRunsOnThatSceneOnly) {
+  test::TempDir dir;
+  const auto spec = load_experiment_spec(write_spec(dir, R"(name = "cells"
+[grid]
+scene = ["office_partition", "one_way"]
+planner = ["nbv"]
+seeds = 1
+[[cases]]
+scene = "office_partition"
+energy = 300
+time = 400
+[[cases]]
+scene = "one_way"
+energy = 1000
+time = 60
+[[cases]]
+energy = 800
+time = 100
+)"),
+                                         kEveryScene);
+  const auto runs = spec.expand();
+  std::vector<std::tuple<std::string, double, double>> got;
+  for (const auto& r : runs) got.emplace_back(r.scene, r.energy, r.time);
+  const std::vector<std::tuple<std::string, double, double>> want = {
+      {"office_partition", 300, 400}, {"office_partition", 800, 100},
+      {"one_way", 1000, 60}, {"one_way", 800, 100}};
+  EXPECT_EQ(got, want);
+}
+
+// The checked-in spec of every scene's cells: 13 cells, each once, 5 seeds.
+TEST(ExperimentSpecTest, EverySceneSpecHoldsEachScenesCells) {
+  const auto spec = load_experiment_spec(
+      std::filesystem::path(TABV_SOURCE_DIR) / "harness/experiments/every_scene.toml", kEveryScene);
+  const auto runs = spec.expand();
+  EXPECT_EQ(runs.size(), 13u * 5u);
+  std::set<std::string> scenes;
+  for (const auto& r : runs) scenes.insert(r.scene);
+  EXPECT_EQ(scenes.size(), 6u);
+}
+
 TEST(ExperimentSpecTest, BadInputNamesTheKey) {
   const std::vector<BadCase> cases = {
       {"name = \"x\"\nbogus = 1\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nenergy=[1]\ntime=[1]\nseeds=1\n", "bogus"},
@@ -116,6 +162,12 @@ TEST(ExperimentSpecTest, BadInputNamesTheKey) {
       {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\n[[cases]]\nenergy=1\ntime=2\n[[cases]]\nenergy=1\ntime=2\n", "cases"},
       {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\ncases=3\n", "grid.cases"},
       {"name = \"x\"\ncases = 3\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\n", "cases"},
+      // A case's scene: one of grid.scene, a pair not also given for every scene, and every
+      // scene of the grid with a case to run.
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\n[[cases]]\nscene=\"two_story_house\"\nenergy=1\ntime=2\n", "cases[0].scene"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\n[[cases]]\nscene=3\nenergy=1\ntime=2\n", "cases[0].scene"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\"]\nplanner=[\"nbv\"]\nseeds=1\n[[cases]]\nenergy=1\ntime=2\n[[cases]]\nscene=\"office_partition\"\nenergy=1\ntime=2\n", "cases"},
+      {"name = \"x\"\n[grid]\nscene=[\"office_partition\", \"two_story_house\"]\nplanner=[\"nbv\"]\nseeds=1\n[[cases]]\nscene=\"office_partition\"\nenergy=1\ntime=2\n", "grid.scene[1]"},
       {"name = \"x\"\n[grid\n", "(syntax)"},
   };
   for (const auto& c : cases) {
