@@ -280,11 +280,15 @@ void Explorer::hold_at(const RobotState& robot) {
 }
 
 Explorer::WayHome Explorer::way_home(const RobotState& robot, MotionObjective objective) const {
+  return way_home(motion_start(robot), objective);
+}
+
+Explorer::WayHome Explorer::way_home(const MotionStart& from, MotionObjective objective) const {
   const MotionGoal home{home_sensor_, 0.0, Modality::kTerrestrial, /*any_yaw=*/true};
-  WayHome way{motion_->plan(motion_start(robot), home, objective)};
+  WayHome way{motion_->plan(from, home, objective)};
   if (way.plan.ok()) {
     way.time_s = way.plan.trajectory->duration();
-    way.energy = trajectory_energy(*way.plan.trajectory, vehicle_, robot.modality);
+    way.energy = trajectory_energy(*way.plan.trajectory, vehicle_, from.modality);
   }
   return way;
 }
@@ -475,9 +479,42 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
         motion_->plan(motion_start(robot), {goal.viewpoint.position, goal.viewpoint.yaw_rad,
                                             goal.viewpoint.modality, /*any_yaw=*/yaw_free_});
     r.motion_ms += ms_since(t1);
-    r.motion_status = to_string(plan.status);
+    // A rolling robot whose way to the goal takes off all the same (the estimate rolled there;
+    // the inflated map does not let the wheels through): it decided without the take-off and
+    // landing reserve (ReturnPolicy::reserve_only_to_fly), and the slack home shrinks by both
+    // transitions at once, faster than the budget check assumes. Near the end such a goal
+    // needs the reserve in its slack home, else it is out of reach
+    // (ReturnPolicy::reserve_unforeseen_flight). A plan takes off when it meters more than
+    // rolling all the way would.
+    // The slack is the real way home's where it was planned (near the end it always is: the
+    // reserve is under exact_home_window_s), else the estimate's. When it is under the reserve,
+    // the goal's plan and the real way home from its end must fit together, with the margins of
+    // the exact return rule.
+    const auto [home_slack_s, home_slack_e] =
+        planned && *planned ? **planned : std::pair<double, double>{slack_s, slack_e};
+    bool flight_unaffordable = false;
+    if (options_.ret.reserve_unforeseen_flight && plan.ok() && !keep_reserve && reserve_s > 0.0 &&
+        goal.travel_modality == Modality::kTerrestrial &&
+        (home_slack_s < reserve_s || home_slack_e < reserve_s * p_air)) {
+      const double to_goal_s = plan.trajectory->duration();
+      const double to_goal_e = trajectory_energy(*plan.trajectory, vehicle_, robot.modality);
+      if (to_goal_e > vehicle_.power_terrestrial * to_goal_s + 1e-6) {  // it takes off
+        const TrajectorySample end = plan.trajectory->sample(to_goal_s);
+        const WayHome back = way_home(MotionStart{end.position, Eigen::Vector3d::Zero(), end.yaw,
+                                                  end.modality},
+                                      motion_->options().objective);
+        const auto& r_opt = options_.ret;
+        flight_unaffordable =
+            !back.plan.ok() ||
+            robot.remaining.time_s <
+                r_opt.margin_factor * (to_goal_s + back.time_s) + r_opt.margin_s ||
+            robot.remaining.energy <
+                r_opt.margin_factor * (to_goal_e + back.energy) + r_opt.margin_s * p_air;
+      }
+    }
+    r.motion_status = flight_unaffordable ? "flight_unaffordable" : to_string(plan.status);
     out.push_back(std::move(r));
-    if (plan.ok()) {
+    if (plan.ok() && !flight_unaffordable) {
       follow(std::move(plan.trajectory), robot.t);
       current_goal_ = {goal.viewpoint,
                        viewpoint_key(goal.cluster_id, goal.strategy, goal.viewpoint)};

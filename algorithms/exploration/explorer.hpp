@@ -160,6 +160,7 @@ class Explorer {
   void decide(const RobotState& robot, ReplanTrigger trigger, std::vector<DecisionRecord>& out);
   void plan_home(const RobotState& robot, DecisionRecord& record);
   [[nodiscard]] WayHome way_home(const RobotState& robot, MotionObjective objective) const;
+  [[nodiscard]] WayHome way_home(const MotionStart& from, MotionObjective objective) const;
   /// The (time, energy) slack of the best real way home with the tracking margin, or none.
   [[nodiscard]] std::optional<std::pair<double, double>> planned_home_slack(
       const RobotState& robot) const;

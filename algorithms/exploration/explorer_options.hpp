@@ -116,6 +116,14 @@ struct ReturnPolicy {
   /// has not seen, so no rolling path is known), decides again once the return has landed it.
   /// Chosen: a UGV-only system starts on the floor; ours is put in the air by the preset.
   bool redecide_on_landing = true;
+  /// A rolling robot's plan to a goal that takes off although the decision rolled there (the
+  /// estimate found a rolling path; the inflated map does not let the wheels through) was
+  /// decided without the reserve of reserve_only_to_fly: near the end (the slack home under
+  /// that reserve) the goal's plan and the real way home from its end must fit together (with
+  /// margin_factor and margin_s), else the goal is out of reach and the next one is tried. false: it is flown
+  /// to, and the slack home can drop by both transitions at once (one_way E300/T300 at 400
+  /// iterations, seed 3: dry 0.5 energy short of home).
+  bool reserve_unforeseen_flight = true;
 
   void validate() const;
 
@@ -135,6 +143,8 @@ struct ReturnPolicy {
       "chosen (issue 12): plan the real way home before a budget return");
     v("redecide_on_landing", redecide_on_landing,
       "chosen: a rolling-only vehicle returning from the air for no_valid_node decides again once landed");
+    v("reserve_unforeseen_flight", reserve_unforeseen_flight,
+      "chosen: near the end, a goal whose plan takes off unforeseen needs the transition reserve");
   }
 };
 

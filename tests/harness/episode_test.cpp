@@ -181,6 +181,32 @@ TEST(EpisodeTest, PlanningTheWayHomeBeforeABudgetReturnUsesMoreOfTheBudgetAndSti
   expect_energy_identity(planned.summary);
 }
 
+// one_way E300/T300 at 400 iterations, seed 3 (found by harness/experiments/every_scene.toml):
+// near the end the robot rolls toward a goal whose plan hops a box (take-off and landing, 31
+// energy) that the decision priced as rolling; the way home from there no longer fits. With the
+// transition reserve required of such a plan near the end the goal is passed over and the
+// robot is home with energy left; without it, it runs dry short of home.
+TEST(EpisodeTest, AnUnforeseenTakeOffNearTheEndNeedsTheTransitionReserve) {
+  auto with = [](bool reserve) {
+    EpisodeOptions o;
+    o.params.scene = "one_way";
+    o.params.planner = "bm-mcts";
+    o.params.energy = 300;
+    o.params.time = 300;
+    o.params.seed = 3;
+    o.params.iterations = 400;
+    o.params.options =
+        apply_options(o.options, {{"return.reserve_unforeseen_flight", reserve ? "true" : "false"}}, "test");
+    return run_episode(o);
+  };
+  const EpisodeResult reserved = with(true), unreserved = with(false);
+  ASSERT_EQ(reserved.summary.status, "ok") << reserved.summary.error;
+  EXPECT_TRUE(reserved.summary.returned_home);
+  EXPECT_GE(reserved.summary.energy_remaining, 0.0);
+  expect_energy_identity(reserved.summary);
+  EXPECT_FALSE(unreserved.summary.returned_home) << "the case the reserve is for";
+}
+
 // small_partition: a 1 m partition at y = 3 splits the room; home is south of it. A vehicle
 // that never flies stays south (body centre plus its half width), never takes off, and is home.
 TEST(EpisodeTest, UgvOnlyNeverCrossesThePartitionAndNeverFlies) {
