@@ -348,6 +348,31 @@ std::optional<std::pair<double, double>> Explorer::planned_home_slack(
   return best;
 }
 
+// A rolling robot's plan to a goal it decided to roll to takes off all the same (the estimate
+// rolled there; the inflated map does not let the wheels through). It decided without the take-off
+// and landing reserve (ReturnPolicy::reserve_only_to_fly), and the slack home then shrinks by both
+// transitions at once, faster than the budget check assumes. When the slack home is under that
+// reserve, the plan and the real way home from its end must fit together with the exact return
+// rule's margins (ReturnPolicy::reserve_unforeseen_flight). A plan takes off when it meters more
+// than rolling all the way would.
+bool Explorer::unforeseen_flight_unaffordable(const RobotState& robot,
+                                              const BimodalTrajectory& to_goal, double reserve_s,
+                                              std::pair<double, double> home_slack) const {
+  const double p_air = vehicle_.power_aerial;
+  if (home_slack.first >= reserve_s && home_slack.second >= reserve_s * p_air) return false;
+  const double to_goal_s = to_goal.duration();
+  const double to_goal_e = trajectory_energy(to_goal, vehicle_, robot.modality);
+  if (to_goal_e <= vehicle_.power_terrestrial * to_goal_s + 1e-6) return false;  // rolls only
+  const TrajectorySample end = to_goal.sample(to_goal_s);
+  const WayHome back =
+      way_home(MotionStart{end.position, Eigen::Vector3d::Zero(), end.yaw, end.modality},
+               motion_->options().objective);
+  const auto& r = options_.ret;
+  return !back.plan.ok() ||
+         robot.remaining.time_s < r.margin_factor * (to_goal_s + back.time_s) + r.margin_s ||
+         robot.remaining.energy < r.margin_factor * (to_goal_e + back.energy) + r.margin_s * p_air;
+}
+
 void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
                       std::vector<DecisionRecord>& out) {
   last_decision_t_ = robot.t;
@@ -479,39 +504,14 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
         motion_->plan(motion_start(robot), {goal.viewpoint.position, goal.viewpoint.yaw_rad,
                                             goal.viewpoint.modality, /*any_yaw=*/yaw_free_});
     r.motion_ms += ms_since(t1);
-    // A rolling robot whose way to the goal takes off all the same (the estimate rolled there;
-    // the inflated map does not let the wheels through): it decided without the take-off and
-    // landing reserve (ReturnPolicy::reserve_only_to_fly), and the slack home shrinks by both
-    // transitions at once, faster than the budget check assumes. Near the end such a goal
-    // needs the reserve in its slack home, else it is out of reach
-    // (ReturnPolicy::reserve_unforeseen_flight). A plan takes off when it meters more than
-    // rolling all the way would.
-    // The slack is the real way home's where it was planned (near the end it always is: the
-    // reserve is under exact_home_window_s), else the estimate's. When it is under the reserve,
-    // the goal's plan and the real way home from its end must fit together, with the margins of
-    // the exact return rule.
-    const auto [home_slack_s, home_slack_e] =
-        planned && *planned ? **planned : std::pair<double, double>{slack_s, slack_e};
-    bool flight_unaffordable = false;
-    if (options_.ret.reserve_unforeseen_flight && plan.ok() && !keep_reserve && reserve_s > 0.0 &&
+    // The slack home is the real way home's where it was planned (near the end it always is:
+    // the reserve is under exact_home_window_s), else the estimate's.
+    const bool flight_unaffordable =
+        options_.ret.reserve_unforeseen_flight && plan.ok() && !keep_reserve && reserve_s > 0.0 &&
         goal.travel_modality == Modality::kTerrestrial &&
-        (home_slack_s < reserve_s || home_slack_e < reserve_s * p_air)) {
-      const double to_goal_s = plan.trajectory->duration();
-      const double to_goal_e = trajectory_energy(*plan.trajectory, vehicle_, robot.modality);
-      if (to_goal_e > vehicle_.power_terrestrial * to_goal_s + 1e-6) {  // it takes off
-        const TrajectorySample end = plan.trajectory->sample(to_goal_s);
-        const WayHome back = way_home(MotionStart{end.position, Eigen::Vector3d::Zero(), end.yaw,
-                                                  end.modality},
-                                      motion_->options().objective);
-        const auto& r_opt = options_.ret;
-        flight_unaffordable =
-            !back.plan.ok() ||
-            robot.remaining.time_s <
-                r_opt.margin_factor * (to_goal_s + back.time_s) + r_opt.margin_s ||
-            robot.remaining.energy <
-                r_opt.margin_factor * (to_goal_e + back.energy) + r_opt.margin_s * p_air;
-      }
-    }
+        unforeseen_flight_unaffordable(
+            robot, *plan.trajectory, reserve_s,
+            planned && *planned ? **planned : std::pair<double, double>{slack_s, slack_e});
     r.motion_status = flight_unaffordable ? "flight_unaffordable" : to_string(plan.status);
     out.push_back(std::move(r));
     if (plan.ok() && !flight_unaffordable) {

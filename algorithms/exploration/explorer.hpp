@@ -161,6 +161,11 @@ class Explorer {
   void plan_home(const RobotState& robot, DecisionRecord& record);
   [[nodiscard]] WayHome way_home(const RobotState& robot, MotionObjective objective) const;
   [[nodiscard]] WayHome way_home(const MotionStart& from, MotionObjective objective) const;
+  /// ReturnPolicy::reserve_unforeseen_flight's test of a plan to a goal decided as rolled.
+  [[nodiscard]] bool unforeseen_flight_unaffordable(const RobotState& robot,
+                                                    const BimodalTrajectory& to_goal,
+                                                    double reserve_s,
+                                                    std::pair<double, double> home_slack) const;
   /// The (time, energy) slack of the best real way home with the tracking margin, or none.
   [[nodiscard]] std::optional<std::pair<double, double>> planned_home_slack(
       const RobotState& robot) const;
