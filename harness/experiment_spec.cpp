@@ -107,28 +107,29 @@ void check_unique(const Reader& r, const std::vector<T>& values, const std::stri
 
 }  // namespace
 
-std::vector<std::pair<double, double>> ExperimentSpec::budgets() const {
+std::vector<BudgetCase> ExperimentSpec::cells() const {
   if (!budget_cases.empty()) return budget_cases;
-  std::vector<std::pair<double, double>> out;
+  std::vector<BudgetCase> out;
   for (double energy : energies)
-    for (double time : times) out.emplace_back(energy, time);
+    for (double time : times) out.push_back({energy, time, ""});
+  return out;
+}
+
+std::vector<std::pair<double, double>> ExperimentSpec::budgets() const {
+  std::vector<std::pair<double, double>> out;
+  for (const BudgetCase& c : cells()) out.emplace_back(c.energy, c.time);
   return out;
 }
 
 std::vector<RunParams> ExperimentSpec::expand() const {
   std::vector<RunParams> runs;
   const auto dir = file.parent_path();
-  const auto cells = budgets();
-  // A case that names a scene runs on that scene only.
-  auto on_scene = [&](std::size_t cell, const std::string& scene) {
-    return budget_cases.empty() || case_scenes[cell].empty() || case_scenes[cell] == scene;
-  };
+  const auto budget_cells = cells();
   for (const auto& scene : scenes)
     for (long long scene_seed : scene_seeds)
       for (const auto& planner : planners)
-        for (std::size_t cell = 0; cell < cells.size(); ++cell) {
-          if (!on_scene(cell, scene)) continue;
-          const auto [energy, time] = cells[cell];
+        for (const auto& [energy, time, only_on] : budget_cells) {
+          if (!only_on.empty() && only_on != scene) continue;  // a case for another scene
           for (int iters : iterations)
             for (const auto& sensor : sensors)
               for (const auto& engine : sensor_engines)
@@ -264,20 +265,23 @@ ExperimentSpec parse_experiment_spec(std::string text, const std::filesystem::pa
         if (std::find(spec.scenes.begin(), spec.scenes.end(), scene) == spec.scenes.end())
           r.fail(at + "scene", "'" + scene + "' is not in grid.scene");
       }
-      spec.budget_cases.emplace_back(value[0], value[1]);
-      spec.case_scenes.push_back(std::move(scene));
+      spec.budget_cases.push_back({value[0], value[1], std::move(scene)});
     }
-    std::set<std::tuple<std::string, double, double>> seen;
-    for (std::size_t i = 0; i < spec.budget_cases.size(); ++i)
-      seen.emplace(spec.case_scenes[i], spec.budget_cases[i].first, spec.budget_cases[i].second);
-    bool twice = seen.size() != spec.budget_cases.size();
-    for (std::size_t i = 0; i < spec.budget_cases.size(); ++i)  // also once for every scene
-      twice = twice || (!spec.case_scenes[i].empty() &&
-                        seen.contains({"", spec.budget_cases[i].first, spec.budget_cases[i].second}));
-    if (twice) r.fail("cases", "lists a budget pair twice");
+    // A pair twice on one scene: twice for that scene, or for every scene and for one of them.
+    std::set<std::pair<double, double>> everywhere, somewhere;
+    std::set<std::tuple<std::string, double, double>> on_one;
+    for (const BudgetCase& c : spec.budget_cases) {
+      const std::pair<double, double> pair{c.energy, c.time};
+      const bool twice = c.scene.empty()
+                             ? !everywhere.insert(pair).second || somewhere.contains(pair)
+                             : !on_one.emplace(c.scene, c.energy, c.time).second ||
+                                   everywhere.contains(pair);
+      if (twice) r.fail("cases", "lists a budget pair twice");
+      if (!c.scene.empty()) somewhere.insert(pair);
+    }
     for (std::size_t i = 0; i < spec.scenes.size(); ++i)
-      if (std::none_of(spec.case_scenes.begin(), spec.case_scenes.end(),
-                       [&](const std::string& c) { return c.empty() || c == spec.scenes[i]; }))
+      if (std::none_of(spec.budget_cases.begin(), spec.budget_cases.end(),
+                       [&](const BudgetCase& c) { return c.scene.empty() || c.scene == spec.scenes[i]; }))
         r.fail("grid.scene[" + std::to_string(i) + "]",
                "'" + spec.scenes[i] + "' has no [[cases]] entry to run");
   } else {

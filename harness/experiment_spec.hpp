@@ -17,6 +17,14 @@ struct ExperimentLimits {
   long long run_memory_mb = 2048;  ///< per-run address-space limit (RLIMIT_AS)
 };
 
+/// One [[cases]] entry: an (energy, time) pair, run on one scene of grid.scene or, without a
+/// scene, on every scene.
+struct BudgetCase {
+  double energy = 0.0;
+  double time = 0.0;
+  std::string scene;  ///< empty: every scene
+};
+
 struct ExperimentSpec {
   std::string name;
   std::filesystem::path file;
@@ -27,12 +35,9 @@ struct ExperimentSpec {
   std::vector<double> energies;
   std::vector<double> times;
   /// [[cases]]: (energy, time) pairs run instead of the energies x times product (the paper's
-  /// budget cases, e.g. Table 2's (300, 400) and (800, 100)); empty: the product.
-  std::vector<std::pair<double, double>> budget_cases;
-  /// Per case, the one scene of grid.scene it runs on (`scene = "..."` in the case); empty:
-  /// every scene. So one spec can hold each scene's own budget cells (e.g. every scene's
-  /// energy-tight and time-tight cell: harness/experiments/every_scene.toml).
-  std::vector<std::string> case_scenes;
+  /// budget cases, e.g. Table 2's (300, 400) and (800, 100)); empty: the product. A case with a
+  /// scene lets one spec hold each scene's own cells (harness/experiments/every_scene.toml).
+  std::vector<BudgetCase> budget_cases;
   std::vector<int> iterations{0};
   std::vector<std::string> sensors{""};
   std::vector<std::string> sensor_engines{""};
@@ -47,8 +52,10 @@ struct ExperimentSpec {
   /// The runs, in a stable order: scene, scene_seed, planner, energy, time (or the case),
   /// iterations, sensor, sensor_engine, option cell, seed (the last varies fastest).
   [[nodiscard]] std::vector<RunParams> expand() const;
-  /// The (energy, time) budgets the runs use: budget_cases (each on its case's scene, or on
-  /// every scene), or every energy with every time.
+  /// The budget cells the runs use: budget_cases, or every energy with every time (on every
+  /// scene).
+  [[nodiscard]] std::vector<BudgetCase> cells() const;
+  /// cells() as (energy, time) pairs.
   [[nodiscard]] std::vector<std::pair<double, double>> budgets() const;
 };
 
