@@ -4,7 +4,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <string>
 
@@ -44,33 +43,38 @@ void VoxelSearchOptions::validate() const {
 VoxelAstar::VoxelAstar(const InflatedViews& views, const VoxelSearchOptions& options)
     : views_(views), options_(options) {
   options_.validate();
-  const double res = views_.grid().resolution();
+  const OccupancyGrid& grid = views_.grid();
+  const double res = grid.resolution();
   const int step = views_.ground().max_step_cells();
+  const auto delta = [&grid](int dx, int dy, int dz) {
+    return dx * grid.stride(0) + dy * grid.stride(1) + dz * grid.stride(2);
+  };
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
         if (dx != 0 || dy != 0 || dz != 0)
           aerial_steps_.push_back(
               {{dx, dy, dz},
-               static_cast<float>(res * std::sqrt(double(dx * dx + dy * dy + dz * dz)))});
+               static_cast<float>(res * std::sqrt(double(dx * dx + dy * dy + dz * dz))),
+               delta(dx, dy, dz)});
   for (int dz = -step; dz <= step; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
         if (dx != 0 || dy != 0)
           terrestrial_steps_.push_back(
               {{dx, dy, dz},
-               static_cast<float>(res * std::sqrt(double(dx * dx + dy * dy + dz * dz)))});
+               static_cast<float>(res * std::sqrt(double(dx * dx + dy * dy + dz * dz))),
+               delta(dx, dy, dz)});
 }
 
 void VoxelAstar::next_generation() {
-  if (stamp_.empty()) {
+  if (scratch_.empty()) {
     const auto n = static_cast<std::size_t>(views_.grid().cell_count());
-    stamp_.assign(n, 0);
-    g_.assign(n, 0.0f);
+    scratch_.assign(n, Scratch{});
     parent_.assign(n, -1);
   }
   if (generation_ >= std::numeric_limits<std::uint32_t>::max() / 2 - 1) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    std::fill(scratch_.begin(), scratch_.end(), Scratch{});
     generation_ = 0;
   }
   ++generation_;
@@ -122,28 +126,35 @@ VoxelPath VoxelAstar::search(std::int32_t start, std::int32_t goal, const CellBo
   const Eigen::Vector3i goal_c = grid.index_to_cell(goal);
   const auto res = static_cast<float>(grid.resolution());
   auto h = [&](const Eigen::Vector3i& c) { return res * heuristic_cells(goal_c - c); };
+  // The steps reach at most this far from a cell along each axis: a cell at least that far
+  // inside the box has every neighbour inside it.
+  Eigen::Vector3i reach = Eigen::Vector3i::Zero();
+  for (const Step& s : steps) reach = reach.cwiseMax(s.offset.cwiseAbs());
+  const Eigen::Vector3i inner_lo = box.lo + reach, inner_hi = box.hi - reach;
 
   // Min-heap on f; among equal f the larger g first (deeper nodes: fewer ties expanded), as one
-  // integer key (open_key.hpp).
-  struct Item {
-    std::uint64_t key;
-    std::int32_t cell;
-    Item(float f, float g, std::int32_t c) : key(open_key(f, g)), cell(c) {}
-    bool operator<(const Item& o) const { return key > o.key; }
+  // integer key (open_key.hpp). std::push_heap / pop_heap with this order on a vector kept
+  // between searches: the moves of std::priority_queue (which is those two calls on its
+  // container), without its allocations.
+  const auto later = [](const OpenItem& a, const OpenItem& b) { return a.key > b.key; };
+  std::vector<OpenItem>& open = open_;
+  open.clear();
+  auto push = [&](float f, float g, std::int32_t cell) {
+    open.push_back({open_key(f, g), cell});
+    std::push_heap(open.begin(), open.end(), later);
   };
-  std::priority_queue<Item> open;
-  stamp_[start] = open_mark;
-  g_[start] = 0.0f;
+  scratch_[start] = {open_mark, 0.0f};
   parent_[start] = -1;
-  open.push({h(grid.index_to_cell(start)), 0.0f, start});
+  push(h(grid.index_to_cell(start)), 0.0f, start);
   VoxelPath path;
   while (!open.empty()) {
-    const std::int32_t u = open.top().cell;
-    open.pop();
-    if (stamp_[u] == closed_mark) continue;
+    const std::int32_t u = open.front().cell;
+    std::pop_heap(open.begin(), open.end(), later);
+    open.pop_back();
+    if (scratch_[u].stamp == closed_mark) continue;
     if (u == goal) {
       path.status = SearchStatus::kFound;
-      path.length_m = g_[u];
+      path.length_m = scratch_[u].g;
       for (std::int32_t v = u; v >= 0; v = parent_[v]) path.cells.push_back(v);
       std::reverse(path.cells.begin(), path.cells.end());
       return path;
@@ -153,22 +164,21 @@ VoxelPath VoxelAstar::search(std::int32_t start, std::int32_t goal, const CellBo
       return path;
     }
     ++path.expansions;
-    stamp_[u] = closed_mark;
+    scratch_[u].stamp = closed_mark;
     const Eigen::Vector3i c = grid.index_to_cell(u);
-    const float gu = g_[u];
+    const float gu = scratch_[u].g;
+    const bool inner = (c.array() >= inner_lo.array()).all() && (c.array() <= inner_hi.array()).all();
     for (const Step& s : steps) {
-      const Eigen::Vector3i n = c + s.offset;
-      if (!box.contains(n)) continue;
-      const std::int32_t v = grid.cell_to_index(n);
-      const std::uint32_t st = stamp_[v];
-      if (st == closed_mark) continue;
+      if (!inner && !box.contains(c + s.offset)) continue;
+      const std::int32_t v = u + s.index_delta;
+      Scratch& sv = scratch_[v];
+      if (sv.stamp == closed_mark) continue;
       const float nd = gu + s.length_m;
-      if (st == open_mark && nd >= g_[v]) continue;
+      if (sv.stamp == open_mark && nd >= sv.g) continue;
       if (v != goal && !passable(v)) continue;
-      stamp_[v] = open_mark;
-      g_[v] = nd;
+      sv = {open_mark, nd};
       parent_[v] = u;
-      open.push({nd + h(n), nd, v});
+      push(nd + h(c + s.offset), nd, v);
     }
   }
   path.status = SearchStatus::kNoPath;

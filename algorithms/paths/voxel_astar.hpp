@@ -83,10 +83,21 @@ class VoxelAstar {
       return (c.array() >= lo.array()).all() && (c.array() <= hi.array()).all();
     }
   };
-  /// Offsets a search may step by, with their lengths (m).
+  /// Offsets a search may step by, with their lengths (m) and the grid-index difference.
   struct Step {
     Eigen::Vector3i offset;
     float length_m;
+    std::int32_t index_delta = 0;  ///< offset . strides (the grid's dims never change)
+  };
+  /// One open-list entry: the open_key of (f, g) and the cell.
+  struct OpenItem {
+    std::uint64_t key;
+    std::int32_t cell;
+  };
+  /// A cell's search state, together: its stamp and g are read for every neighbour.
+  struct Scratch {
+    std::uint32_t stamp = 0;  ///< 2 gen: open, 2 gen + 1: closed
+    float g = 0.0f;
   };
 
   /// A* from start to goal over `steps`, entering a cell only if passable(index) or it is
@@ -103,10 +114,10 @@ class VoxelAstar {
   VoxelSearchOptions options_;
   std::vector<Step> aerial_steps_;       ///< the 26 neighbours
   std::vector<Step> terrestrial_steps_;  ///< xy 8-neighbours x dz in [-step, step]
-  // Per-cell scratch, valid where stamp_ is this search's generation (no clearing per search).
-  std::vector<std::uint32_t> stamp_;  ///< 2 gen: open, 2 gen + 1: closed
-  std::vector<float> g_;
+  // Per-cell scratch, valid where the stamp is this search's generation (no clearing per search).
+  std::vector<Scratch> scratch_;
   std::vector<std::int32_t> parent_;
+  std::vector<OpenItem> open_;  ///< the open list's storage, kept between searches
   std::uint32_t generation_ = 0;
 };
 
