@@ -117,6 +117,9 @@ void add_regress_command(CLI::App& app, tabv::harness::RegressOptions& o) {
   cmd->add_option("--baseline", o.baseline, "Baseline sweep folder")->required();
   cmd->add_option("--current", o.current, "Current sweep folder")->required();
   cmd->add_option("--out", o.out, "Markdown report (default: <current>/regress.md)");
+  cmd->add_flag("--across-options", o.across_options,
+                "Pair runs that differ only in their [options] (a variant sweep against its "
+                "baseline), seed by seed");
 }
 
 // "K/N" -> (K, N); throws InputError on anything else.

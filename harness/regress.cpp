@@ -11,6 +11,7 @@
 #include "harness/csv.hpp"
 #include "harness/plot.hpp"
 #include "harness/report.hpp"
+#include "harness/run_params.hpp"
 #include "harness/stats.hpp"
 #include "scenarios/input_error.hpp"
 
@@ -24,13 +25,59 @@ double value(const SummaryRow& r, const std::string& metric) {
   return metric_value(r, metric);
 }
 
-// Every column but the wall-clock ones (tripwire: deterministic runs reproduce these exactly).
-bool deterministic_fields_equal(const SummaryRow& a, const SummaryRow& b) {
+// Every column but the wall-clock ones (tripwire: deterministic runs reproduce these exactly),
+// and but the run id when the pair's ids differ by their options.
+bool deterministic_fields_equal(const SummaryRow& a, const SummaryRow& b, bool ignore_run_id) {
   const auto fa = to_fields(a), fb = to_fields(b);
   const auto& cols = summary_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i)
-    if (!is_wall_clock_column(cols[i]) && fa[i] != fb[i]) return false;
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (is_wall_clock_column(cols[i]) || (ignore_run_id && cols[i] == "run_id")) continue;
+    if (fa[i] != fb[i]) return false;
+  }
   return true;
+}
+
+// The run parameters of a run id (RunParams::visit's names); the rest of a run's params are
+// its option overrides.
+const std::set<std::string>& run_parameter_names() {
+  static const std::set<std::string> names = [] {
+    std::set<std::string> n;
+    RunParams p;
+    p.visit([&](const char* name, const auto&, const char*, const char*) { n.insert(name); });
+    return n;
+  }();
+  return names;
+}
+
+std::map<std::string, std::string> without_options(const std::map<std::string, std::string>& params) {
+  std::map<std::string, std::string> out;
+  for (const auto& [k, v] : params)
+    if (run_parameter_names().count(k)) out.emplace(k, v);
+  return out;
+}
+
+// What pairs a run with its counterpart: its id, or (across options) its parameters alone.
+std::string pairing_key(const ExpectedRun& e, bool across_options) {
+  if (!across_options) return e.run_id;
+  std::string key;
+  for (const auto& [k, v] : without_options(e.params)) key += k + "=" + v + ";";
+  return key;
+}
+
+std::map<std::string, const ExpectedRun*> by_pairing_key(const std::vector<ExpectedRun>& runs,
+                                                         const fs::path& folder,
+                                                         bool across_options, const char* flag) {
+  std::map<std::string, const ExpectedRun*> out;
+  for (const auto& e : runs) {
+    const auto [it, fresh] = out.emplace(pairing_key(e, across_options), &e);
+    if (!fresh)
+      throw scenarios::InputError("command line", flag,
+                                  folder.string() + ": runs " + it->second->run_id + " and " +
+                                      e.run_id +
+                                      " differ only in their options: --across-options pairs "
+                                      "one run per parameter set");
+  }
+  return out;
 }
 
 }  // namespace
@@ -49,28 +96,29 @@ RegressResult compare_sweeps(const RegressOptions& o) {
   const auto cur_rows = read_rows(cur_expected);
   RegressResult result;
 
-  std::map<std::string, const ExpectedRun*> cur_by_id;
-  for (const auto& e : cur_expected) cur_by_id[e.run_id] = &e;
-  std::set<std::string> base_ids;
+  const bool across = o.across_options;
+  const auto cur_by_key = by_pairing_key(cur_expected, o.current, across, "--current");
+  const auto base_by_key = by_pairing_key(base_expected, o.baseline, across, "--baseline");
   // cell -> metric -> paired values
   std::map<std::string, std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>>
       pairs;
   for (const auto& e : base_expected) {
-    base_ids.insert(e.run_id);
-    if (!cur_by_id.count(e.run_id)) {
+    const auto partner = cur_by_key.find(pairing_key(e, across));
+    if (partner == cur_by_key.end()) {
       result.unpaired.push_back(e.run_id);
       continue;
     }
     ++result.paired;
+    const std::string& cur_id = partner->second->run_id;
     const auto b = base_rows.find(e.run_id);
-    const auto c = cur_rows.find(e.run_id);
+    const auto c = cur_rows.find(cur_id);
     const bool b_ok = b != base_rows.end() && b->second.status == "ok";
     const bool c_ok = c != cur_rows.end() && c->second.status == "ok";
     if (b_ok && !c_ok) result.new_failures.push_back(e.run_id);
     if (!b_ok && c_ok) result.fixed_failures.push_back(e.run_id);
     if (!b_ok || !c_ok) continue;
-    if (!deterministic_fields_equal(b->second, c->second)) result.changed_runs.push_back(e.run_id);
-    auto params = e.params;
+    if (!deterministic_fields_equal(b->second, c->second, across)) result.changed_runs.push_back(e.run_id);
+    auto params = across ? without_options(e.params) : e.params;
     params.erase("seed");
     const auto cell = cell_key(params);
     for (const auto& m : o.metrics) {
@@ -81,7 +129,31 @@ RegressResult compare_sweeps(const RegressOptions& o) {
     }
   }
   for (const auto& e : cur_expected)
-    if (!base_ids.count(e.run_id)) result.unpaired.push_back(e.run_id);
+    if (!base_by_key.count(pairing_key(e, across))) result.unpaired.push_back(e.run_id);
+
+  for (const auto& m : o.metrics) {
+    OverallChange all{.metric = m.name};
+    std::vector<double> before_all, after_all, differences;
+    for (const auto& [cell, by_metric] : pairs) {
+      const auto it = by_metric.find(m.name);
+      if (it == by_metric.end()) continue;
+      const auto& [before, after] = it->second;
+      for (std::size_t i = 0; i < before.size(); ++i) {
+        before_all.push_back(before[i]);
+        after_all.push_back(after[i]);
+        differences.push_back(after[i] - before[i]);
+      }
+    }
+    if (differences.empty()) continue;
+    const Summary d = summarize(differences);
+    all.pairs = differences.size();
+    all.baseline_mean = summarize(before_all).mean;
+    all.current_mean = summarize(after_all).mean;
+    all.difference_mean = d.mean;
+    all.ci95_low = d.ci95_low;
+    all.ci95_high = d.ci95_high;
+    result.overall.push_back(all);
+  }
 
   for (const auto& m : o.metrics) {
     std::vector<std::size_t> idx;
@@ -130,7 +202,15 @@ int run_regress(const RegressOptions& options) {
      << "`.\n\n**Verdict: " << (r.regressed() ? "REGRESSION" : "no regression")
      << "** (paired Wilcoxon signed-rank, Holm-corrected over cells at alpha = " << options.alpha
      << ", and an effect-size threshold; both must agree).\n\n";
-  md << "## New failures (" << r.new_failures.size() << ")\n\n";
+  if (options.across_options)
+    md << "Runs paired by their parameters, their options left out (--across-options).\n\n";
+  md << "## Over every pair\n\n| metric | pairs | baseline | current | difference | 95% CI |\n"
+        "|---|---|---|---|---|---|\n";
+  for (const auto& a : r.overall)
+    md << "| " << a.metric << " | " << a.pairs << " | " << csv_number(a.baseline_mean) << " | "
+       << csv_number(a.current_mean) << " | " << csv_number(a.difference_mean) << " | "
+       << csv_number(a.ci95_low) << " .. " << csv_number(a.ci95_high) << " |\n";
+  md << "\n## New failures (" << r.new_failures.size() << ")\n\n";
   for (const auto& id : r.new_failures) md << "- `" << id << "`\n";
   md << "\n## Cells that changed\n\n| cell | metric | pairs | baseline | current | p | p (Holm) | "
         "verdict |\n"

@@ -24,7 +24,8 @@ template <>
 struct EnumNames<algorithms::BackpropagationRule> {
   static constexpr std::pair<const char*, algorithms::BackpropagationRule> kEntries[] = {
       {"algorithm2", algorithms::BackpropagationRule::kAlgorithm2},
-      {"discounted_leaf", algorithms::BackpropagationRule::kDiscountedLeaf}};
+      {"discounted_leaf", algorithms::BackpropagationRule::kDiscountedLeaf},
+      {"discounted_average", algorithms::BackpropagationRule::kDiscountedAverage}};
 };
 
 // Walks a visit list depth first: nested structs (those with a visit of their own) add their

@@ -242,17 +242,20 @@ void BmMctsTree::simulate(int node) {
 }
 
 // Backpropagation, Alg. 2: n += 1, n_IG += gamma, IG += gamma IG(child), kappas = mean over
-// the children, then the same for the parent.
+// the children, then the same for the parent. The other readings of IG and n_IG
+// (BackpropagationRule) change only those two lines.
 void BmMctsTree::backpropagate(int parent, int leaf) {
   const double gamma = options_.gamma_ig;
+  const BackpropagationRule rule = options_.backpropagation;
   double leaf_share = gamma * nodes_[leaf].ig;
+  double weight = gamma;  // the new leaf's weight gamma^d at d levels above it
   int child = leaf;
   for (int v = parent; v >= 0; v = nodes_[v].parent) {
     TreeNode& n = nodes_[v];
     n.visits += 1;
-    n.n_ig += gamma;
-    n.ig += options_.backpropagation == BackpropagationRule::kAlgorithm2 ? gamma * nodes_[child].ig
-                                                                         : leaf_share;
+    n.n_ig += rule == BackpropagationRule::kDiscountedAverage ? weight : gamma;
+    n.ig += rule == BackpropagationRule::kAlgorithm2 ? gamma * nodes_[child].ig : leaf_share;
+    weight *= gamma;
     double ke = 0.0;
     double kt = 0.0;
     for (int c : n.children) {

@@ -20,6 +20,10 @@ namespace tabv::algorithms {
 enum class BackpropagationRule : std::uint8_t {
   kAlgorithm2,      ///< literal: IG(v) += gamma * IG(v_k), v_k's accumulated IG (default)
   kDiscountedLeaf,  ///< IG(v) += gamma^d * IG(new leaf), d = levels above the new leaf
+  /// The text's "discounted average IG across the subtree" (Sec. V-A): IG(v) += gamma^d IG(new
+  /// leaf) and n_IG(v) += gamma^d, so R_p(v) = sum of gamma^depth IG / sum of gamma^depth over
+  /// v's subtree (v itself at depth 0): an average, whatever the subtree's size.
+  kDiscountedAverage,
 };
 
 /// BM-MCTS parameters. Defaults: PARAMETERS.md "BM-MCTS", ../shared/notes/paper-gaps.md.
@@ -66,7 +70,7 @@ struct BmMctsOptions {
     v("iterations", iterations, "iteration budget (Supp. 5, Fig. 8(c); chosen 100; CLI --iterations)");
     v("gamma_ig", gamma_ig, "gamma_IG (Sec. V-A, Alg. 2)");
     v("child_distance_m", child_distance_m, "potential-children threshold (paper-gaps), m");
-    v("backpropagation", backpropagation, "Alg. 2 (algorithm2: literal; discounted_leaf)");
+    v("backpropagation", backpropagation, "Alg. 2 (algorithm2: literal; discounted_leaf; discounted_average)");
     v("goal_keep_margin", goal_keep_margin, "chosen (issue 12): G margin that keeps the current goal");
     v("goal_keep_radius_m", goal_keep_radius_m, "chosen (issue 12): a viewpoint this close continues the goal, m");
     v("price_switches", price_switches, "eq. (7) plus a take-off/landing where the modality changes (chosen)");

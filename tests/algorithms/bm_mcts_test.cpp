@@ -170,6 +170,9 @@ TEST(BmMctsTest, BackpropagationRulesByHand) {
   // gamma IG(child) per backpropagation with the child's accumulated IG:
   //   gamma a + gamma b + gamma (a + gamma b) + gamma (b + gamma a).
   // Discounted-leaf reading: the root receives gamma a, gamma b, gamma^2 b, gamma^2 a.
+  // Discounted average: the same IG, and n_IG the same weights: 1 + 2 gamma + 2 gamma^2 at the
+  // root, so R_p(root) = (a + b)(gamma + gamma^2) / (1 + 2 gamma + 2 gamma^2) (the root's own
+  // IG is 0), an average of its subtree's IG by depth.
   const double a = 50, b = 20, gm = 0.8;
   const std::vector<ViewpointGroup> groups = {group(1, {aerial(1, 0, 1, 50)}, {}),
                                               group(2, {aerial(0, 1, 1, 20)}, {})};
@@ -178,7 +181,8 @@ TEST(BmMctsTest, BackpropagationRulesByHand) {
   const DecisionContext ctx(state, {700, 300}, PlannerCommonOptions{}, ModalitySet::kBimodal,
                             ReturnModel::kRecorded);
   for (BackpropagationRule rule :
-       {BackpropagationRule::kAlgorithm2, BackpropagationRule::kDiscountedLeaf}) {
+       {BackpropagationRule::kAlgorithm2, BackpropagationRule::kDiscountedLeaf,
+        BackpropagationRule::kDiscountedAverage}) {
     BmMctsOptions o;
     o.backpropagation = rule;
     std::mt19937_64 rng(1);
@@ -189,8 +193,12 @@ TEST(BmMctsTest, BackpropagationRulesByHand) {
     const bool literal = rule == BackpropagationRule::kAlgorithm2;
     const double root = literal ? gm * a + gm * b + gm * (a + gm * b) + gm * (b + gm * a)
                                 : gm * a + gm * b + gm * gm * b + gm * gm * a;
+    const bool average = rule == BackpropagationRule::kDiscountedAverage;
     EXPECT_NEAR(tree.node(0).ig, root, 1e-9);
-    EXPECT_NEAR(tree.node(0).n_ig, 1.0 + 4 * gm, 1e-12);
+    EXPECT_NEAR(tree.node(0).n_ig, average ? 1.0 + 2 * gm + 2 * gm * gm : 1.0 + 4 * gm, 1e-12);
+    if (average)
+      EXPECT_NEAR(tree.node(0).process_gain(),
+                  (a + b) * (gm + gm * gm) / (1.0 + 2 * gm + 2 * gm * gm), 1e-9);
     for (int c : tree.node(0).children) {
       const double own = ctx.candidates()[tree.node(c).candidate].ig;
       EXPECT_NEAR(tree.node(c).ig, own + gm * (a + b - own), 1e-9);

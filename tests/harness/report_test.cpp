@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "harness/atomic_file.hpp"
@@ -11,6 +12,7 @@
 #include "harness/regress.hpp"
 #include "harness/report.hpp"
 #include "harness/summary_row.hpp"
+#include "scenarios/input_error.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace tabv::harness {
@@ -132,6 +134,67 @@ TEST(RegressTest, NewFailuresAreTheirOwnCategory) {
   EXPECT_TRUE(r.regressed());
   EXPECT_EQ(run_regress({.baseline = a.path(), .current = b.path(), .out = b.path() / "r.md"}), 1);
   EXPECT_TRUE(fs::exists(b.path() / "r.md"));
+}
+
+RunParams with_option(RunParams p, const std::string& key, const std::string& value) {
+  p.options.push_back({key, value});
+  return p;
+}
+
+TEST(RegressTest, AcrossOptionsPairsAVariantWithItsBaselineSeedBySeed) {
+  test::TempDir a, b;
+  std::vector<FakeRun> base, variant;
+  // Two cells, 3 seeds each; the variant adds 0.01, 0.02, 0.03 by seed in the first cell and
+  // nothing in the second: every one of the 6 paired differences is known here.
+  for (long long s = 1; s <= 3; ++s) {
+    base.push_back({params("bm-mcts", 200, s), "ok", 0.5});
+    base.push_back({params("bm-mcts", 300, s), "ok", 0.6});
+    variant.push_back({with_option(params("bm-mcts", 200, s), "bm_mcts.iterations", "400"), "ok",
+                       0.5 + 0.01 * static_cast<double>(s)});
+    variant.push_back({with_option(params("bm-mcts", 300, s), "bm_mcts.iterations", "400"), "ok", 0.6});
+  }
+  make_sweep(a.path(), base);
+  make_sweep(b.path(), variant);
+  // By run id (the default) nothing pairs: the option is part of every id.
+  EXPECT_EQ(compare_sweeps({.baseline = a.path(), .current = b.path()}).paired, 0);
+  const auto r =
+      compare_sweeps({.baseline = a.path(), .current = b.path(), .across_options = true});
+  EXPECT_EQ(r.paired, 6);
+  EXPECT_TRUE(r.unpaired.empty());
+  EXPECT_EQ(r.changed_runs.size(), 3u);  // the run id is not a change: only the first cell's runs
+  ASSERT_FALSE(r.overall.empty());
+  const OverallChange& coverage = r.overall.front();
+  ASSERT_EQ(coverage.metric, "coverage");
+  EXPECT_EQ(coverage.pairs, 6u);
+  // Differences {0.01, 0.02, 0.03, 0, 0, 0}: mean 0.01, squared deviations summing to 0.0008,
+  // sample sd sqrt(0.0008 / 5) = 0.012649, t_{0.975, 5} = 2.570582: half-width 0.013274.
+  EXPECT_NEAR(coverage.difference_mean, 0.01, 1e-12);
+  EXPECT_NEAR(coverage.ci95_high - coverage.difference_mean, 0.013274, 1e-6);
+  EXPECT_NEAR(coverage.difference_mean - coverage.ci95_low, 0.013274, 1e-6);
+  EXPECT_NEAR(coverage.baseline_mean, 0.55, 1e-12);
+  EXPECT_EQ(run_regress({.baseline = a.path(), .current = b.path(), .out = b.path() / "r.md",
+                         .across_options = true}),
+            0);
+  std::ifstream md(b.path() / "r.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| coverage | 6 |"), std::string::npos);
+}
+
+TEST(RegressTest, AcrossOptionsRefusesTwoRunsThatDifferOnlyInOptions) {
+  test::TempDir a, b;
+  make_sweep(a.path(), {{params("nbv", 200, 1)}});
+  // An option axis: two runs of one parameter set, so a baseline run has no unique partner.
+  make_sweep(b.path(), {{with_option(params("nbv", 200, 1), "bm_mcts.iterations", "10")},
+                        {with_option(params("nbv", 200, 1), "bm_mcts.iterations", "400")}});
+  try {
+    (void)compare_sweeps({.baseline = a.path(), .current = b.path(), .across_options = true});
+    FAIL() << "expected an InputError";
+  } catch (const scenarios::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("--current"), std::string::npos) << what;
+    EXPECT_NE(what.find("differ only in their options"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(fs::exists(b.path() / "regress.md"));
 }
 
 }  // namespace
