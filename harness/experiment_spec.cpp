@@ -419,4 +419,19 @@ std::vector<RunParams> shard(const std::vector<RunParams>& runs, int k, int n) {
   return out;
 }
 
+bool same_spec_content(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  // A folder's manifest is input too: the reader's own limits first (size, nesting).
+  if (a.size() > scenarios::kMaxSpecBytes || b.size() > scenarios::kMaxSpecBytes) return false;
+  try {
+    scenarios::check_toml_nesting(a, "(spec)");
+    scenarios::check_toml_nesting(b, "(spec)");
+    return toml::parse(a) == toml::parse(b);
+  } catch (const toml::parse_error&) {
+    return false;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 }  // namespace tabv::harness

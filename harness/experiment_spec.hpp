@@ -76,6 +76,11 @@ struct ExperimentVocabulary {
                                                    const std::filesystem::path& file,
                                                    const ExperimentVocabulary& vocabulary);
 
+/// Whether two spec texts say the same: equal text, or the same TOML once parsed (comments,
+/// blank lines, key order and spacing do not matter). A text that does not parse compares by
+/// text alone. A resumed sweep needs the spec its folder was made from (check_resumable).
+[[nodiscard]] bool same_spec_content(const std::string& a, const std::string& b);
+
 /// The n-th of `count` deterministic shards (`--shard K/N`, 1-based K): runs whose position
 /// in the expanded list is congruent to K-1 modulo N.
 [[nodiscard]] std::vector<RunParams> shard(const std::vector<RunParams>& runs, int k, int n);

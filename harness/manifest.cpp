@@ -149,7 +149,7 @@ void check_resumable(const fs::path& out, const ExperimentSpec& spec, const Buil
       throw scenarios::InputError(out.string(), "--out",
                                   "holds a different experiment ('" + m.value("experiment", "") +
                                       "'); choose another folder");
-    if (m.value("spec", "") != spec.text)
+    if (!same_spec_content(m.value("spec", ""), spec.text))
       throw scenarios::InputError(out.string(), "--out",
                                   "holds experiment '" + spec.name +
                                       "' from another version of its spec (grid, options or "

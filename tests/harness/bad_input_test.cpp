@@ -238,6 +238,17 @@ TEST(BadInputTest, DamagedSweepFoldersAreNamedAndAResumedSweepRepairsThem) {
   const std::string summary((std::istreambuf_iterator<char>(in)), {});
   EXPECT_EQ(line_count(summary), 3) << summary;
   EXPECT_EQ(run_in(dir.path(), "regress --baseline s --current damaged --out rep.md").status, 0);
+  // The same spec with a comment added and its keys spaced out: the same content, so the sweep
+  // resumes (every run already complete) instead of refusing the folder.
+  {
+    std::string same = "# the same experiment, annotated\n" + grid(two_rooms(), "", "", "60", "2");
+    same.replace(same.find("seeds = 2"), 9, "seeds   =   2   # two seeds");
+    std::ofstream(dir.path() / "g.toml") << same;
+  }
+  const CliResult annotated = run_in(dir.path(), "sweep g.toml --out s");
+  EXPECT_EQ(annotated.status, 0) << annotated.stderr_text;
+  EXPECT_NE(annotated.stderr_text.find("2 of 2 runs already complete"), std::string::npos)
+      << annotated.stderr_text;
   // The same experiment from an edited spec: named as such, not as "a different experiment".
   std::ofstream(dir.path() / "g.toml") << grid(two_rooms(), "", "", "61", "2");
   const CliResult edited = run_in(dir.path(), "sweep g.toml --out s");
