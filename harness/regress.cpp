@@ -70,7 +70,8 @@ std::map<std::string, const ExpectedRun*> by_pairing_key(const std::vector<Expec
   std::map<std::string, const ExpectedRun*> out;
   for (const auto& e : runs) {
     const auto [it, fresh] = out.emplace(pairing_key(e, across_options), &e);
-    if (!fresh)
+    // By id a repeated run is the same run (a merged manifest lists it once per folder).
+    if (!fresh && across_options)
       throw scenarios::InputError("command line", flag,
                                   folder.string() + ": runs " + it->second->run_id + " and " +
                                       e.run_id +
