@@ -330,7 +330,6 @@ std::optional<std::pair<double, double>> Explorer::planned_home_slack(
     const RobotState& robot) const {
   const Budget& left = robot.remaining;
   const double p_air = vehicle_.power_aerial;
-  const auto& r = options_.ret;
   std::optional<std::pair<double, double>> best;
   for (const auto objective : {motion_->options().objective, MotionObjective::kTime}) {
     const WayHome way = way_home(robot, objective);
@@ -338,9 +337,9 @@ std::optional<std::pair<double, double>> Explorer::planned_home_slack(
     // From the air, the way home lands: its landing may take kLandingWaitS longer, at P_A
     // (office_partition E200/T600 ran dry 0.5 m from home after a 5 s landing, 2026-12-16).
     const double landing_s = robot.modality == Modality::kAerial ? kLandingWaitS : 0.0;
-    const double ws = left.time_s - (r.margin_factor * way.time_s + r.margin_s + landing_s);
-    const double we =
-        left.energy - (r.margin_factor * way.energy + (r.margin_s + landing_s) * p_air);
+    const Cost needed = with_tracking_margin(way.time_s, way.energy, landing_s);
+    const double ws = left.time_s - needed.time_s;
+    const double we = left.energy - needed.energy;
     if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air))
       best = {ws, we};
     if (ws > 0.0 && we > 0.0) break;  // the least-energy way fits: no need for the fastest
@@ -367,10 +366,15 @@ bool Explorer::unforeseen_flight_unaffordable(const RobotState& robot,
   const WayHome back =
       way_home(MotionStart{end.position, Eigen::Vector3d::Zero(), end.yaw, end.modality},
                motion_->options().objective);
+  if (!back.plan.ok()) return true;
+  const Cost needed = with_tracking_margin(to_goal_s + back.time_s, to_goal_e + back.energy);
+  return robot.remaining.time_s < needed.time_s || robot.remaining.energy < needed.energy;
+}
+
+Cost Explorer::with_tracking_margin(double time_s, double energy, double extra_s) const {
   const auto& r = options_.ret;
-  return !back.plan.ok() ||
-         robot.remaining.time_s < r.margin_factor * (to_goal_s + back.time_s) + r.margin_s ||
-         robot.remaining.energy < r.margin_factor * (to_goal_e + back.energy) + r.margin_s * p_air;
+  return {.time_s = r.margin_factor * time_s + r.margin_s + extra_s,
+          .energy = r.margin_factor * energy + (r.margin_s + extra_s) * vehicle_.power_aerial};
 }
 
 void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,

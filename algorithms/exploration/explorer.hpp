@@ -161,6 +161,9 @@ class Explorer {
   void plan_home(const RobotState& robot, DecisionRecord& record);
   [[nodiscard]] WayHome way_home(const RobotState& robot, MotionObjective objective) const;
   [[nodiscard]] WayHome way_home(const MotionStart& from, MotionObjective objective) const;
+  /// A planned way's time and energy as the exact return rule counts them: x margin_factor,
+  /// plus margin_s (and `extra_s`, e.g. a landing's wait) in time and the same seconds at P_A.
+  [[nodiscard]] Cost with_tracking_margin(double time_s, double energy, double extra_s = 0.0) const;
   /// ReturnPolicy::reserve_unforeseen_flight's test of a plan to a goal decided as rolled.
   [[nodiscard]] bool unforeseen_flight_unaffordable(const RobotState& robot,
                                                     const BimodalTrajectory& to_goal,
