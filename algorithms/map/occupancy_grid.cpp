@@ -136,6 +136,7 @@ MapUpdate OccupancyGrid::update_cells(std::span<const std::int32_t> free_cells,
 }
 
 MapUpdate OccupancyGrid::integrate_touched() {
+  ++update_count_;
   MapUpdate result;
   result.updated_cells = static_cast<std::int32_t>(touched_.size());
   for (const std::int32_t index : touched_) {

@@ -173,6 +173,9 @@ class OccupancyGrid {
     return i ? state(*i) : CellState::kUnknown;
   }
   [[nodiscard]] std::int32_t known_count() const { return known_count_; }
+  /// How many updates (update or update_cells) the grid has integrated: a search that caches
+  /// what it read of the map keys the cache on this.
+  [[nodiscard]] std::uint64_t update_count() const { return update_count_; }
 
   /// Stored value of a never-updated cell (below every clamped log-odds).
   static constexpr float kUnknownLogOdds = -std::numeric_limits<float>::infinity();
@@ -194,6 +197,7 @@ class OccupancyGrid {
   std::int32_t strides_[3] = {1, 0, 0};
   std::int32_t cell_count_ = 0;
   std::int32_t known_count_ = 0;
+  std::uint64_t update_count_ = 0;
 
   // Log-odds constants as OctoMap stores them (float, octomap::logodds).
   float hit_log_, miss_log_, clamp_min_log_, clamp_max_log_, occupancy_thres_log_;

@@ -4,7 +4,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdlib>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -57,100 +56,168 @@ LatticePath LatticeAstar::search(const Eigen::Vector3d& a, const Eigen::Vector3d
   return out;
 }
 
-bool LatticeAstar::lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double res,
-                           LatticePath& out) {
+LatticeAstar::Lattice& LatticeAstar::lattice_for(const Eigen::Vector3d& a, double res) {
+  const std::uint64_t updates = views_.grid().update_count();
+  ++uses_;
+  for (Lattice& l : lattices_) {
+    if (l.valid && l.res == res && l.anchor == a && l.map_updates == updates) {
+      l.last_use = uses_;
+      return l;
+    }
+  }
+  // A slot of the same step, else the least recently used.
+  Lattice* slot = &lattices_[0];
+  for (Lattice& l : lattices_) {
+    if (l.valid && l.res == res) {
+      slot = &l;
+      break;
+    }
+    if (l.last_use < slot->last_use) slot = &l;
+  }
+  Lattice& l = *slot;
   // The lattice a + res k over the map's box (one node of margin): nodes beyond it are
   // outside the map, never free, so a dense box of scratch holds every node a search can reach.
   const Eigen::AlignedBox3d& box = views_.grid().box();
-  const Eigen::Vector3i lo = ((box.min() - a) / res).array().floor().cast<int>() - 1;
-  const Eigen::Vector3i hi = ((box.max() - a) / res).array().ceil().cast<int>() + 1;
-  const Eigen::Vector3i dims = hi - lo + Eigen::Vector3i::Ones();
-  const std::size_t size = static_cast<std::size_t>(dims.x()) * dims.y() * dims.z();
-  if (stamp_.size() < size) {
-    stamp_.assign(size, 0);
-    g_.resize(size);
-    free_stamp_.assign(size, 0);
-    free_.resize(size);
-    generation_ = 0;
+  l.lo = ((box.min() - a) / res).array().floor().cast<int>() - 1;
+  l.hi = ((box.max() - a) / res).array().ceil().cast<int>() + 1;
+  l.dims = l.hi - l.lo + Eigen::Vector3i::Ones();
+  const std::size_t size = static_cast<std::size_t>(l.dims.x()) * l.dims.y() * l.dims.z();
+  if (l.nodes.size() < size) {
+    l.nodes.assign(size, Lattice::Node{});
+    l.generation = 0;
+    l.epoch = 0;
   }
-  if (generation_ >= 0x7ffffffe) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    std::fill(free_stamp_.begin(), free_stamp_.end(), 0);
-    generation_ = 0;
+  if (l.epoch >= 0xfffffffe) {
+    for (Lattice::Node& n : l.nodes) n.node_epoch = n.edge_epoch = 0;
+    l.epoch = 0;
   }
-  ++generation_;
-  const std::uint32_t opened = 2 * generation_, closed = 2 * generation_ + 1;
+  ++l.epoch;
+  l.valid = true;
+  l.anchor = a;
+  l.res = res;
+  l.map_updates = updates;
+  l.last_use = uses_;
+  return l;
+}
+
+bool LatticeAstar::lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double res,
+                           LatticePath& out) {
+  Lattice& l = lattice_for(a, res);
+  if (l.generation >= 0x7ffffffe) {
+    for (Lattice::Node& n : l.nodes) n.stamp = 0;
+    l.generation = 0;
+  }
+  ++l.generation;
+  const std::uint32_t opened = 2 * l.generation, closed = 2 * l.generation + 1;
+  const std::uint32_t epoch = l.epoch;
+  const Eigen::Vector3i lo = l.lo, hi = l.hi, dims = l.dims;
   auto inside = [&](const Eigen::Vector3i& k) {
     return (k.array() >= lo.array()).all() && (k.array() <= hi.array()).all();
   };
+  const std::int64_t sx = 1, sy = dims.x(), sz = static_cast<std::int64_t>(dims.x()) * dims.y();
   auto index = [&](const Eigen::Vector3i& k) {
     const Eigen::Vector3i c = k - lo;
-    return static_cast<std::int64_t>(c.x()) + static_cast<std::int64_t>(dims.x()) * (c.y() + static_cast<std::int64_t>(dims.y()) * c.z());
+    return c.x() * sx + c.y() * sy + c.z() * sz;
   };
   const Eigen::Vector3i goal = ((b - a) / res).array().round().cast<int>();
   auto position = [&](const Eigen::Vector3i& k) -> Eigen::Vector3d { return a + res * k.cast<double>(); };
   auto cell_of = [&](std::int64_t i) -> Eigen::Vector3i {
-    const std::int64_t plane = static_cast<std::int64_t>(dims.x()) * dims.y();
-    const auto z = static_cast<int>(i / plane), r = static_cast<int>(i % plane);
+    const auto z = static_cast<int>(i / sz), r = static_cast<int>(i % sz);
     return Eigen::Vector3i(r % dims.x(), r / dims.x(), z) + lo;
   };
+  // The 26 steps in the order (dx, dy, dz) = (-1..1)^3 without (0, 0, 0); bit d of a node's
+  // step masks is (dx + 1) 9 + (dy + 1) 3 + (dz + 1).
+  struct Step {
+    Eigen::Vector3i delta;
+    std::int64_t offset;
+    double length;
+    std::uint32_t bit;
+  };
+  Step steps[26];
+  {
+    int s = 0, d = -1;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          ++d;
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          steps[s++] = {Eigen::Vector3i(dx, dy, dz), dx * sx + dy * sy + dz * sz,
+                        res * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz)),
+                        std::uint32_t{1} << d};
+        }
+  }
   // (f, g, node): f ties go to the larger g (deeper first), then to the smaller index: a total
   // order, so the search is the same on every run. f and g are finite and >= +0, whose IEEE bit
   // patterns order as their values do: the heap compares integers (as VoxelAstar's does).
-  struct Entry {
-    std::uint64_t f_bits, g_bits;
-    std::int64_t i;
-    Entry(double f, double g, std::int64_t node)
-        : f_bits(std::bit_cast<std::uint64_t>(f)), g_bits(std::bit_cast<std::uint64_t>(g)), i(node) {}
-    [[nodiscard]] double g() const { return std::bit_cast<double>(g_bits); }
+  auto entry = [](double f, double g, std::int64_t node) {
+    return OpenEntry{std::bit_cast<std::uint64_t>(f), std::bit_cast<std::uint64_t>(g), node};
   };
-  auto worse = [](const Entry& x, const Entry& y) {
+  auto worse = [](const OpenEntry& x, const OpenEntry& y) {
     if (x.f_bits != y.f_bits) return x.f_bits > y.f_bits;
     if (x.g_bits != y.g_bits) return x.g_bits < y.g_bits;
     return x.i > y.i;
   };
-  std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> open(worse);
+  std::vector<OpenEntry>& open = open_;
+  open.clear();
+  auto push = [&](const OpenEntry& x) {
+    open.push_back(x);
+    std::push_heap(open.begin(), open.end(), worse);
+  };
   const Eigen::Vector3i start = Eigen::Vector3i::Zero();
   if (!inside(start)) return false;
-  stamp_[index(start)] = opened;
-  g_[index(start)] = 0.0F;
-  open.push({options_.heuristic_weight * octile_distance(b - a), 0.0, index(start)});
+  Lattice::Node* const nodes = l.nodes.data();
+  nodes[index(start)].stamp = opened;
+  nodes[index(start)].g = 0.0F;
+  push(entry(options_.heuristic_weight * octile_distance(b - a), 0.0, index(start)));
   int expansions = 0;
   while (!open.empty()) {
-    const Entry e = open.top();
-    open.pop();
-    if (stamp_[e.i] == closed) continue;
+    std::pop_heap(open.begin(), open.end(), worse);
+    const OpenEntry e = open.back();
+    open.pop_back();
+    const double e_g = std::bit_cast<double>(e.g_bits);
+    Lattice::Node& at = nodes[e.i];
+    if (at.stamp == closed) continue;
     const Eigen::Vector3i k = cell_of(e.i);
     if ((k - goal).cwiseAbs().maxCoeff() <= 1) {  // FUEL's reach_end: within one step
       out.found = true;
-      out.length_m = e.g() + (position(k) - b).norm();
+      out.length_m = e_g + (position(k) - b).norm();
       return true;
     }
     if (expansions >= options_.max_expansions) break;
-    stamp_[e.i] = closed;
+    at.stamp = closed;
     ++expansions;
     ++out.expansions;
     const Eigen::Vector3d p = position(k);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          if (dx == 0 && dy == 0 && dz == 0) continue;
-          const Eigen::Vector3i n = k + Eigen::Vector3i(dx, dy, dz);
-          if (!inside(n)) continue;
-          const std::int64_t ni = index(n);
-          if (stamp_[ni] == closed) continue;
-          const double ng = e.g() + res * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz));
-          if (stamp_[ni] == opened && ng >= g_[ni]) continue;
-          const Eigen::Vector3d q = position(n);
-          if (free_stamp_[ni] != generation_) {
-            free_stamp_[ni] = generation_;
-            free_[ni] = views_.aerial_free(q) ? 1 : 0;
-          }
-          if (free_[ni] == 0 || !between_free(p, q)) continue;
-          stamp_[ni] = opened;
-          g_[ni] = static_cast<float>(ng);
-          open.push({ng + options_.heuristic_weight * octile_distance(b - q), ng, ni});
-        }
+    if (at.edge_epoch != epoch) {
+      at.edge_epoch = epoch;
+      at.edge_tested = 0;
+      at.edge_free = 0;
+    }
+    // Off the lattice's outer layer every step stays inside it (the layer lies beyond the map,
+    // so only the start can be expanded there).
+    const bool interior = (k.array() > lo.array()).all() && (k.array() < hi.array()).all();
+    for (const Step& st : steps) {
+      if (!interior && !inside(k + st.delta)) continue;
+      const std::int64_t ni = e.i + st.offset;
+      Lattice::Node& nb = nodes[ni];
+      if (nb.stamp == closed) continue;
+      const double ng = e_g + st.length;
+      if (nb.stamp == opened && ng >= nb.g) continue;
+      const Eigen::Vector3d q = position(k + st.delta);
+      if (nb.node_epoch != epoch) {
+        nb.node_epoch = epoch;
+        nb.node_free = views_.aerial_free(q) ? 1 : 0;
+      }
+      if (nb.node_free == 0) continue;
+      if ((at.edge_tested & st.bit) == 0) {
+        at.edge_tested |= st.bit;
+        if (between_free(p, q)) at.edge_free |= st.bit;
+      }
+      if ((at.edge_free & st.bit) == 0) continue;
+      nb.stamp = opened;
+      nb.g = static_cast<float>(ng);
+      push(entry(ng + options_.heuristic_weight * octile_distance(b - q), ng, ni));
+    }
   }
   return false;
 }

@@ -70,17 +70,51 @@ class LatticeAstar {
   /// once per search, free_) are aerially free.
   [[nodiscard]] bool between_free(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const;
 
+  /// One lattice (an anchor and a step) over the map's box, with what searches on it have
+  /// read of the map: a node's own freeness and each of its 26 steps' (between_free). Both are
+  /// functions of the map, the anchor and the step alone, so they stay valid for every search
+  /// from the same anchor at the same step until the grid integrates another update
+  /// (OccupancyGrid::update_count): FUEL's cost matrix and its refinement search from one
+  /// viewpoint to many in a row. A reused test gives the value a fresh one would: the same
+  /// searches, fewer map reads.
+  struct Lattice {
+    bool valid = false;
+    Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+    double res = 0.0;
+    std::uint64_t map_updates = 0;
+    std::uint64_t last_use = 0;
+    Eigen::Vector3i lo = Eigen::Vector3i::Zero(), hi = Eigen::Vector3i::Zero(),
+                    dims = Eigen::Vector3i::Zero();
+    /// One lattice node, packed so that a step reads one place in memory.
+    struct Node {
+      std::uint32_t stamp = 0;       ///< 2 gen open, 2 gen + 1 closed (this search's gen)
+      float g = 0.0F;                ///< best cost so far, m (while stamp is this search's)
+      std::uint32_t node_epoch = 0;  ///< node_free is valid while this is the epoch
+      std::uint32_t edge_epoch = 0;  ///< edge_tested, edge_free are valid while this is it
+      std::uint32_t edge_tested = 0;  ///< bit d: step d from this node tested
+      std::uint32_t edge_free = 0;    ///< bit d: and found free
+      std::uint8_t node_free = 0;
+    };
+    std::vector<Node> nodes;
+    std::uint32_t generation = 0;  ///< of searches (no clearing per search)
+    std::uint32_t epoch = 0;  ///< of map reads (reset with the lattice)
+  };
+  static constexpr int kLattices = 2;  ///< FUEL's step and the finer one (LatticeSearchOptions)
+
+  /// The lattice of (a, res), reset when the map has changed or another anchor takes its slot.
+  Lattice& lattice_for(const Eigen::Vector3d& a, double res);
+
   const InflatedViews& views_;
   LatticeSearchOptions options_;
-  // Per lattice node of the current search (a dense box over the map), valid where stamp_ is
-  // this search's generation: 2 gen open, 2 gen + 1 closed (no clearing per search).
-  std::vector<std::uint32_t> stamp_;
-  std::vector<float> g_;  ///< best cost so far, m
-  /// Whether the node's point is aerially free, valid where free_stamp_ is the generation: a
-  /// node is the end of up to 26 steps, its own test is made once.
-  std::vector<std::uint32_t> free_stamp_;
-  std::vector<std::uint8_t> free_;
-  std::uint32_t generation_ = 0;
+  Lattice lattices_[kLattices];
+  /// The open list's storage, kept between searches (a binary heap by std::push_heap and
+  /// std::pop_heap: the moves std::priority_queue makes).
+  struct OpenEntry {
+    std::uint64_t f_bits, g_bits;
+    std::int64_t i;
+  };
+  std::vector<OpenEntry> open_;
+  std::uint64_t uses_ = 0;
 };
 
 }  // namespace tabv::algorithms

@@ -2,7 +2,8 @@
 // its own length; around a wall the lattice path is no shorter than the true shortest way
 // (the hand-computed detour round the wall's end) and reaches the goal within one step; a
 // sealed wall, or a budget too small, gives FUEL's fixed failure length; the fine step finds a
-// gap the coarse lattice misses.
+// gap the coarse lattice misses. One searcher, which keeps what it read of the map for the next
+// search from the same start, answers as a fresh searcher would, also after the map changes.
 
 #include "algorithms/paths/lattice_astar.hpp"
 
@@ -105,6 +106,49 @@ TEST(LatticeAstarTest, TheFineStepFindsAGapTheCoarseLatticeMisses) {
   ASSERT_TRUE(p.found);
   const Eigen::Vector3d gap(1.9, 2.05, a.z());
   EXPECT_GE(p.length_m, (gap - a).norm() + (b - gap).norm() - 0.15);
+}
+
+TEST(LatticeAstarTest, ManySearchesFromOneStartGiveWhatAFreshSearcherGivesEach) {
+  World w = walled(29);
+  const InflatedViews& views = w.finish();
+  LatticeAstar kept(views);
+  const Eigen::Vector3d a = centre({10, 10, 5});
+  int searched = 0;
+  for (int x = 22; x < 40; x += 3)
+    for (int y = 0; y < 40; y += 4) {
+      const Eigen::Vector3d b = centre({x, y, 5});
+      const LatticePath p = kept.search(a, b);
+      LatticeAstar fresh(views);
+      const LatticePath q = fresh.search(a, b);
+      EXPECT_EQ(p.found, q.found);
+      EXPECT_EQ(p.length_m, q.length_m);
+      EXPECT_EQ(p.expansions, q.expansions);
+      searched += p.straight ? 0 : 1;
+    }
+  EXPECT_GT(searched, 20);  // most goals are behind the wall: lattice searches, not lines
+}
+
+TEST(LatticeAstarTest, AfterTheMapChangesASearcherAnswersForTheNewMap) {
+  // The wall x = 2 m over y < 3 m; its continuation (x = 2 m, y >= 3 m) starts unknown, so
+  // the two halves are sealed apart until it is seen free.
+  World w(test::make_grid(40, 40, 10));
+  VoxelPainter(w.grid)
+      .free({{0, 0, 0}, {19, 39, 9}})
+      .free({{21, 0, 0}, {39, 39, 9}})
+      .occupied({{20, 0, 0}, {20, 29, 9}})
+      .apply(w.grid);
+  const InflatedViews& views = w.finish();
+  LatticeAstar kept(views);
+  const Eigen::Vector3d a = centre({10, 10, 5}), b = centre({30, 10, 5});
+  EXPECT_FALSE(kept.search(a, b).found);
+  const MapUpdate seen = VoxelPainter(w.grid).free({{20, 30, 0}, {20, 39, 9}}).apply(w.grid);
+  w.views->update(seen, w.ground->update(seen));
+  const LatticePath p = kept.search(a, b);
+  ASSERT_TRUE(p.found);
+  LatticeAstar fresh(views);
+  const LatticePath q = fresh.search(a, b);
+  EXPECT_EQ(p.length_m, q.length_m);
+  EXPECT_EQ(p.expansions, q.expansions);
 }
 
 }  // namespace
