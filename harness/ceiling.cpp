@@ -3,10 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <tuple>
 
 #include "algorithms/exploration/exploration_stack.hpp"
 #include "algorithms/map/occupancy_grid.hpp"
 #include "harness/coverage_meter.hpp"
+#include "harness/atomic_file.hpp"
 #include "harness/csv.hpp"
 #include "harness/sensor_engines.hpp"
 #include "scenarios/input_error.hpp"
@@ -159,6 +164,26 @@ int run_ceiling_command(const CeilingCommandOptions& o) {
   std::printf("%s%s", ceiling_csv_header().c_str(),
               ceiling_csv_rows(o.scene, o.scene_seed, o.energy, o.time, c).c_str());
   return 0;
+}
+
+void write_ceilings(const std::filesystem::path& report_dir) {
+  std::ifstream in(report_dir / "cells.csv");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const CsvTable t = parse_csv(text);
+  const int scene = t.column("scene"), seed = t.column("scene_seed"), e = t.column("energy"),
+            tm = t.column("time");
+  if (scene < 0 || e < 0 || tm < 0) return;
+  std::set<std::tuple<std::string, std::string, std::string, std::string>> done;
+  std::string out = ceiling_csv_header();
+  for (const auto& row : t.rows) {
+    const std::string s = row[scene], k = seed >= 0 && !row[seed].empty() ? row[seed] : "1";
+    if (!done.insert({s, k, row[e], row[tm]}).second) continue;
+    const double energy = std::stod(row[e]), time_s = std::stod(row[tm]);
+    const std::uint64_t scene_seed = std::stoull(k);
+    out += ceiling_csv_rows(s, scene_seed, energy, time_s,
+                            compute_ceiling(s, scene_seed, energy, time_s));
+  }
+  write_file_atomically(report_dir / "ceiling.csv", out);
 }
 
 }  // namespace tabv::harness

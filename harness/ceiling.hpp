@@ -11,6 +11,7 @@
 // route (say so where one does).
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include "harness/ceiling_route.hpp"
@@ -52,6 +53,12 @@ struct Ceiling {
 [[nodiscard]] std::string ceiling_csv_header();
 [[nodiscard]] std::string ceiling_csv_rows(const std::string& scene, std::uint64_t scene_seed,
                                            double energy, double time_s, const Ceiling& c);
+
+/// report_dir/ceiling.csv (atomically): the ceiling of every scene, scene seed and budget of
+/// report_dir/cells.csv (one cell each, whatever the planners), for the ceiling section of
+/// report.md and paper.md (harness/ceiling_markdown.hpp). 30-60 s per large-house cell on one
+/// core; nothing is written when cells.csv lacks its scene or budget columns.
+void write_ceilings(const std::filesystem::path& report_dir);
 
 struct CeilingCommandOptions {
   std::string scene;

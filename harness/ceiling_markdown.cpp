@@ -77,7 +77,7 @@ std::string ceiling_markdown(const fs::path& report_dir) {
     const double top = it->second.at("ceiling");
     std::string paper = "-", above = "-";
     for (const auto& pe : paper_tables_1_2())
-      if (pe.planner == row[c_planner] && std::abs(pe.energy_budget - energy) < 1e-9 &&
+      if (row[c_scene] == kPaperTablesScene && pe.planner == row[c_planner] && std::abs(pe.energy_budget - energy) < 1e-9 &&
           std::abs(pe.time_budget - time_s) < 1e-9) {
         paper = f(pe.coverage_pct);
         above = pe.coverage_pct / 100.0 > top

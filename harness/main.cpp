@@ -92,6 +92,9 @@ void add_report_command(CLI::App& app, tabv::harness::ReportOptions& o) {
       app.add_subcommand("report", "Aggregate sweep folders (shards merged) into tables and plots");
   cmd->add_option("dirs", o.folders, "Sweep folder(s)")->required();
   cmd->add_option("--out", o.out, "Report folder (default: <first DIR>/report)");
+  cmd->add_flag("--ceiling", o.ceiling,
+                "Also each cell's ceiling (the best preset route within its budget; 30-60 s per "
+                "large-house cell) beside its coverage");
 }
 
 void add_reproduce_command(CLI::App& app, tabv::harness::ReproduceOptions& o) {

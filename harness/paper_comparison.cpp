@@ -189,7 +189,7 @@ void table12(std::ostringstream& md, const std::vector<CellView>& cells,
   // planners far behind (61.5, 66.4: "more", by at least 0.10); each case's level within 10
   // points of the paper's (of the ceiling where the paper's is above it); every run home.
   ClaimTable claims;
-  const std::string scene = "large_two_story";
+  const std::string scene = kPaperTablesScene;
   for (const auto& [e, t] : {std::pair{300.0, 400.0}, {800.0, 100.0}}) {
     const std::string label = "case E" + f(e, 0) + ", T" + f(t, 0) + ": ";
     const auto bm = coverages(rows, "bm-mcts", e, t);

@@ -28,6 +28,8 @@ struct PaperTableEntry {
 
 /// Tables 1-2 (PARAMETERS.md "Paper's Table 2" and "Paper's Table 1"), case 1 then case 2.
 [[nodiscard]] const std::vector<PaperTableEntry>& paper_tables_1_2();
+/// The scene of Tables 1-2: the two-story house of Supp. 8, our large_two_story.
+inline constexpr const char* kPaperTablesScene = "large_two_story";
 
 /// Supp. 6 (PARAMETERS.md row s6-extreme): with E = 25, T = 30 the vehicle returns home with
 /// E_r = 5 and T_r = 10.

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "harness/atomic_file.hpp"
+#include "harness/ceiling.hpp"
+#include "harness/ceiling_markdown.hpp"
 #include "harness/csv.hpp"
 #include "harness/manifest.hpp"
 #include "harness/report_plots.hpp"
@@ -240,6 +242,10 @@ int run_report(const ReportOptions& options) {
   }
   md << "\nValues: mean ± half-width of the 95% confidence interval (Student t) over the ok runs "
         "of each cell; failed, timed-out and missing runs are counted, not averaged.\n";
+  if (options.ceiling) {
+    write_ceilings(out);
+    md << ceiling_markdown(out);
+  }
   const auto plots = write_report_plots(cells, out);
   if (!plots.empty()) {
     md << "\n## Plots\n\n";

@@ -56,6 +56,10 @@ struct Cell {
 struct ReportOptions {
   std::vector<std::filesystem::path> folders;
   std::filesystem::path out;  ///< default: <first folder>/report
+  /// Also the ceiling of every cell's scene and budget (harness/ceiling.hpp: ceiling.csv, and
+  /// report.md's ceiling section with each cell's coverage as a share of it). Off by default:
+  /// 30-60 s per large-house cell.
+  bool ceiling = false;
 };
 
 /// Writes cells.csv, report.md and plots. Returns 0, or 1 when a run is missing or failed.

@@ -5,13 +5,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <set>
 #include <sstream>
-#include <tuple>
 
 #include "harness/atomic_file.hpp"
-#include "harness/ceiling.hpp"
 #include "harness/child_process.hpp"
 #include "harness/csv.hpp"
 #include "harness/gallery.hpp"
@@ -86,28 +82,6 @@ bool shows_ceiling(const std::string& id) {
   return id == "table1-2" || id == "fig7-house" || id == "s7-large-house";
 }
 
-/// ceiling.csv beside the report: the best preset route (harness/ceiling.hpp) of every scene and
-/// budget the experiment ran, for paper.md's ceiling section.
-void write_ceilings(const fs::path& report_dir) {
-  std::ifstream in(report_dir / "cells.csv");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const CsvTable t = parse_csv(text);
-  const int scene = t.column("scene"), seed = t.column("scene_seed"), e = t.column("energy"),
-            tm = t.column("time");
-  if (scene < 0 || e < 0 || tm < 0) return;
-  std::set<std::tuple<std::string, std::string, std::string, std::string>> done;
-  std::string out = ceiling_csv_header();
-  for (const auto& row : t.rows) {
-    const std::string s = row[scene], k = seed >= 0 && !row[seed].empty() ? row[seed] : "1";
-    if (!done.insert({s, k, row[e], row[tm]}).second) continue;
-    const double energy = std::stod(row[e]), time_s = std::stod(row[tm]);
-    const std::uint64_t scene_seed = std::stoull(k);
-    out += ceiling_csv_rows(s, scene_seed, energy, time_s,
-                            compute_ceiling(s, scene_seed, energy, time_s));
-  }
-  write_file_atomically(report_dir / "ceiling.csv", out);
-}
-
 Outcome run_experiment(const ReproduceOptions& o, const fs::path& spec, const std::string& id) {
   Outcome r{.id = id};
   const fs::path dir = o.out / id;
@@ -124,8 +98,8 @@ Outcome run_experiment(const ReproduceOptions& o, const fs::path& spec, const st
   ReportOptions report;
   report.folders = {dir};
   report.out = dir / "report";
+  report.ceiling = shows_ceiling(id);
   run_report(report);  // 1 = some runs missing or failed: the same
-  if (shows_ceiling(id)) write_ceilings(report.out);
   write_file_atomically(dir / "paper.md", paper_markdown(id, report.out, spec.string()));
   r.detail = count_runs(dir);
   return r;

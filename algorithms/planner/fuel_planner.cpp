@@ -74,14 +74,21 @@ Decision FuelPlanner::decide(const ExplorationState& state, const Budget& remain
   costs.between.assign(static_cast<std::size_t>(n) * n, 0.0);
   costs.home.assign(n, 0.0);
   std::vector<double> start_to(n);
-  for (int i = 0; i < n; ++i) {
-    start_to[i] = time(state.robot, rep(i));
-    for (int j = i + 1; j < n; ++j) {
+  for (int i = 0; i < n; ++i) start_to[i] = time(state.robot, rep(i));
+  // Pairs by the smaller cluster id, whose point starts the search (pair_length): a start's
+  // searches in a row reuse what the lattice search read (the lengths are the same in any order).
+  std::vector<int> by_id(n);
+  for (int i = 0; i < n; ++i) by_id[i] = i;
+  std::sort(by_id.begin(), by_id.end(), [&](int x, int y) {
+    return state.groups[active[x]].cluster_id < state.groups[active[y]].cluster_id;
+  });
+  for (int x = 0; x < n; ++x)
+    for (int y = x + 1; y < n; ++y) {
+      const int i = by_id[x], j = by_id[y];
       const double t = between(i, j);
       costs.between[i * n + j] = t;
       costs.between[j * n + i] = t;
     }
-  }
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
   const GuidancePath tour =
@@ -100,10 +107,21 @@ Decision FuelPlanner::decide(const ExplorationState& state, const Budget& remain
   // Layered shortest path: best[l][v] = least time from the robot to viewpoint v of layer l.
   std::vector<std::vector<double>> best(layers.size());
   std::vector<std::vector<int>> from(layers.size());
+  std::vector<double> step;  // step[u * |vs| + v]: time from u of layer l - 1 to v of layer l
   for (std::size_t l = 0; l < layers.size(); ++l) {
     const std::vector<int>& vs = members[active[layers[l]]];
     best[l].assign(vs.size(), std::numeric_limits<double>::infinity());
     from[l].assign(vs.size(), -1);
+    if (l > 0) {
+      // Each u's searches in a row: they share their start, so the lattice search reuses what
+      // it read of the map (lattice_astar.hpp); the times are the same in any order.
+      const std::vector<int>& us = members[active[layers[l - 1]]];
+      step.assign(us.size() * vs.size(), 0.0);
+      for (std::size_t u = 0; u < us.size(); ++u)
+        for (std::size_t v = 0; v < vs.size(); ++v)
+          step[u * vs.size() + v] =
+              time(candidates[us[u]].viewpoint->pose(), candidates[vs[v]].viewpoint->pose());
+    }
     for (std::size_t v = 0; v < vs.size(); ++v) {
       const ViewPose pv = candidates[vs[v]].viewpoint->pose();
       if (l == 0) {
@@ -112,7 +130,7 @@ Decision FuelPlanner::decide(const ExplorationState& state, const Budget& remain
       }
       const std::vector<int>& us = members[active[layers[l - 1]]];
       for (std::size_t u = 0; u < us.size(); ++u) {
-        const double t = best[l - 1][u] + time(candidates[us[u]].viewpoint->pose(), pv);
+        const double t = best[l - 1][u] + step[u * vs.size() + v];
         if (t < best[l][v]) {
           best[l][v] = t;
           from[l][v] = static_cast<int>(u);

@@ -3,11 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "harness/atomic_file.hpp"
+#include "harness/ceiling.hpp"
 #include "harness/experiment_spec.hpp"
 #include "harness/regress.hpp"
 #include "harness/report.hpp"
@@ -80,6 +82,34 @@ TEST(ReportTest, GroupsByCellAndCountsFailuresSeparately) {
   EXPECT_EQ(run_report({.folders = {dir.path()}}), 1);  // incomplete: exit 1, report still written
   EXPECT_TRUE(fs::exists(dir.path() / "report" / "cells.csv"));
   EXPECT_TRUE(fs::exists(dir.path() / "report" / "report.md"));
+}
+
+TEST(ReportTest, WithCeilingEachCellsCoverageStandsBesideItsScenesCeiling) {
+  // A tiny scene (two rooms) so that its ceiling takes a moment: report --ceiling computes it
+  // once for the cell and prints coverage / ceiling, which is checked against the ceiling
+  // computed here directly.
+  const std::string scene = std::string(TABV_SOURCE_DIR) + "/harness/experiments/scenes/two_rooms.toml";
+  RunParams p{.scene = scene, .planner = "bm-mcts", .energy = 40, .time = 600, .seed = 1};
+  test::TempDir dir;
+  RunParams q = p;
+  q.seed = 2;
+  make_sweep(dir.path(), {{p, "ok", 0.30}, {q, "ok", 0.40}});
+  const fs::path out = dir.path() / "report";
+  ASSERT_EQ(run_report({.folders = {dir.path()}, .out = out, .ceiling = true}), 0);
+  ASSERT_TRUE(fs::exists(out / "ceiling.csv"));
+  std::ifstream in(out / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const double top = compute_ceiling(scene, 1, 40, 600).best().coverage;
+  ASSERT_GT(top, 0.0);
+  char share[32];
+  std::snprintf(share, sizeof(share), "| 35.0 | %.2f | - | - |", 0.35 / top);  // no paper figure here
+  EXPECT_NE(md.find("## Ceiling"), std::string::npos);
+  EXPECT_NE(md.find(share), std::string::npos) << md;
+  // Without the flag, no ceiling section (even with a ceiling.csv left in the folder).
+  ASSERT_EQ(run_report({.folders = {dir.path()}, .out = out}), 0);
+  std::ifstream again(out / "report.md");
+  const std::string plain((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(plain.find("## Ceiling"), std::string::npos);
 }
 
 TEST(ReportTest, MergesShardFolders) {
