@@ -209,8 +209,11 @@ std::vector<int> waypoints(const Grid& g, const scenarios::Scene& scene, const F
     return start + std::ceil((from - start) / step) * step;
   };
   std::vector<double> levels;
-  if (m == Modality::kAerial)
-    for (double z = scene.home.z() + 1.0; z < hi.z(); z += o.level_spacing_m) levels.push_back(z);
+  if (m == Modality::kAerial)  // every level_spacing_m from 1 m above home, down and up:
+    // a building may also lie below home (parking_garage: home at the entrance above the garage)
+    for (double z = first(scene.home.z() + 1.0, lo.z(), o.level_spacing_m); z < hi.z();
+         z += o.level_spacing_m)
+      levels.push_back(z);
   else
     levels.push_back(g.z_body);
   const int r_xy = static_cast<int>(std::ceil(0.5 * s / g.cell));

@@ -2,10 +2,11 @@
 // The preset routes of a scene's ceiling (issue 12, "the ceiling, honestly"): what a budget
 // that binds on travel allows at best. Built from the ground truth (the harness's privilege;
 // never seen by algorithms/), for any building: waypoints on a lattice through the explorable
-// space (every 2.5 m in x and y; in the air every 2 m in height from 1 m above home, on the
-// ground home's floor), a tour through them from home (nearest neighbour on the free space's
-// shortest paths, then 2-opt), each leg the shortest path there, string-pulled. A budget cuts
-// the tour at the last waypoint from which the shortest way home still fits.
+// space (every 2.5 m in x and y; in the air every 2 m in height, counted from 1 m above home,
+// below home too; on the ground home's floor), a tour through them from home (nearest neighbour
+// on the free space's shortest paths, then 2-opt), each leg the shortest path there,
+// string-pulled. A budget cuts the tour at the last waypoint from which the shortest way home
+// still fits.
 
 #include <Eigen/Core>
 #include <vector>

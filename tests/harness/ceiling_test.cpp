@@ -1,15 +1,18 @@
 // Tests of the scene ceiling (harness/ceiling_route, harness/ceiling) on tiny scenes: every
 // route runs from home back home through explorable space only (sampled every 5 cm against the
 // ground truth), a rolled route stays on home's floor, a budget cuts the route to a length it
-// can pay for, more budget never covers less, and the whole tour of two rooms sees them.
+// can pay for, more budget never covers less, and the whole tour of two rooms sees them; the
+// flown tour also visits a storey below home.
 
 #include "harness/ceiling.hpp"
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "scenarios/scene_loader.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace tabv::harness {
 namespace {
@@ -58,6 +61,33 @@ TEST(CeilingRouteTest, FlownAndRolledToursGoHomeToHomeThroughExplorableSpaceOnly
   for (const Eigen::Vector3d& p : air.points)
     span = std::max(span, (p - air.points[0]).head<2>().norm());
   EXPECT_GT(span, 3.0);
+}
+
+TEST(CeilingRouteTest, TheFlownTourAlsoVisitsAStoreyBelowHome) {
+  // parking_garage in small: home on the entrance floor (z = 0) over a basement 2.5 m high,
+  // joined by a stairwell. The flown tour must go down there, not only fly home's storey.
+  test::TempDir dir;
+  const std::string spec = (dir.path() / "basement.toml").string();
+  std::ofstream(spec) << R"(name = "basement"
+home = [1.0, 1.0, 0.0]
+[footprint]
+size = [6.0, 4.0]
+base_z = -2.7
+wall_thickness = 0.3
+[[floors]]
+height = 2.5
+[[floors]]
+height = 2.5
+slab = 0.2
+voids = [{ min = [4.0, 1.0], max = [5.5, 3.5] }]
+)";
+  World w{scenarios::load_scene(spec, 1), {}, {}};
+  w.truth = scenarios::compute_ground_truth(w.scene);
+  const CeilingRoute air = full_ceiling_route(w.scene, w.truth, Modality::kAerial, w.params);
+  expect_home_to_home_through_free_space(w, air);
+  double lowest = 1e9;
+  for (const Eigen::Vector3d& p : air.points) lowest = std::min(lowest, p.z());
+  EXPECT_LT(lowest, -0.5);  // below the entrance floor's slab (z -0.2 .. 0): in the basement
 }
 
 TEST(CeilingRouteTest, ABudgetCutsTheTourToWhatItCanPayForAndStillComesHome) {
