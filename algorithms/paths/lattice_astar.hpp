@@ -9,7 +9,7 @@
 //
 // Where FUEL stops a search after a wall-clock time (astar/max_search_time 1 ms), this one
 // stops after a node-expansion budget: the same answer on any machine (issue 3).
-// Not thread-safe: it keeps its scratch between searches.
+// Not thread-safe: it keeps its scratch, and what it read of the map, between searches.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -66,8 +66,8 @@ class LatticeAstar {
   /// One A* over the lattice of step `res` anchored at a; expansions add to out.expansions.
   [[nodiscard]] bool lattice(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double res,
                              LatticePath& out);
-  /// Whether the samples of the step from p to q (every grid cell's length; q itself is tested
-  /// once per search, free_) are aerially free.
+  /// Whether the samples of the step from p to q (every grid cell's length; q itself is the
+  /// node's own test, Lattice::Node::node_free) are aerially free.
   [[nodiscard]] bool between_free(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const;
 
   /// One lattice (an anchor and a step) over the map's box, with what searches on it have
