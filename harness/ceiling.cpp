@@ -1,17 +1,23 @@
 #include "harness/ceiling.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <set>
+#include <stdexcept>
+#include <thread>
 #include <tuple>
+#include <vector>
 
 #include "algorithms/exploration/exploration_stack.hpp"
 #include "algorithms/map/occupancy_grid.hpp"
 #include "harness/coverage_meter.hpp"
 #include "harness/atomic_file.hpp"
+#include "harness/child_process.hpp"
 #include "harness/csv.hpp"
 #include "harness/sensor_engines.hpp"
 #include "scenarios/input_error.hpp"
@@ -166,7 +172,85 @@ int run_ceiling_command(const CeilingCommandOptions& o) {
   return 0;
 }
 
-void write_ceilings(const std::filesystem::path& report_dir) {
+namespace {
+
+struct CeilingCell {
+  std::string scene;
+  std::uint64_t scene_seed;
+  double energy, time_s;
+  [[nodiscard]] std::string rows() const {
+    return ceiling_csv_rows(scene, scene_seed, energy, time_s,
+                            compute_ceiling(scene, scene_seed, energy, time_s));
+  }
+};
+
+/// The cells' rows computed `jobs` at a time in forked children, each writing its rows to a
+/// file of `parts`; in cell order.
+std::vector<std::string> rows_in_children(const std::vector<CeilingCell>& cells, int jobs,
+                                          const std::filesystem::path& parts) {
+  namespace fs = std::filesystem;
+  fs::create_directories(parts);
+  std::vector<std::string> rows(cells.size());
+  struct Running {
+    std::size_t cell;
+    std::unique_ptr<ChildProcess> child;
+  };
+  std::vector<Running> running;
+  auto finish = [&](Running& r, const ChildOutcome& outcome) {
+    const fs::path log = parts / (std::to_string(r.cell) + ".log");
+    const CeilingCell& c = cells[r.cell];
+    if (!outcome.ok())
+      throw std::runtime_error("ceiling of " + c.scene + " E" + std::to_string(c.energy) + " T" +
+                               std::to_string(c.time_s) + ": " + outcome.describe() + ": " +
+                               tail_of_file(log));
+    std::ifstream in(parts / (std::to_string(r.cell) + ".csv"));
+    rows[r.cell].assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  std::size_t next = 0;
+  auto run_all = [&] {
+    while (next < cells.size() || !running.empty()) {
+      while (next < cells.size() && static_cast<int>(running.size()) < jobs) {
+        const std::size_t k = next++;
+        const fs::path out = parts / (std::to_string(k) + ".csv");
+        auto body = [&cells, k, out]() {
+          try {
+            write_file_atomically(out, cells[k].rows());
+          } catch (const std::exception& e) {  // into the child's log, for the parent's message
+            std::fprintf(stderr, "%s\n", e.what());
+            return 2;
+          }
+          return 0;
+        };
+        running.push_back({k, std::make_unique<ChildProcess>(
+                                  body, parts / (std::to_string(k) + ".log"),
+                                  ChildLimits{.wall_s = 3600, .memory_mb = 0})});
+      }
+      bool ended = false;
+      for (std::size_t i = 0; i < running.size(); ++i) {
+        if (const auto outcome = running[i].child->poll()) {
+          finish(running[i], *outcome);
+          running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+          ended = true;
+          break;
+        }
+      }
+      if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  };
+  try {
+    run_all();
+  } catch (...) {
+    running.clear();  // each child killed and reaped (ChildProcess)
+    fs::remove_all(parts);
+    throw;
+  }
+  fs::remove_all(parts);
+  return rows;
+}
+
+}  // namespace
+
+void write_ceilings(const std::filesystem::path& report_dir, int jobs) {
   std::ifstream in(report_dir / "cells.csv");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const CsvTable t = parse_csv(text);
@@ -174,14 +258,18 @@ void write_ceilings(const std::filesystem::path& report_dir) {
             tm = t.column("time");
   if (scene < 0 || e < 0 || tm < 0) return;
   std::set<std::tuple<std::string, std::string, std::string, std::string>> done;
-  std::string out = ceiling_csv_header();
+  std::vector<CeilingCell> cells;
   for (const auto& row : t.rows) {
     const std::string s = row[scene], k = seed >= 0 && !row[seed].empty() ? row[seed] : "1";
     if (!done.insert({s, k, row[e], row[tm]}).second) continue;
-    const double energy = std::stod(row[e]), time_s = std::stod(row[tm]);
-    const std::uint64_t scene_seed = std::stoull(k);
-    out += ceiling_csv_rows(s, scene_seed, energy, time_s,
-                            compute_ceiling(s, scene_seed, energy, time_s));
+    cells.push_back({s, std::stoull(k), std::stod(row[e]), std::stod(row[tm])});
+  }
+  std::string out = ceiling_csv_header();
+  if (jobs > 1 && cells.size() > 1) {
+    for (const std::string& rows : rows_in_children(cells, jobs, report_dir / ".ceiling-parts"))
+      out += rows;
+  } else {
+    for (const CeilingCell& c : cells) out += c.rows();
   }
   write_file_atomically(report_dir / "ceiling.csv", out);
 }

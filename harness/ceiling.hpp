@@ -57,8 +57,11 @@ struct Ceiling {
 /// report_dir/ceiling.csv (atomically): the ceiling of every scene, scene seed and budget of
 /// report_dir/cells.csv (one cell each, whatever the planners), for the ceiling section of
 /// report.md and paper.md (harness/ceiling_markdown.hpp). 30-60 s per large-house cell on one
-/// core; nothing is written when cells.csv lacks its scene or budget columns.
-void write_ceilings(const std::filesystem::path& report_dir);
+/// core; with jobs > 1, up to that many cells at once, each in a forked child (the caller must
+/// be single-threaded; the rows are the same, in the same order). Nothing is written when
+/// cells.csv lacks its scene or budget columns. Throws std::runtime_error naming the cell when a
+/// child fails.
+void write_ceilings(const std::filesystem::path& report_dir, int jobs = 1);
 
 struct CeilingCommandOptions {
   std::string scene;

@@ -95,6 +95,7 @@ void add_report_command(CLI::App& app, tabv::harness::ReportOptions& o) {
   cmd->add_flag("--ceiling", o.ceiling,
                 "Also each cell's ceiling (the best preset route within its budget; 30-60 s per "
                 "large-house cell) beside its coverage");
+  cmd->add_option("--jobs", o.jobs, "Ceilings computed at once (default: the number of cores)");
 }
 
 void add_reproduce_command(CLI::App& app, tabv::harness::ReproduceOptions& o) {

@@ -60,6 +60,7 @@ struct ReportOptions {
   /// report.md's ceiling section with each cell's coverage as a share of it). Off by default:
   /// 30-60 s per large-house cell.
   bool ceiling = false;
+  int jobs = 0;  ///< ceilings computed at once (forked children); 0: the number of cores
 };
 
 /// Writes cells.csv, report.md and plots. Returns 0, or 1 when a run is missing or failed.

@@ -99,6 +99,7 @@ Outcome run_experiment(const ReproduceOptions& o, const fs::path& spec, const st
   report.folders = {dir};
   report.out = dir / "report";
   report.ceiling = shows_ceiling(id);
+  report.jobs = o.jobs;
   run_report(report);  // 1 = some runs missing or failed: the same
   write_file_atomically(dir / "paper.md", paper_markdown(id, report.out, spec.string()));
   r.detail = count_runs(dir);

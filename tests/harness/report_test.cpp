@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -110,6 +111,27 @@ TEST(ReportTest, WithCeilingEachCellsCoverageStandsBesideItsScenesCeiling) {
   std::ifstream again(out / "report.md");
   const std::string plain((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>());
   EXPECT_EQ(plain.find("## Ceiling"), std::string::npos);
+}
+
+TEST(ReportTest, CeilingsComputedInChildrenAreTheOnesComputedInProcess) {
+  // Three cells of a tiny scene: two children at once give ceiling.csv byte for byte as one
+  // process does, in the cells' order, and leave no scratch behind.
+  const std::string scene = std::string(TABV_SOURCE_DIR) + "/harness/experiments/scenes/two_rooms.toml";
+  test::TempDir dir;
+  std::vector<FakeRun> runs;
+  for (const double e : {20.0, 40.0, 80.0})
+    runs.push_back({{.scene = scene, .planner = "nbv", .energy = e, .time = 600, .seed = 1}});
+  make_sweep(dir.path(), runs);
+  auto read = [](const fs::path& f) {
+    std::ifstream in(f);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  ASSERT_EQ(run_report({.folders = {dir.path()}, .out = dir.path() / "one", .ceiling = true, .jobs = 1}), 0);
+  ASSERT_EQ(run_report({.folders = {dir.path()}, .out = dir.path() / "two", .ceiling = true, .jobs = 2}), 0);
+  const std::string one = read(dir.path() / "one" / "ceiling.csv");
+  EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 1 + 3 * 4);  // header, 4 routes per cell
+  EXPECT_EQ(read(dir.path() / "two" / "ceiling.csv"), one);
+  EXPECT_FALSE(fs::exists(dir.path() / "two" / ".ceiling-parts"));
 }
 
 TEST(ReportTest, MergesShardFolders) {
