@@ -244,8 +244,8 @@ int run_report(const ReportOptions& options) {
   md << "\nValues: mean ± half-width of the 95% confidence interval (Student t) over the ok runs "
         "of each cell; failed, timed-out and missing runs are counted, not averaged.\n";
   if (options.ceiling) {
-    write_ceilings(out, options.jobs > 0 ? options.jobs
-                                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    write_ceilings(out, options.jobs > 0 ? options.jobs : static_cast<int>(cores));
     md << ceiling_markdown(out);
   }
   const auto plots = write_report_plots(cells, out);
