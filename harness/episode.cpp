@@ -203,7 +203,7 @@ EpisodeResult run_episode(const EpisodeOptions& eo) {
     const auto status = tabv.step(command);
     lap(stages.physics_s);
     ++step;
-    if (budget_running) result.motion.add(tabv.state(), dt);
+    if (budget_running) result.motion.add(tabv.state(), dt, explorer.goal_under_way());
     if (status != vehicle::VehicleStatus::kOk) {
       error = tabv.meter().status_message;
       end_reason = "error";

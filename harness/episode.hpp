@@ -50,6 +50,10 @@ struct EpisodeStageTimes {
 struct EpisodeMotionMetrics {
   double ground_drive_s = 0;     ///< rolling with |v| >= 0.05 m/s
   double ground_turn_s = 0;      ///< rolling slower than that while turning faster than 0.1 rad/s
+  /// Of ground_turn_s, the turns within kAtGoalM (in x and y) of a terrestrial goal under way:
+  /// facing the viewpoint's yaw on arrival, the sensing turn of a narrow camera, not the drive's.
+  double ground_turn_at_goal_s = 0;
+  static constexpr double kAtGoalM = 0.5;
   double ground_distance_m = 0;  ///< rolled
   double air_distance_m = 0;     ///< flown
   /// Drives of 3 m or more (a drive: rolling at >= 0.05 m/s without a stop), their length and
@@ -66,8 +70,10 @@ struct EpisodeMotionMetrics {
   /// bought next to nothing (chosen).
   static constexpr double kLowGainM3 = 0.5;
 
-  /// Accounts one physics step of `dt` s ending in `state`.
-  void add(const vehicle::VehicleState& state, double dt) {
+  /// Accounts one physics step of `dt` s ending in `state`, the explorer heading for `goal`
+  /// (nullptr: none).
+  void add(const vehicle::VehicleState& state, double dt,
+           const algorithms::Viewpoint* goal = nullptr) {
     const double speed = state.body.linear_velocity.norm();
     if (state.modality == vehicle::Modality::kAerial) {
       air_distance_m += speed * dt;
@@ -80,7 +86,12 @@ struct EpisodeMotionMetrics {
       drive_s_ += dt;
     } else {
       end_drive();
-      if (std::abs(state.body.angular_velocity.z()) > 0.1) ground_turn_s += dt;
+      if (std::abs(state.body.angular_velocity.z()) > 0.1) {
+        ground_turn_s += dt;
+        if (goal && goal->modality == vehicle::Modality::kTerrestrial &&
+            (goal->position - state.body.position).head<2>().norm() <= kAtGoalM)
+          ground_turn_at_goal_s += dt;
+      }
     }
     ground_distance_m += speed * dt;
   }

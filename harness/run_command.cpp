@@ -108,6 +108,7 @@ std::string metrics_csv(const EpisodeResult& r) {
        m.ground_drive_s > 0 ? m.ground_distance_m / m.ground_drive_s : 0.0},
       {"ground_long_drive_speed_mps", m.long_drive_speed_mps()},
       {"ground_turn_in_place_share", ground > 0 ? m.ground_turn_s / ground : 0.0},
+      {"ground_turn_at_goal_share", ground > 0 ? m.ground_turn_at_goal_s / ground : 0.0},
       {"exploring_s", m.exploring_s},
       {"low_gain_share", m.exploring_s > 0 ? m.low_gain_s / m.exploring_s : 0.0}};
   // Supp. 8.3's "covers the elevated region": only for scenes that have one.

@@ -219,6 +219,12 @@ TEST(EpisodeTest, UgvOnlyNeverCrossesThePartitionAndNeverFlies) {
   ASSERT_FALSE(e.path.empty());
   for (const auto& p : e.path) EXPECT_LT(p.y(), 3.0 - 0.05 - 0.15) << p.transpose();
   expect_energy_identity(r);
+  // Turning in place at a goal is a part of turning in place, and of ground time.
+  const auto& m = e.motion;
+  EXPECT_GT(m.ground_turn_s, 0.0);
+  EXPECT_GE(m.ground_turn_at_goal_s, 0.0);
+  EXPECT_LE(m.ground_turn_at_goal_s, m.ground_turn_s);
+  EXPECT_LE(m.ground_turn_s + m.ground_drive_s, r.ground_time + 1e-6);
 }
 
 // single_path_elevated's preset flight leaves ugv-only hovering over floor its camera has not
