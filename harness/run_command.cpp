@@ -74,9 +74,10 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
 // metrics.csv: how the robot decided and moved (beyond CONTRACTS.md): the goal-abandon rate
 // (a planner goto that leaves the previous goal while it is still > 1 m away, for one > 2 m
 // away), the median time between decisions, rolling speed (while moving; over drives of 3 m or
-// more, from start to stop), turning in place, and the share of exploring time whose 2 s
-// windows observed under 0.5 m^3 of new explorable space (EpisodeMotionMetrics), and, for a
-// scene with elevated regions, the share of them observed (elevated_coverage).
+// more, from start to stop), turning in place (and the part of it at a terrestrial goal, facing
+// the viewpoint), and the share of exploring time whose 2 s windows observed under 0.5 m^3 of
+// new explorable space (EpisodeMotionMetrics), and, for a scene with elevated regions, the share
+// of them observed (elevated_coverage).
 std::string metrics_csv(const EpisodeResult& r) {
   int gotos = 0, changes = 0, abandoned = 0;  // changes: gotos after the first
   const Eigen::Vector3d* previous_goal = nullptr;
