@@ -4,8 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -19,6 +17,7 @@
 #include "harness/atomic_file.hpp"
 #include "harness/child_process.hpp"
 #include "harness/csv.hpp"
+#include "harness/markdown_text.hpp"
 #include "harness/sensor_engines.hpp"
 #include "scenarios/input_error.hpp"
 #include "scenarios/scene_loader.hpp"
@@ -203,8 +202,7 @@ std::vector<std::string> rows_in_children(const std::vector<CeilingCell>& cells,
       throw std::runtime_error("ceiling of " + c.scene + " E" + std::to_string(c.energy) + " T" +
                                std::to_string(c.time_s) + ": " + outcome.describe() + ": " +
                                tail_of_file(log));
-    std::ifstream in(parts / (std::to_string(r.cell) + ".csv"));
-    rows[r.cell].assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    rows[r.cell] = read_text(parts / (std::to_string(r.cell) + ".csv"));
   };
   std::size_t next = 0;
   auto run_all = [&] {
@@ -251,9 +249,7 @@ std::vector<std::string> rows_in_children(const std::vector<CeilingCell>& cells,
 }  // namespace
 
 void write_ceilings(const std::filesystem::path& report_dir, int jobs) {
-  std::ifstream in(report_dir / "cells.csv");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const CsvTable t = parse_csv(text);
+  const CsvTable t = parse_csv(read_text(report_dir / "cells.csv"));
   const int scene = t.column("scene"), seed = t.column("scene_seed"), e = t.column("energy"),
             tm = t.column("time");
   if (scene < 0 || e < 0 || tm < 0) return;

@@ -136,7 +136,7 @@ class Explorer {
   /// The viewpoint the robot is on its way to (ExplorationState::current_goal); nullptr when
   /// there is none (before the first decision, returning home, after a goal was dropped).
   [[nodiscard]] const Viewpoint* goal_under_way() const {
-    return current_goal_ ? &current_goal_->viewpoint : nullptr;
+    return current_goal_ && !returning_ ? &current_goal_->viewpoint : nullptr;
   }
   /// Why it returns ("no_clusters", "no_valid_node", "budget_return"); empty while exploring.
   [[nodiscard]] std::string exit_reason() const { return returning_ ? to_string(reason_) : ""; }

@@ -58,23 +58,9 @@ LatticePath LatticeAstar::search(const Eigen::Vector3d& a, const Eigen::Vector3d
 
 LatticeAstar::Lattice& LatticeAstar::lattice_for(const Eigen::Vector3d& a, double res) {
   const std::uint64_t updates = views_.grid().update_count();
-  ++uses_;
-  for (Lattice& l : lattices_) {
-    if (l.valid && l.res == res && l.anchor == a && l.map_updates == updates) {
-      l.last_use = uses_;
-      return l;
-    }
-  }
-  // A slot of the same step, else the least recently used.
-  Lattice* slot = &lattices_[0];
-  for (Lattice& l : lattices_) {
-    if (l.valid && l.res == res) {
-      slot = &l;
-      break;
-    }
-    if (l.last_use < slot->last_use) slot = &l;
-  }
-  Lattice& l = *slot;
+  // One lattice per step: search() uses resolution_m, then fine_resolution_m.
+  Lattice& l = lattices_[res == options_.resolution_m ? 0 : 1];
+  if (l.valid && l.anchor == a && l.map_updates == updates) return l;
   // The lattice a + res k over the map's box (one node of margin): nodes beyond it are
   // outside the map, never free, so a dense box of scratch holds every node a search can reach.
   const Eigen::AlignedBox3d& box = views_.grid().box();
@@ -94,9 +80,7 @@ LatticeAstar::Lattice& LatticeAstar::lattice_for(const Eigen::Vector3d& a, doubl
   ++l.epoch;
   l.valid = true;
   l.anchor = a;
-  l.res = res;
   l.map_updates = updates;
-  l.last_use = uses_;
   return l;
 }
 

@@ -80,9 +80,7 @@ class LatticeAstar {
   struct Lattice {
     bool valid = false;
     Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
-    double res = 0.0;
     std::uint64_t map_updates = 0;
-    std::uint64_t last_use = 0;
     Eigen::Vector3i lo = Eigen::Vector3i::Zero(), hi = Eigen::Vector3i::Zero(),
                     dims = Eigen::Vector3i::Zero();
     /// One lattice node, packed so that a step reads one place in memory.
@@ -99,14 +97,13 @@ class LatticeAstar {
     std::uint32_t generation = 0;  ///< of searches (no clearing per search)
     std::uint32_t epoch = 0;  ///< of map reads (reset with the lattice)
   };
-  static constexpr int kLattices = 2;  ///< FUEL's step and the finer one (LatticeSearchOptions)
-
-  /// The lattice of (a, res), reset when the map has changed or another anchor takes its slot.
+  /// The lattice of step `res` (resolution_m or fine_resolution_m) anchored at a; reset when
+  /// the map has changed or the anchor is another.
   Lattice& lattice_for(const Eigen::Vector3d& a, double res);
 
   const InflatedViews& views_;
   LatticeSearchOptions options_;
-  Lattice lattices_[kLattices];
+  Lattice lattices_[2];  ///< at resolution_m, at fine_resolution_m
   /// The open list's storage, kept between searches (a binary heap by std::push_heap and
   /// std::pop_heap: the moves std::priority_queue makes).
   struct OpenEntry {
@@ -114,7 +111,6 @@ class LatticeAstar {
     std::int64_t i;
   };
   std::vector<OpenEntry> open_;
-  std::uint64_t uses_ = 0;
 };
 
 }  // namespace tabv::algorithms
