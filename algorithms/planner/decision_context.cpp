@@ -1,5 +1,6 @@
 #include "algorithms/planner/decision_context.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -113,6 +114,15 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
     active_.push_back(g);
   }
   robot_return_ = state.home_planned ? *state.home_planned : return_from(state.robot.position);
+  if (options.resource_floor) {
+    // Energy is metered at P_M every second in the modality M (vehicle::Meter), so whatever the
+    // robot does for the T_R left it spends between P_min T_R and P_max T_R.
+    const double pt = options.vehicle.power_terrestrial, pa = options.vehicle.power_aerial;
+    const double p_max = set == ModalitySet::kTerrestrialOnly ? pt : std::max(pt, pa);
+    const double p_min = set == ModalitySet::kAerialOnly ? pa : std::min(pt, pa);
+    energy_floor_ = remaining.energy - p_max * std::max(remaining.time_s, 0.0);
+    time_floor_s_ = remaining.time_s - std::max(remaining.energy, 0.0) / p_min;
+  }
 }
 
 void ReturnSafety::validate() const {
@@ -197,11 +207,13 @@ CostModality DecisionContext::guidance_modality() const {
 }
 
 double DecisionContext::kappa_energy(double energy_remaining) const {
-  return algorithms::kappa_energy(energy_remaining, state_.total.energy, options_.penalty);
+  return algorithms::kappa_energy(std::max(energy_remaining, energy_floor_), state_.total.energy,
+                                  options_.penalty);
 }
 
 double DecisionContext::kappa_time(double time_remaining_s) const {
-  return algorithms::kappa_time(time_remaining_s, state_.total.time_s, options_.penalty);
+  return algorithms::kappa_time(std::max(time_remaining_s, time_floor_s_), state_.total.time_s,
+                                options_.penalty);
 }
 
 }  // namespace tabv::algorithms

@@ -3,6 +3,7 @@
 // viewpoints for its modality set, each group's stand-in pose, the conservative costs home,
 // and the cost of a move (eq. 3-4 over the path-estimate service).
 
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -79,9 +80,14 @@ class DecisionContext {
   /// set's only modality.
   [[nodiscard]] CostModality guidance_modality() const;
 
-  /// kappa_E(E_r) and kappa_T(T_r) of Supp. 9.1 over the state's total budgets.
+  /// kappa_E(E_r) and kappa_T(T_r) of Supp. 9.1 over the state's total budgets, the
+  /// remainders raised to their physical floors (PlannerCommonOptions::resource_floor).
   [[nodiscard]] double kappa_energy(double energy_remaining) const;
   [[nodiscard]] double kappa_time(double time_remaining_s) const;
+  /// The least energy and time the robot can have left at the end, whatever it does from now:
+  /// E_R - P_max T_R and T_R - E_R / P_min over the set's modalities (-inf when the option is off).
+  [[nodiscard]] double energy_floor() const { return energy_floor_; }
+  [[nodiscard]] double time_floor_s() const { return time_floor_s_; }
 
  private:
   const ExplorationState& state_;
@@ -96,6 +102,8 @@ class DecisionContext {
   std::vector<ViewPose> group_pose_;
   std::vector<Cost> group_return_;
   Cost robot_return_;
+  double energy_floor_ = -std::numeric_limits<double>::infinity();
+  double time_floor_s_ = -std::numeric_limits<double>::infinity();
 };
 
 /// The plan step for candidate `c` reached with E_R = `energy`, T_R = `time_s`, moving in

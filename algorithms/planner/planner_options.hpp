@@ -55,6 +55,17 @@ struct PlannerCommonOptions {
   /// infeasible legs (~1e6 s) saturate kappa_E and kappa_T for every child alike, so that G ties
   /// and the decision falls to the tie-break. false: every group with a viewpoint takes part.
   bool skip_unreachable_groups = true;
+  /// Price E_r and T_r no lower than physics allows (an experiment, issue 12; the paper is
+  /// silent on a guidance path that cannot be travelled within the other budget): no modality
+  /// draws more than the set's highest power, so the energy left at the end is at least
+  /// E_R - P_max T_R; every second draws at least the lowest power, so the time left is at
+  /// least T_R - E_R / P_min (DecisionContext). A budget that cannot bind then costs every node
+  /// the same instead of the price of a tour it could not fly in time (large house E800/T100 at
+  /// 60 s: E_r -229 from a 33-cluster tour, kappa_E 48-56 against kappa_T 17, so the robot landed
+  /// in a time-tight cell, where flying all of the 36 s left still leaves 100). Off: over every
+  /// scene's cells it changes coverage by -0.004 (-0.008 .. +0.001; README "Decision-layer
+  /// variants"): eq. (5b) over the estimates as they come.
+  bool resource_floor = false;
 
   /// The options a run may set (`tabvbench options`). Not listed: `vehicle` (from
   /// vehicle::VehicleParams), `return_safety` (the explorer's ReturnPolicy and the vehicle's
@@ -69,6 +80,8 @@ struct PlannerCommonOptions {
       "IG of a viewpoint: visible_frontiers (Sec. V-C) or marginal_gain (Alg. 1)");
     v("skip_unreachable_groups", skip_unreachable_groups,
       "chosen (issue 12): groups with no feasible way home take no part in a decision");
+    v("resource_floor", resource_floor,
+      "experiment (issue 12): E_r, T_r priced no lower than E_R - P_max T_R and T_R - E_R / P_min");
   }
 
   /// Throws std::invalid_argument naming the first bad value.

@@ -471,5 +471,45 @@ TEST(DecisionContextTest, ModalitySwitchCostsItsTimeAtAerialPower) {
   EXPECT_EQ(ctx.switch_cost(CostModality::kAerial, CostModality::kAerial).energy, 0.0);
 }
 
+// PlannerCommonOptions::resource_floor: the remainders the penalties see are raised to what
+// physics allows from the remaining budget (E_R - P_max T_R, T_R - E_R / P_min over the set's
+// modalities), checked against Supp. 9.1's formula (algorithms/cost/penalty.hpp) by hand.
+TEST(DecisionContextTest, AResourceFloorHoldsEachPenaltyAtWhatPhysicsAllows) {
+  const std::vector<ViewpointGroup> groups = {group(1, {aerial(0.5, 0, 1.0, 10)}, {})};
+  const EuclideanPathEstimator paths;
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, {800, 100});
+  PlannerCommonOptions common;
+  const auto raw_e = [](double x) { return kappa_energy(x, 800.0); };
+  const auto raw_t = [](double x) { return kappa_time(x, 100.0); };
+  const DecisionContext paper(state, {800, 100}, common, ModalitySet::kBimodal, ReturnModel::kRecorded);
+  EXPECT_EQ(paper.kappa_energy(-500.0), raw_e(-500.0));  // off: eq. (5b) as it comes
+  EXPECT_EQ(paper.kappa_time(-700.0), raw_t(-700.0));
+  common.resource_floor = true;
+  // Flying all of the 100 s left draws 700 of the 800: at least 100 is left whatever happens.
+  const DecisionContext both(state, {800, 100}, common, ModalitySet::kBimodal, ReturnModel::kRecorded);
+  EXPECT_NEAR(both.energy_floor(), 100.0, 1e-12);
+  EXPECT_EQ(both.kappa_energy(-500.0), raw_e(100.0));
+  EXPECT_EQ(both.kappa_energy(50.0), raw_e(100.0));
+  EXPECT_EQ(both.kappa_energy(300.0), raw_e(300.0));  // above the floor: unchanged
+  // Rolling at P_T = 1 the 800 would last 800 s: time binds, its penalty is not floored.
+  EXPECT_NEAR(both.time_floor_s(), -700.0, 1e-12);
+  EXPECT_EQ(both.kappa_time(-50.0), raw_t(-50.0));
+  // A vehicle that only flies spends at least P_A = 7 a second: 800 lasts 114.3 s at most.
+  const DecisionContext uav(state, {800, 100}, common, ModalitySet::kAerialOnly, ReturnModel::kAerial);
+  EXPECT_NEAR(uav.time_floor_s(), 100.0 - 800.0 / 7.0, 1e-12);
+  // One that only rolls spends at most P_T = 1 a second: 700 of the 800 is left at least.
+  const DecisionContext ugv(state, {800, 100}, common, ModalitySet::kTerrestrialOnly,
+                            ReturnModel::kTerrestrial);
+  EXPECT_NEAR(ugv.energy_floor(), 700.0, 1e-12);
+  EXPECT_EQ(ugv.kappa_energy(0.0), raw_e(700.0));
+  // An energy-tight budget (E300/T400): 300 at P_T lasts 300 s, so at least 100 s are left.
+  const ExplorationState tight_state = test::state_of(groups, paths, ViewPose{}, {300, 400});
+  const DecisionContext tight(tight_state, {300, 400}, common, ModalitySet::kBimodal,
+                              ReturnModel::kRecorded);
+  EXPECT_NEAR(tight.time_floor_s(), 100.0, 1e-12);
+  EXPECT_EQ(tight.kappa_time(-20.0), kappa_time(100.0, 400.0));
+  EXPECT_EQ(tight.kappa_energy(-20.0), kappa_energy(-20.0, 300.0));
+}
+
 }  // namespace
 }  // namespace tabv::algorithms
