@@ -36,7 +36,7 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
       "t,planner,kind,reason,goal_x,goal_y,goal_z,goal_yaw,goal_modality,iterations,nodes,clusters,"
       "plan_ms,reward_diff,expected_energy_remaining,expected_time_remaining,motion_status,motion_"
       "ms,"
-      "trigger,decided_by,planner_kind,planner_reason,goal_cluster,robot_x,robot_y,robot_z\n";
+      "trigger,decided_by,planner_kind,planner_reason,goal_cluster,robot_x,robot_y,robot_z,goal_track\n";
   const double nan = std::nan("");
   for (const auto& r : rows) {
     const Eigen::Vector3d goal = r.goal ? r.goal->position : Eigen::Vector3d::Constant(nan);
@@ -65,7 +65,8 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
                    std::to_string(r.cluster_id),
                    csv_number(r.robot_position.x()),
                    csv_number(r.robot_position.y()),
-                   csv_number(r.robot_position.z())}) +
+                   csv_number(r.robot_position.z()),
+                   std::to_string(r.cluster_track)}) +
          "\n";
   }
   return s;
@@ -73,13 +74,16 @@ std::string decisions_csv(const std::vector<algorithms::DecisionRecord>& rows,
 
 // metrics.csv: how the robot decided and moved (beyond CONTRACTS.md): the goal-abandon rate
 // (a planner goto that leaves the previous goal while it is still > 1 m away, for one > 2 m
-// away), the median time between decisions, rolling speed (while moving; over drives of 3 m or
+// away), the track-switch rate (a planner goto, not on arrival nor on the goal's cluster being
+// covered, to a frontier other than the one under way while that one is still there:
+// FrontierCluster::track), the median time between decisions, rolling speed (while moving; over drives of 3 m or
 // more, from start to stop), turning in place (and the part of it at a terrestrial goal, facing
 // the viewpoint), and the share of exploring time whose 2 s windows observed under 0.5 m^3 of
 // new explorable space (EpisodeMotionMetrics), and, for a scene with elevated regions, the share
 // of them observed (elevated_coverage).
 std::string metrics_csv(const EpisodeResult& r) {
   int gotos = 0, changes = 0, abandoned = 0;  // changes: gotos after the first
+  int track_switches = 0;  // gotos to another frontier while the one under way is still there
   const Eigen::Vector3d* previous_goal = nullptr;
   std::vector<double> intervals;
   double last_t = -1.0;
@@ -92,6 +96,12 @@ std::string metrics_csv(const EpisodeResult& r) {
         (d.goal->position - d.robot_position).norm() > 2.0 &&
         (d.goal->position - *previous_goal).norm() > 1e-3)
       ++abandoned;
+    // Not on arrival or once the goal's cluster is covered (Supp. 4's triggers ii and i): there
+    // the robot is done with that viewpoint, and a remnant of its frontier may stay behind.
+    if (previous_goal && d.previous_track_alive && d.cluster_track != d.previous_track &&
+        d.trigger != algorithms::ReplanTrigger::kGoalCovered &&
+        d.trigger != algorithms::ReplanTrigger::kTrajectoryFinished)
+      ++track_switches;
     ++gotos;
     if (previous_goal) ++changes;
     previous_goal = &d.goal->position;
@@ -102,6 +112,7 @@ std::string metrics_csv(const EpisodeResult& r) {
   std::vector<std::pair<const char*, double>> rows = {
       {"goto_decisions", static_cast<double>(gotos)},
       {"goal_abandon_rate", changes ? static_cast<double>(abandoned) / changes : 0.0},
+      {"goal_track_switch_rate", changes ? static_cast<double>(track_switches) / changes : 0.0},
       {"median_decision_interval_s", intervals.empty() ? 0.0 : intervals[intervals.size() / 2]},
       {"ground_distance_m", m.ground_distance_m},
       {"air_distance_m", m.air_distance_m},

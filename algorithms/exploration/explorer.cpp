@@ -409,6 +409,12 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     return b;
   };
   const bool keep_reserve = airborne || !options_.ret.reserve_only_to_fly;
+  // The frontier the goal under way continues, and whether it is still there: a goto to another
+  // leaves it unfinished (metrics.csv's goal_track_switch_rate).
+  const int previous_track = current_goal_ && goal_cluster_ ? goal_cluster_->track : -1;
+  bool previous_track_alive = false;
+  for (const FrontierCluster& c : stack_->frontiers().clusters())
+    previous_track_alive = previous_track_alive || (previous_track >= 0 && c.track == previous_track);
   for (int attempt = 0; attempt < options_.replan.max_motion_failures; ++attempt) {
     const auto groups = without_blacklisted(stack_->groups(), blacklist_);
     ExplorationState state;
@@ -419,8 +425,10 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     state.paths = &stack_->paths();
     state.total = total_;
     // A finished trajectory reached its goal: nothing is under way to be kept.
-    if (trigger != ReplanTrigger::kTrajectoryFinished && current_goal_)
+    if (trigger != ReplanTrigger::kTrajectoryFinished && current_goal_) {
       state.current_goal = current_goal_->viewpoint;
+      state.current_goal_track = previous_track;
+    }
     Budget budget = reserved(keep_reserve);
     const auto t0 = Clock::now();
     Decision d = planner_->decide(state, budget);
@@ -458,6 +466,8 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     r.t = robot.t;
     r.robot_position = robot.sensor_position;
     r.trigger = trigger;  // every try of one decision
+    r.previous_track = previous_track;
+    r.previous_track_alive = previous_track_alive;
     r.planner_kind = r.kind = d.kind;
     r.planner_reason = r.reason = d.reason;
     r.iterations = d.diagnostics.iterations;
@@ -502,6 +512,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     const PlannedStep& goal = d.goal();
     r.goal = goal.viewpoint;
     r.cluster_id = goal.cluster_id;
+    if (const auto* cluster = stack_->frontiers().find(goal.cluster_id)) r.cluster_track = cluster->track;
     const auto t1 = Clock::now();
     // A 360 deg LiDAR sees the same at any heading: no turn to a viewpoint yaw at the end.
     MotionPlan plan =

@@ -91,6 +91,11 @@ struct DecisionRecord {
   std::optional<Viewpoint> goal;                             ///< the goal viewpoint of a goto
   Eigen::Vector3d robot_position = Eigen::Vector3d::Zero();  ///< the sensor, when deciding
   int cluster_id = -1;
+  /// FrontierCluster::track of the goal's cluster (-1: none); of the goal under way when this
+  /// decision was taken (-1: none), and whether a cluster still carried that track then.
+  int cluster_track = -1;
+  int previous_track = -1;
+  bool previous_track_alive = false;
   int iterations = 0, nodes = 0, clusters = 0;
   double reward_diff = std::numeric_limits<double>::quiet_NaN();  ///< Fig. 7(e)
   double expected_energy_remaining = std::numeric_limits<double>::quiet_NaN();

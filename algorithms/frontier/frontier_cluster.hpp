@@ -31,6 +31,11 @@ struct FrontierOptions {
 
 struct FrontierCluster {
   int id = -1;  ///< stable: assigned once, never reused; a regrown cluster gets a new id
+  /// The frontier it continues across regrowing (issue 12 item 3): the track of the dissolved
+  /// cluster it shares most cells with (each track to one successor: the one sharing most,
+  /// ties to the smaller id), else its own id. A cluster shrinking or growing as the map grows
+  /// keeps its track while its id changes (FrontierFinder::update).
+  int track = -1;
   /// Its frontier cells when it was formed (grid indices, ascending). They stay the cluster's
   /// "original cells" for FrontierFinder::covered_count (Supp. 4's > 50% trigger): the cluster
   /// itself is dropped (and regrown under new ids) as soon as any of them stops being a frontier.

@@ -36,6 +36,7 @@ FrontierFinder::FrontierFinder(const OccupancyGrid& grid, const FrontierOptions&
           neighbour_offsets_[k++] = dx * grid.stride(0) + dy * grid.stride(1) + dz * grid.stride(2);
   label_.assign(n, kNotFrontier);
   visited_mark_.assign(n, 0);
+  previous_track_.assign(n, -1);
   std::vector<std::int32_t> seeds;
   Eigen::Vector3i cell;
   for (cell.z() = 0; cell.z() < grid.dims().z(); ++cell.z()) {
@@ -52,6 +53,7 @@ FrontierFinder::FrontierFinder(const OccupancyGrid& grid, const FrontierOptions&
   }
   FrontierUpdate ignored;
   regrow(seeds, ignored);
+  assign_tracks();
 }
 
 bool FrontierFinder::compute_frontier(std::int32_t index, const Eigen::Vector3i& cell) const {
@@ -129,9 +131,31 @@ FrontierUpdate FrontierFinder::update(const MapUpdate& map_update) {
         [](const FrontierCluster& a, const FrontierCluster& b) { return a.id < b.id; });
   });
 
-  // 3. Regrow over the remaining cells of dissolved regions and the new frontier cells.
+  // 3. Regrow over the remaining cells of dissolved regions and the new frontier cells, then
+  //    give each new cluster the track it continues.
   regrow(seeds, result);
+  assign_tracks();
+  for (const std::int32_t c : tracked_cells_) previous_track_[c] = -1;
+  tracked_cells_.clear();
   return result;
+}
+
+void FrontierFinder::assign_tracks() {
+  // The largest share first (ties to the smaller id): each previous track goes to one successor.
+  std::sort(claims_.begin(), claims_.end(), [](const TrackClaim& a, const TrackClaim& b) {
+    return a.shared != b.shared ? a.shared > b.shared : a.id < b.id;
+  });
+  std::vector<int> taken;
+  for (const TrackClaim& claim : claims_) {
+    auto it = std::lower_bound(clusters_.begin(), clusters_.end(), claim.id,
+                               [](const FrontierCluster& c, int id) { return c.id < id; });
+    if (it == clusters_.end() || it->id != claim.id) continue;  // dissolved again meanwhile
+    const bool free_track =
+        claim.track >= 0 && std::find(taken.begin(), taken.end(), claim.track) == taken.end();
+    it->track = free_track ? claim.track : claim.id;
+    if (free_track) taken.push_back(claim.track);
+  }
+  claims_.clear();
 }
 
 int FrontierFinder::allocate_region() {
@@ -163,6 +187,11 @@ void FrontierFinder::dissolve(int slot, std::vector<std::int32_t>* seeds, Fronti
     if (result == nullptr)
       throw std::logic_error("FrontierFinder: dissolving a cluster without a result");
     release(it->cells);
+    for (const std::int32_t c : it->cells) {
+      if (label_[c] == kNotFrontier) continue;
+      previous_track_[c] = it->track;
+      tracked_cells_.push_back(c);
+    }
     FrontierCluster removed = std::move(*it);  // *it keeps its id: clusters_ stays sorted
     result->removed.push_back(std::move(removed));
   } else {
@@ -242,6 +271,19 @@ void FrontierFinder::grow(std::int32_t seed, FrontierUpdate& result) {
     region.cluster_id = next_id_++;
     region.alive = true;
     pieces[k].id = region.cluster_id;
+    pieces[k].track = pieces[k].id;  // until assign_tracks() finds what it continues
+    // The previous track most of its cells carried (ties to the smaller track).
+    std::vector<std::pair<int, std::int32_t>> shares;
+    for (const std::int32_t c : pieces[k].cells) {
+      const int t = previous_track_[c];
+      if (t < 0) continue;
+      auto at = std::find_if(shares.begin(), shares.end(), [t](const auto& e) { return e.first == t; });
+      if (at == shares.end()) shares.emplace_back(t, 1); else ++at->second;
+    }
+    TrackClaim claim{pieces[k].id, -1, 0};
+    for (const auto& [t, n] : shares)
+      if (n > claim.shared || (n == claim.shared && t < claim.track)) claim = {pieces[k].id, t, n};
+    claims_.push_back(claim);
     result.added_ids.push_back(region.cluster_id);
     clusters_.push_back(std::move(pieces[k]));  // ids increase: clusters_ stays sorted
   }

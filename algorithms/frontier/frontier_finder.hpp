@@ -22,7 +22,8 @@
 
 namespace tabv::algorithms {
 
-/// What one FrontierFinder::update did to the cluster list.
+/// What one FrontierFinder::update did to the cluster list. A regrown cluster's `track` names
+/// the frontier it continues (FrontierCluster::track).
 struct FrontierUpdate {
   /// Clusters dropped by this update (ascending id).
   std::vector<FrontierCluster> removed;
@@ -98,6 +99,19 @@ class FrontierFinder {
   std::int32_t neighbour_offsets_[26];  ///< index offsets of the 26 neighbours
   std::vector<std::int32_t> queue_;     ///< scratch for grow()
   std::vector<std::int32_t> visited_;   ///< scratch for update(): cells with visited_mark_ set
+  /// Per cell, inside update() only: the track of the dissolved cluster the cell belonged to
+  /// (-1 elsewhere); the cells set, to clear them afterwards.
+  std::vector<int> previous_track_;
+  std::vector<std::int32_t> tracked_cells_;
+  /// The clusters update() formed, each with the previous track it shares most cells with and
+  /// how many (track -1: none), resolved into FrontierCluster::track at the end of update().
+  struct TrackClaim {
+    int id, track;
+    std::int32_t shared;
+  };
+  std::vector<TrackClaim> claims_;
+  /// FrontierCluster::track for this update's new clusters from claims_.
+  void assign_tracks();
 };
 
 }  // namespace tabv::algorithms

@@ -293,7 +293,11 @@ std::vector<double> BmMctsTree::child_scores(int parent) const {
 bool BmMctsTree::continues_goal(int node) const {
   const auto& goal = ctx_.state().current_goal;
   if (!goal) return false;
-  const Viewpoint& v = *ctx_.candidates()[nodes_[node].candidate].viewpoint;
+  const CandidateViewpoint& c = ctx_.candidates()[nodes_[node].candidate];
+  const Viewpoint& v = *c.viewpoint;
+  if (options_.goal_keep_track && ctx_.state().current_goal_track >= 0)
+    return v.modality == goal->modality &&
+           ctx_.state().groups[c.group].cluster_track == ctx_.state().current_goal_track;
   return v.modality == goal->modality &&
          (v.position - goal->position).norm() <= options_.goal_keep_radius_m;
 }

@@ -48,6 +48,11 @@ struct BmMctsOptions {
   /// A viewpoint this close to the current goal continues it, m (the goal's cluster is regrown
   /// under new ids as its cells are seen, and its viewpoints move with it; chosen).
   double goal_keep_radius_m = 1.5;
+  /// Whether any viewpoint of the goal's frontier (the same FrontierCluster::track, and the
+  /// same modality) continues the goal, wherever it lies, rather than one within
+  /// goal_keep_radius_m of it (issue 12 item 3: clusters tracked so that goals survive their
+  /// cluster's regrowing). An experiment: false.
+  bool goal_keep_track = false;
   /// Whether an expansion's E_R, T_R (eq. 7) also pay a take-off or landing where the child's
   /// modality differs from its parent's (DecisionContext::switch_cost). Eq. (7) prices the move
   /// alone, in the child's modality; the switch makes the modality the vehicle is in the cheaper
@@ -73,6 +78,7 @@ struct BmMctsOptions {
     v("backpropagation", backpropagation, "Alg. 2 (algorithm2: literal; discounted_leaf; discounted_average)");
     v("goal_keep_margin", goal_keep_margin, "chosen (issue 12): G margin that keeps the current goal");
     v("goal_keep_radius_m", goal_keep_radius_m, "chosen (issue 12): a viewpoint this close continues the goal, m");
+    v("goal_keep_track", goal_keep_track, "experiment (issue 12): the goal's whole frontier (its track) continues it");
     v("price_switches", price_switches, "eq. (7) plus a take-off/landing where the modality changes (chosen)");
     v("prune_time", prune_time, "Supp. 4 (i): the prune of eq. (9) also on time, T_R - T(G_i, p_H) < 0");
   }

@@ -26,6 +26,8 @@ struct ExplorationState {
   /// The goal the robot is on its way to (the previous decision's), if it has not reached it:
   /// a planner may keep it rather than turn away for a marginally better one (issue 12).
   std::optional<Viewpoint> current_goal;
+  /// The frontier (FrontierCluster::track) the current goal's cluster continues; -1: unknown.
+  int current_goal_track = -1;
   /// The real way home from the robot (a planned trajectory with its tracking margins), when
   /// the executive has planned one: it replaces the conservative estimate as the robot's way
   /// home (DecisionContext::robot_return; the groups' ways home stay estimates).

@@ -42,6 +42,7 @@ enum class Strategy : std::uint8_t {
 /// G = {P_AS, P_HS}: all viewpoints generated for one frontier cluster (Sec. IV-A).
 struct ViewpointGroup {
   int cluster_id = -1;
+  int cluster_track = -1;  ///< FrontierCluster::track of the cluster (the frontier it continues)
   std::vector<Viewpoint> as;  ///< P_AS, in the greedy's selection order
   std::vector<Viewpoint> hs;  ///< P_HS, in the greedy's selection order
   /// Mean pose of all viewpoints of the group: the group's stand-in for group-to-group

@@ -38,6 +38,7 @@ std::vector<int> ViewpointCache::update(std::span<const FrontierCluster> cluster
       ++generated_count_;
       generated.push_back(c->id);
     }
+    next.back().cluster_track = c->track;  // fixed once the cluster is formed
   }
   groups_ = std::move(next);
   return generated;

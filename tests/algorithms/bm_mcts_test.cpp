@@ -339,6 +339,38 @@ TEST(BmMctsTest, TheCurrentGoalIsKeptOnlyWithinTheMargin) {
   }
 }
 
+// BmMctsOptions::goal_keep_track: with it, the goal's whole frontier continues the goal (its
+// cluster regrown elsewhere keeps the track), at any distance; without it only a viewpoint
+// within goal_keep_radius_m does. The setup of the test above: G differs by exactly 0.95.
+TEST(BmMctsTest, WithTrackedGoalsTheGoalsFrontierContinuesItAtAnyDistance) {
+  std::vector<ViewpointGroup> groups = {
+      group(1, {aerial(-4, 0, 1.5, 100)}, {}),
+      group(2, {aerial(4, 0, 1.5, 200)}, {}),
+  };
+  groups[0].cluster_track = 7;  // group 1 continues the goal's frontier, track 7
+  groups[1].cluster_track = 2;
+  const EuclideanPathEstimator paths;
+  auto chosen = [&](bool by_track, int goal_track, std::uint64_t seed) {
+    BmMctsOptions o;
+    o.iterations = 50;
+    o.goal_keep_margin = 1.0;
+    o.goal_keep_track = by_track;
+    BmMctsPlanner planner("bm-mcts", PlannerCommonOptions{}, o, ModalitySet::kBimodal, seed);
+    ExplorationState state = test::state_of(groups, paths, ViewPose{}, {500, 600});
+    state.current_goal = aerial(-1.0, 0, 1.5, 100);  // 3 m from group 1's viewpoint
+    state.current_goal_track = goal_track;
+    const Decision d = planner.decide(state, {500, 600});
+    EXPECT_TRUE(d.is_goto());
+    return d.is_goto() ? d.goal().cluster_id : -1;
+  };
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    EXPECT_EQ(chosen(false, 7, seed), 2) << "by position: 3 m off does not continue it";
+    EXPECT_EQ(chosen(true, 7, seed), 1) << "by track: the goal's frontier continues it";
+    EXPECT_EQ(chosen(true, 5, seed), 2) << "another frontier does not";
+    EXPECT_EQ(chosen(true, -1, seed), 2) << "no track known: by position, 3 m off";
+  }
+}
+
 // A ground cluster the wheels cannot reach (inside a region closed to the terrestrial modality,
 // e.g. behind a door too narrow for the vehicle) and two reachable ones, one with twice the IG.
 // For a planner that only rolls, the unreachable group has no feasible way home (nor a path

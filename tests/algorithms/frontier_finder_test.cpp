@@ -265,6 +265,60 @@ TEST(FrontierClusterTest, CoveredFractionRisesAsCellsAreObserved) {
   EXPECT_GT(covered_fraction(), 0.5);
 }
 
+// FrontierCluster::track (issue 12 item 3): a cluster regrown after part of it stopped being
+// frontier keeps the track of the one it continues, through several regrowings, while its id
+// changes; a cluster split in two leaves the track to the piece sharing more cells (equal
+// shares: the smaller id); a frontier that continues none starts its own track.
+TEST(FrontierClusterTest, ARegrownClusterKeepsItsTrackAndASplitOneGivesItToOnePiece) {
+  OccupancyGrid grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(4, 3, 3)));
+  FrontierFinder finder(grid);
+  // An occupied band in front of the sheet: its cells there have no unknown neighbour left.
+  auto wall = [&grid](double y_lo, double y_hi) {
+    std::vector<std::int32_t> cells;
+    for (std::int32_t i = 0; i < grid.cell_count(); ++i) {
+      const Vector3d p = grid.index_to_coord(i);
+      if (p.x() > 1.5 && p.x() < 1.6 && p.y() > y_lo && p.y() < y_hi) cells.push_back(i);
+    }
+    return grid.update_cells({}, cells);
+  };
+  finder.update(set_free(grid, [](const Vector3d& p) { return p.x() < 1.5; }));
+  ASSERT_EQ(finder.clusters().size(), 1u);  // the sheet x = 1.45: 30 x 30 cells
+  const FrontierCluster sheet = finder.clusters().front();
+  EXPECT_EQ(sheet.track, sheet.id);
+  // Rows y < 1 walled off: the other 20 rows regrow under a new id, on the sheet's track.
+  finder.update(wall(0.0, 1.0));
+  ASSERT_EQ(finder.clusters().size(), 1u);
+  EXPECT_EQ(finder.clusters().front().size(), 600);
+  EXPECT_NE(finder.clusters().front().id, sheet.id);
+  EXPECT_EQ(finder.clusters().front().track, sheet.id);
+  // Rows y = 1.95 and 2.05 walled off: 9 rows on each side, 270 cells each, apart.
+  finder.update(wall(1.9, 2.1));
+  ASSERT_EQ(finder.clusters().size(), 2u);
+  const FrontierCluster& a = finder.clusters()[0];
+  const FrontierCluster& b = finder.clusters()[1];
+  EXPECT_EQ(a.size(), 270);
+  EXPECT_EQ(b.size(), 270);
+  EXPECT_EQ(a.track, sheet.id);  // equal shares: the smaller id continues the sheet
+  EXPECT_EQ(b.track, b.id);
+  // Then the lower piece loses one more row (y = 1.05): 240 cells, still the sheet's track;
+  // the upper one, untouched, keeps its id and track.
+  const int upper_id = b.id;
+  finder.update(wall(1.0, 1.1));
+  ASSERT_EQ(finder.clusters().size(), 2u);
+  EXPECT_EQ(finder.clusters()[0].id, upper_id);
+  EXPECT_EQ(finder.clusters()[0].track, upper_id);
+  EXPECT_EQ(finder.clusters()[1].size(), 240);
+  EXPECT_EQ(finder.clusters()[1].track, sheet.id);
+  // A frontier that continues none (the box's far side, freed from elsewhere): its own track.
+  finder.update(set_free(grid, [](const Vector3d& p) { return p.x() > 3.5; }));
+  const FrontierCluster* far = nullptr;
+  for (const FrontierCluster& c : finder.clusters())
+    if (c.mean.x() > 3.5) far = &c;
+  ASSERT_NE(far, nullptr);
+  EXPECT_EQ(far->track, far->id);
+  expect_consistent(finder, grid, "tracks");
+}
+
 TEST(FrontierClusterTest, SmallGroupsAreDroppedUntilTheyGrow) {
   OccupancyGrid grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(4, 4, 2)));
   FrontierFinder finder(grid);  // default: clusters need 100 cells

@@ -61,6 +61,16 @@ TEST(EpisodeTest, TwoRoomsWithAmpleBudgetIsExploredAndTheVehicleEndsHome) {
   EXPECT_NEAR(std::fmod(m.exploring_s + 1e-6, EpisodeMotionMetrics::kGainWindowS), 0.0, 0.2);
   EXPECT_GT(m.low_gain_s, 0.0);
   EXPECT_LT(m.low_gain_s, m.exploring_s);
+  // Tracked frontiers (FrontierCluster::track): every goto names its cluster's track, and the
+  // next decision taken while that goal is under way names it as the previous one.
+  int previous_goto_track = -1, gotos = 0;
+  for (const auto& d : e.decisions) {
+    if (d.previous_track >= 0) EXPECT_EQ(d.previous_track, previous_goto_track) << "t = " << d.t;
+    if (!d.goal) continue;
+    EXPECT_GE(d.cluster_track, 0) << "t = " << d.t;
+    if (d.motion_status == "ok") previous_goto_track = d.cluster_track, ++gotos;
+  }
+  EXPECT_GT(gotos, 3);
 }
 
 // A tight energy budget: a budget exit brings it home with energy to spare, Supp. 4 ii's
