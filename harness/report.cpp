@@ -1,4 +1,5 @@
 #include "harness/report.hpp"
+#include "harness/report_behaviour.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -243,6 +244,12 @@ int run_report(const ReportOptions& options) {
   }
   md << "\nValues: mean ± half-width of the 95% confidence interval (Student t) over the ok runs "
         "of each cell; failed, timed-out and missing runs are counted, not averaged.\n";
+  // What each run's metrics.csv says, per cell (report_behaviour.hpp).
+  const BehaviourTable behaviour = behaviour_table(cells);
+  if (!behaviour.metrics.empty()) {
+    write_file_atomically(out / "behaviour.csv", behaviour_csv(cells, behaviour, param_cols));
+    md << behaviour_markdown(cells, behaviour, std::vector<std::string>(extra.begin(), extra.end()));
+  }
   if (options.ceiling) {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     write_ceilings(out, options.jobs > 0 ? options.jobs : static_cast<int>(cores));

@@ -57,6 +57,21 @@ std::optional<double> run_metric(const fs::path& run_dir, const std::string& met
   return std::nullopt;
 }
 
+std::vector<std::pair<std::string, double>> run_metrics(const fs::path& run_dir) {
+  std::vector<std::pair<std::string, double>> out;
+  const auto table = read_run_csv(run_dir, "metrics.csv");
+  if (!table) return out;
+  const int name = table->column("metric"), value = table->column("value");
+  if (name < 0 || value < 0) return out;
+  for (const auto& r : table->rows) {
+    try {
+      out.emplace_back(r[name], std::stod(r[value]));
+    } catch (const std::exception&) {
+    }
+  }
+  return out;
+}
+
 std::optional<std::vector<Phase>> phases_of(const fs::path& run_dir) {
   const auto table = read_run_csv(run_dir, "trajectory.csv");
   if (!table) return std::nullopt;

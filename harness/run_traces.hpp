@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tabv::harness {
@@ -18,6 +19,11 @@ namespace tabv::harness {
 /// The value of `metric` in the run's metrics.csv; nullopt without the file or the row.
 [[nodiscard]] std::optional<double> run_metric(const std::filesystem::path& run_dir,
                                                const std::string& metric);
+
+/// Every row of the run's metrics.csv (name, value), in the file's order; empty without the
+/// file. A value that does not parse is left out.
+[[nodiscard]] std::vector<std::pair<std::string, double>> run_metrics(
+    const std::filesystem::path& run_dir);
 
 /// A stretch in one modality: consecutive trajectory samples with the same `mode` (air or
 /// ground), from its first sample to the first sample of the next stretch.

@@ -14,6 +14,9 @@
 #include "harness/experiment_spec.hpp"
 #include "harness/regress.hpp"
 #include "harness/report.hpp"
+#include "harness/report_behaviour.hpp"
+#include "harness/csv.hpp"
+#include "harness/markdown_text.hpp"
 #include "harness/summary_row.hpp"
 #include "scenarios/input_error.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -27,6 +30,7 @@ struct FakeRun {
   RunParams params;
   std::string status = "ok";  // "missing": no folder at all
   double coverage = 0.9;
+  std::vector<std::pair<std::string, double>> metrics = {};  // its metrics.csv (none: no file)
 };
 
 // A sweep folder as `sweep` leaves it.
@@ -55,6 +59,11 @@ void make_sweep(const fs::path& dir, const std::vector<FakeRun>& runs) {
     row.status = r.status;
     write_file_atomically(rd / "summary.csv", summary_csv({row}));
     write_file_atomically(rd / "complete", r.status + "\n");
+    if (!r.metrics.empty()) {
+      std::string csv = "metric,value\n";
+      for (const auto& [name, v] : r.metrics) csv += name + "," + std::to_string(v) + "\n";
+      write_file_atomically(rd / "metrics.csv", csv);
+    }
   }
   fs::create_directories(dir);
   write_file_atomically(dir / "manifest.json", m.dump());
@@ -83,6 +92,35 @@ TEST(ReportTest, GroupsByCellAndCountsFailuresSeparately) {
   EXPECT_EQ(run_report({.folders = {dir.path()}}), 1);  // incomplete: exit 1, report still written
   EXPECT_TRUE(fs::exists(dir.path() / "report" / "cells.csv"));
   EXPECT_TRUE(fs::exists(dir.path() / "report" / "report.md"));
+}
+
+// The behaviour table: each cell's runs' metrics.csv rows, mean and n over the ok runs that wrote
+// them (a run without the file or the row adds nothing; a failed run is not read), against
+// numbers chosen here; the metrics in the order first met.
+TEST(ReportTest, BehaviourSummarisesEachCellsMetricsFiles) {
+  test::TempDir dir;
+  make_sweep(dir.path(), {{params("bm-mcts", 200, 1), "ok", 0.8, {{"goal_abandon_rate", 0.2}, {"low_gain_share", 0.5}}},
+                          {params("bm-mcts", 200, 2), "ok", 0.9, {{"goal_abandon_rate", 0.4}}},
+                          {params("bm-mcts", 200, 3), "ok", 0.9},
+                          {params("bm-mcts", 200, 4), "failed", 0.0, {{"goal_abandon_rate", 9.0}}},
+                          {params("bm-mcts", 300, 1), "ok", 0.7, {{"low_gain_share", 0.1}}}});
+  auto expected = expected_runs({dir.path()});
+  const auto cells = build_cells(expected, read_rows(expected));
+  const BehaviourTable t = behaviour_table(cells);
+  ASSERT_EQ(t.metrics, (std::vector<std::string>{"goal_abandon_rate", "low_gain_share"}));
+  ASSERT_EQ(t.per_cell.size(), 2u);
+  EXPECT_EQ(t.per_cell[0].at("goal_abandon_rate").n, 2u);
+  EXPECT_NEAR(t.per_cell[0].at("goal_abandon_rate").mean, 0.3, 1e-9);
+  EXPECT_EQ(t.per_cell[0].at("low_gain_share").n, 1u);
+  EXPECT_EQ(t.per_cell[1].count("goal_abandon_rate"), 0u);
+  EXPECT_NEAR(t.per_cell[1].at("low_gain_share").mean, 0.1, 1e-9);
+  EXPECT_EQ(run_report({.folders = {dir.path()}}), 1);  // the failed run: incomplete
+  const auto csv = parse_csv(read_text(dir.path() / "report" / "behaviour.csv"));
+  ASSERT_EQ(csv.rows.size(), 2u);
+  EXPECT_EQ(csv.rows[0][csv.column("goal_abandon_rate_n")], "2");
+  EXPECT_NEAR(std::stod(csv.rows[0][csv.column("goal_abandon_rate_mean")]), 0.3, 1e-9);
+  EXPECT_EQ(csv.rows[1][csv.column("goal_abandon_rate_n")], "0");
+  EXPECT_NE(read_text(dir.path() / "report" / "report.md").find("## Behaviour"), std::string::npos);
 }
 
 TEST(ReportTest, WithCeilingEachCellsCoverageStandsBesideItsScenesCeiling) {
