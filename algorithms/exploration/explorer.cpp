@@ -412,9 +412,11 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
   // The frontier the goal under way continues, and whether it is still there: a goto to another
   // leaves it unfinished (metrics.csv's goal_track_switch_rate).
   const int previous_track = current_goal_ && goal_cluster_ ? goal_cluster_->track : -1;
-  bool previous_track_alive = false;
-  for (const FrontierCluster& c : stack_->frontiers().clusters())
-    previous_track_alive = previous_track_alive || (previous_track >= 0 && c.track == previous_track);
+  const auto& clusters = stack_->frontiers().clusters();
+  const bool previous_track_alive =
+      previous_track >= 0 && std::any_of(clusters.begin(), clusters.end(), [&](const auto& c) {
+        return c.track == previous_track;
+      });
   for (int attempt = 0; attempt < options_.replan.max_motion_failures; ++attempt) {
     const auto groups = without_blacklisted(stack_->groups(), blacklist_);
     ExplorationState state;
@@ -512,7 +514,8 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     const PlannedStep& goal = d.goal();
     r.goal = goal.viewpoint;
     r.cluster_id = goal.cluster_id;
-    if (const auto* cluster = stack_->frontiers().find(goal.cluster_id)) r.cluster_track = cluster->track;
+    if (const auto* cluster = stack_->frontiers().find(goal.cluster_id))
+      r.cluster_track = cluster->track;
     const auto t1 = Clock::now();
     // A 360 deg LiDAR sees the same at any heading: no turn to a viewpoint yaw at the end.
     MotionPlan plan =

@@ -277,8 +277,12 @@ void FrontierFinder::grow(std::int32_t seed, FrontierUpdate& result) {
     for (const std::int32_t c : pieces[k].cells) {
       const int t = previous_track_[c];
       if (t < 0) continue;
-      auto at = std::find_if(shares.begin(), shares.end(), [t](const auto& e) { return e.first == t; });
-      if (at == shares.end()) shares.emplace_back(t, 1); else ++at->second;
+      auto at = std::find_if(shares.begin(), shares.end(),
+                             [t](const auto& e) { return e.first == t; });
+      if (at == shares.end())
+        shares.emplace_back(t, 1);
+      else
+        ++at->second;
     }
     TrackClaim claim{pieces[k].id, -1, 0};
     for (const auto& [t, n] : shares)
