@@ -37,14 +37,14 @@ std::map<std::string, std::string> parse_canonical(const std::string& canonical)
   return out;
 }
 
-std::string fmt(double v) {
+}  // namespace
+
+std::string report_number(double v) {
   if (std::isnan(v)) return "";
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.4g", v);
   return buf;
 }
-
-}  // namespace
 
 std::vector<ExpectedRun> expected_runs(const std::vector<fs::path>& folders) {
   std::vector<ExpectedRun> runs;
@@ -237,7 +237,8 @@ int run_report(const ReportOptions& options) {
     incomplete |= cell.failed || cell.timeout || cell.missing;
     for (const auto& m : report_metrics()) {
       const auto& s = cell.metrics.at(m);
-      md << " " << (s.n ? fmt(s.mean) + (s.n > 1 ? " ± " + fmt(s.ci95_high - s.mean) : "") : "–")
+      const std::string half = s.n > 1 ? " ± " + report_number(s.ci95_high - s.mean) : "";
+      md << " " << (s.n ? report_number(s.mean) + half : "–")
          << " |";
     }
     md << "\n";

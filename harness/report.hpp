@@ -28,6 +28,9 @@ struct ExpectedRun {
 [[nodiscard]] std::vector<ExpectedRun> expected_runs(
     const std::vector<std::filesystem::path>& folders);
 
+/// A value as report.md prints it: 4 significant digits ("" for NaN).
+[[nodiscard]] std::string report_number(double v);
+
 /// The metrics summarised per cell, in report order.
 [[nodiscard]] const std::vector<std::string>& report_metrics();
 /// A metric's value in a row (NaN when undefined, e.g. modality_ratio without flight).

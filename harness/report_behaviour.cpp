@@ -2,23 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "harness/csv.hpp"
 #include "harness/run_traces.hpp"
 
 namespace tabv::harness {
-namespace {
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.3g", v);
-  return buf;
-}
-
-}  // namespace
-
 BehaviourTable behaviour_table(const std::vector<Cell>& cells) {
   BehaviourTable t;
   for (const Cell& cell : cells) {
@@ -87,7 +76,8 @@ std::string behaviour_markdown(const std::vector<Cell>& cells, const BehaviourTa
         continue;
       }
       const Summary& s = it->second;
-      md << " " << fmt(s.mean) << (s.n > 1 ? " ± " + fmt(s.ci95_high - s.mean) : "") << " |";
+      const std::string half = s.n > 1 ? " ± " + report_number(s.ci95_high - s.mean) : "";
+      md << " " << report_number(s.mean) << half << " |";
     }
     md << "\n";
   }
