@@ -17,10 +17,14 @@ ReturnModel return_model_for(ModalitySet set) {
 }
 
 Decision bm_mcts_decide(const DecisionContext& ctx, const BmMctsOptions& options,
-                        std::mt19937_64& rng) {
+                        std::mt19937_64& rng, std::vector<int>* guidance_order) {
   if (const auto reason = exit_before_search(ctx)) return return_home_decision(ctx, *reason);
-  BmMctsTree tree(ctx, options, rng);
+  BmMctsTree tree(ctx, options, rng,
+                  guidance_order ? std::span<const int>(*guidance_order) : std::span<const int>());
   const int iterations = tree.search(options.iterations);
+  if (guidance_order)
+    if (std::vector<int> order = tree.guidance_track_order(); !order.empty())
+      *guidance_order = std::move(order);
   const std::vector<int> branch = tree.best_branch();
   Decision d =
       branch.empty() ? return_home_decision(ctx, DecisionReason::kNoValidNode) : Decision{};
@@ -53,7 +57,7 @@ BmMctsPlanner::BmMctsPlanner(std::string name, const PlannerCommonOptions& commo
 
 Decision BmMctsPlanner::decide(const ExplorationState& state, const Budget& remaining) {
   const DecisionContext ctx(state, remaining, common_, set_, return_model_for(set_));
-  return bm_mcts_decide(ctx, options_, rng_);
+  return bm_mcts_decide(ctx, options_, rng_, &guidance_order_);
 }
 
 }  // namespace tabv::algorithms

@@ -14,8 +14,11 @@ namespace tabv::algorithms {
 
 /// Exit checks of Supp. 4, then Alg. 1 over `ctx`, then the decision: the root's best child
 /// is the goal, the best branch the planned sequence; no root child = no valid node.
+/// `guidance_order`, when given: in, the previous decision's guidance order by track
+/// (BmMctsOptions::carry_guidance_order); out, this decision's (unchanged when it built none).
 [[nodiscard]] Decision bm_mcts_decide(const DecisionContext& ctx, const BmMctsOptions& options,
-                                      std::mt19937_64& rng);
+                                      std::mt19937_64& rng,
+                                      std::vector<int>* guidance_order = nullptr);
 
 class BmMctsPlanner final : public Planner {
  public:
@@ -33,6 +36,7 @@ class BmMctsPlanner final : public Planner {
   BmMctsOptions options_;
   ModalitySet set_;
   std::mt19937_64 rng_;
+  std::vector<int> guidance_order_;  ///< the last decision's guidance order, by track
 };
 
 /// The return model a modality set implies.

@@ -1,5 +1,6 @@
 #include "algorithms/planner/bm_mcts_tree.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -33,8 +34,11 @@ void BmMctsOptions::validate() const {
 }
 
 BmMctsTree::BmMctsTree(const DecisionContext& ctx, const BmMctsOptions& options,
-                       std::mt19937_64& rng)
-    : ctx_(ctx), options_(options), rng_(rng) {
+                       std::mt19937_64& rng, std::span<const int> previous_order)
+    : ctx_(ctx),
+      options_(options),
+      rng_(rng),
+      previous_order_(previous_order.begin(), previous_order.end()) {
   options_.validate();
   TreeNode root;
   root.pose = ctx.state().robot;
@@ -206,8 +210,23 @@ void BmMctsTree::build_guidance() {
     std::vector<int> all(a);
     for (int i = 0; i < a; ++i) all[i] = i;
     const GuidanceStart start{from_robot, ctx_.robot_return().time_s};
+    // The previous decision's order, its groups found by track, the new ones after (by index).
+    std::vector<int> warm;
+    if (options_.carry_guidance_order && !previous_order_.empty()) {
+      std::vector<std::pair<std::size_t, int>> ranked;  // (place in the previous order, group)
+      for (int i = 0; i < a; ++i) {
+        const int track = ctx_.state().groups[active[i]].cluster_track;
+        const auto at = std::find(previous_order_.begin(), previous_order_.end(), track);
+        ranked.emplace_back(track >= 0 && at != previous_order_.end()
+                                ? static_cast<std::size_t>(at - previous_order_.begin())
+                                : previous_order_.size() + static_cast<std::size_t>(i),
+                            i);
+      }
+      std::sort(ranked.begin(), ranked.end());
+      for (const auto& [place, i] : ranked) warm.push_back(i);
+    }
     root_order_ =
-        solve_guidance_path(guidance_->costs(), start, all, ctx_.options().guidance).order;
+        solve_guidance_path(guidance_->costs(), start, all, ctx_.options().guidance, warm).order;
   }
 }
 
@@ -330,6 +349,13 @@ std::vector<int> BmMctsTree::best_branch() const {
   std::vector<int> branch;
   for (int v = best_child(0); v >= 0; v = best_child(v)) branch.push_back(v);
   return branch;
+}
+
+std::vector<int> BmMctsTree::guidance_track_order() const {
+  std::vector<int> tracks;
+  for (const int local : root_order_)
+    tracks.push_back(ctx_.state().groups[ctx_.active_groups()[local]].cluster_track);
+  return tracks;
 }
 
 double BmMctsTree::aerial_minus_terrestrial_reward() const {

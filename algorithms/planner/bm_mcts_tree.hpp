@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "algorithms/cost/normalization.hpp"
@@ -53,6 +54,12 @@ struct BmMctsOptions {
   /// goal_keep_radius_m of it (issue 12 item 3: clusters tracked so that goals survive their
   /// cluster's regrowing). An experiment: false.
   bool goal_keep_track = false;
+  /// Whether the guidance path over every group (the warm start of the tree's heuristic
+  /// queries, beyond GuidanceOptions::exact_max_groups groups) starts from the previous
+  /// decision's order, its groups matched by FrontierCluster::track and new ones after, instead
+  /// of afresh from a nearest-neighbour order (issue 12 item 3: the guidance path's order
+  /// carried from one decision to the next). An experiment: false.
+  bool carry_guidance_order = false;
   /// Whether an expansion's E_R, T_R (eq. 7) also pay a take-off or landing where the child's
   /// modality differs from its parent's (DecisionContext::switch_cost). Eq. (7) prices the move
   /// alone, in the child's modality; the switch makes the modality the vehicle is in the cheaper
@@ -78,6 +85,7 @@ struct BmMctsOptions {
     v("backpropagation", backpropagation, "Alg. 2 (algorithm2: literal; discounted_leaf; discounted_average)");
     v("goal_keep_margin", goal_keep_margin, "chosen (issue 12): G margin that keeps the current goal");
     v("goal_keep_radius_m", goal_keep_radius_m, "chosen (issue 12): a viewpoint this close continues the goal, m");
+    v("carry_guidance_order", carry_guidance_order, "experiment (issue 12): the guidance order warm-started from the previous decision's (by track)");
     v("goal_keep_track", goal_keep_track, "experiment (issue 12): the goal's whole frontier (its track) continues it");
     v("price_switches", price_switches, "eq. (7) plus a take-off/landing where the modality changes (chosen)");
     v("prune_time", prune_time, "Supp. 4 (i): the prune of eq. (9) also on time, T_R - T(G_i, p_H) < 0");
@@ -111,7 +119,10 @@ struct TreeNode {
 class BmMctsTree {
  public:
   /// The root at the robot's pose with the remaining budget. `rng` must outlive the tree.
-  BmMctsTree(const DecisionContext& ctx, const BmMctsOptions& options, std::mt19937_64& rng);
+  /// `previous_order`: the tracks (FrontierCluster::track) of the previous decision's guidance
+  /// order over every group (BmMctsOptions::carry_guidance_order); empty: none.
+  BmMctsTree(const DecisionContext& ctx, const BmMctsOptions& options, std::mt19937_64& rng,
+             std::span<const int> previous_order = {});
 
   /// Alg. 1: up to `iterations` rounds of select, expand, simulate, backpropagate; stops
   /// early once the tree is fully expanded. Returns the number of rounds run.
@@ -130,6 +141,9 @@ class BmMctsTree {
   [[nodiscard]] bool continues_goal(int node) const;
   /// Best children from the root down (the bimodal path of Sec. V).
   [[nodiscard]] std::vector<int> best_branch() const;
+  /// The tracks of the guidance order over every group, in order (empty when the guidance
+  /// path was exact or never built): the next decision's previous_order.
+  [[nodiscard]] std::vector<int> guidance_track_order() const;
   /// Fig. 7(e): mean -G of the root's aerial children minus that of its terrestrial ones.
   [[nodiscard]] double aerial_minus_terrestrial_reward() const;
 
@@ -157,6 +171,7 @@ class BmMctsTree {
   std::vector<int> local_of_group_;
   std::optional<GuidanceSolver> guidance_;
   std::vector<int> root_order_;  ///< warm start of heuristic queries
+  std::vector<int> previous_order_;  ///< tracks, see the constructor
   std::vector<int> remaining_scratch_;
 };
 

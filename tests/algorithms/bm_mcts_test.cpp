@@ -303,6 +303,40 @@ TEST(BmMctsTest, RestrictedModalitySetsStayInTheirModality) {
   }
 }
 
+// BmMctsOptions::carry_guidance_order: the guidance order over every group (beyond the exact
+// solver's size) is reported by FrontierCluster::track, and a decision warm-started from it on
+// the same frontiers, regrown under new cluster ids and listed in another order, lays the same
+// path by track; a previous order already at a local optimum of the heuristic is kept as it is.
+TEST(BmMctsTest, TheGuidanceOrderCarriedByTrackSurvivesTheClustersNewIds) {
+  std::vector<ViewpointGroup> groups;
+  for (int k = 0; k < 8; ++k) {
+    const double a = 0.7 * k;  // a spiral of 8 groups: an order that is not the index order
+    groups.push_back(group(k + 1, {aerial((2 + k) * std::cos(a), (2 + k) * std::sin(a), 1.0, 50)}, {}));
+    groups.back().cluster_track = 100 + k;
+  }
+  const EuclideanPathEstimator paths;
+  PlannerCommonOptions common;
+  common.guidance.exact_max_groups = 3;  // the heuristic, whose start matters
+  BmMctsOptions o;
+  o.carry_guidance_order = true;
+  auto order_of = [&](const std::vector<ViewpointGroup>& gs, const std::vector<int>& previous) {
+    const ExplorationState state = test::state_of(gs, paths, ViewPose{}, {2000, 900});
+    const DecisionContext ctx(state, {2000, 900}, common, ModalitySet::kBimodal,
+                              ReturnModel::kRecorded);
+    std::mt19937_64 rng(3);
+    BmMctsTree tree(ctx, o, rng, previous);
+    tree.search(20);
+    return tree.guidance_track_order();
+  };
+  const std::vector<int> first = order_of(groups, {});
+  ASSERT_EQ(first.size(), 8u);
+  for (int t : first) EXPECT_TRUE(t >= 100 && t < 108) << "orders are reported by track";
+  std::vector<ViewpointGroup> regrown(groups.rbegin(), groups.rend());
+  for (std::size_t k = 0; k < regrown.size(); ++k) regrown[k].cluster_id = 50 + static_cast<int>(k);
+  EXPECT_EQ(order_of(regrown, first), first);
+  EXPECT_EQ(order_of(groups, first), first);
+}
+
 // Goal hysteresis (BmMctsOptions::goal_keep_margin). Two aerial groups 4 m either side of
 // the robot at identical cost, one with twice the IG; with two groups the tree is complete
 // after a few iterations and symmetric, so the kappas of eq. (5b) are equal and N of
