@@ -43,20 +43,6 @@ std::optional<double> farthest_from_start(const fs::path& run_dir) {
   }
 }
 
-std::optional<double> run_metric(const fs::path& run_dir, const std::string& metric) {
-  const auto table = read_run_csv(run_dir, "metrics.csv");
-  if (!table) return std::nullopt;
-  try {
-    const CsvTable& t = *table;
-    const int name = t.column("metric"), value = t.column("value");
-    if (name < 0 || value < 0) return std::nullopt;
-    for (const auto& r : t.rows)
-      if (r[name] == metric) return std::stod(r[value]);
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
-}
-
 std::vector<std::pair<std::string, double>> run_metrics(const fs::path& run_dir) {
   std::vector<std::pair<std::string, double>> out;
   const auto table = read_run_csv(run_dir, "metrics.csv");
@@ -70,6 +56,12 @@ std::vector<std::pair<std::string, double>> run_metrics(const fs::path& run_dir)
     }
   }
   return out;
+}
+
+std::optional<double> run_metric(const fs::path& run_dir, const std::string& metric) {
+  for (const auto& [name, v] : run_metrics(run_dir))
+    if (name == metric) return v;
+  return std::nullopt;
 }
 
 std::optional<std::vector<Phase>> phases_of(const fs::path& run_dir) {

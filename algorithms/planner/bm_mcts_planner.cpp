@@ -22,7 +22,7 @@ Decision bm_mcts_decide(const DecisionContext& ctx, const BmMctsOptions& options
   BmMctsTree tree(ctx, options, rng,
                   guidance_order ? std::span<const int>(*guidance_order) : std::span<const int>());
   const int iterations = tree.search(options.iterations);
-  if (guidance_order)
+  if (guidance_order && options.carry_guidance_order)
     if (std::vector<int> order = tree.guidance_track_order(); !order.empty())
       *guidance_order = std::move(order);
   const std::vector<int> branch = tree.best_branch();

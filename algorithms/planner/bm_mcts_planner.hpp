@@ -15,7 +15,8 @@ namespace tabv::algorithms {
 /// Exit checks of Supp. 4, then Alg. 1 over `ctx`, then the decision: the root's best child
 /// is the goal, the best branch the planned sequence; no root child = no valid node.
 /// `guidance_order`, when given: in, the previous decision's guidance order by track
-/// (BmMctsOptions::carry_guidance_order); out, this decision's (unchanged when it built none).
+/// (BmMctsOptions::carry_guidance_order); out, this decision's (unchanged when it built none
+/// or the option is off).
 [[nodiscard]] Decision bm_mcts_decide(const DecisionContext& ctx, const BmMctsOptions& options,
                                       std::mt19937_64& rng,
                                       std::vector<int>* guidance_order = nullptr);
