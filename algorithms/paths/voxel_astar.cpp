@@ -116,11 +116,50 @@ float terrestrial_bound(const Eigen::Vector3i& d) {
 
 }  // namespace
 
+template <class Passable>
+bool VoxelAstar::walled_off(const Eigen::Vector3i& start, const Eigen::Vector3i& goal,
+                            const CellBox& box, const std::vector<Step>& steps,
+                            Passable&& passable) const {
+  const OccupancyGrid& grid = views_.grid();
+  for (int k = 0; k < 3; ++k) {
+    // Only an axis every step crosses one cell at a time: no path can jump over a plane of it.
+    if (std::any_of(steps.begin(), steps.end(),
+                    [k](const Step& s) { return std::abs(s.offset[k]) > 1; }))
+      continue;
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const std::int32_t si = grid.stride(i), sj = grid.stride(j);
+    for (int c = std::min(start[k], goal[k]) + 1; c < std::max(start[k], goal[k]); ++c) {
+      Eigen::Vector3i corner;
+      corner[k] = c;
+      corner[i] = box.lo[i];
+      corner[j] = box.lo[j];
+      const std::int32_t base = grid.cell_to_index(corner);
+      bool open = false;
+      for (int b = 0; b <= box.hi[j] - box.lo[j] && !open; ++b)
+        for (int a = 0; a <= box.hi[i] - box.lo[i]; ++a)
+          if (passable(base + a * si + b * sj)) {
+            open = true;
+            break;
+          }
+      if (!open) return true;
+    }
+  }
+  return false;
+}
+
 template <class Passable, class Heuristic>
 VoxelPath VoxelAstar::search(std::int32_t start, std::int32_t goal, const CellBox& box,
                              const std::vector<Step>& steps, Passable&& passable,
                              Heuristic&& heuristic_cells) {
   const OccupancyGrid& grid = views_.grid();
+  VoxelPath path;
+  // A plane across the box with no enterable cell between the ends: the search below would
+  // exhaust the box (or its budget) without a path. Proving it here costs at most one scan of
+  // each plane, against up to max_expansions expansions of 26 neighbours each.
+  if (walled_off(grid.index_to_cell(start), grid.index_to_cell(goal), box, steps, passable)) {
+    path.status = SearchStatus::kNoPath;
+    return path;
+  }
   next_generation();
   const std::uint32_t open_mark = 2 * generation_, closed_mark = 2 * generation_ + 1;
   const Eigen::Vector3i goal_c = grid.index_to_cell(goal);
@@ -146,7 +185,6 @@ VoxelPath VoxelAstar::search(std::int32_t start, std::int32_t goal, const CellBo
   scratch_[start] = {open_mark, 0.0f};
   parent_[start] = -1;
   push(h(grid.index_to_cell(start)), 0.0f, start);
-  VoxelPath path;
   while (!open.empty()) {
     const std::int32_t u = open.front().cell;
     std::pop_heap(open.begin(), open.end(), later);

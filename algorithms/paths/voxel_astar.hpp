@@ -107,6 +107,13 @@ class VoxelAstar {
   VoxelPath search(std::int32_t start, std::int32_t goal, const CellBox& box,
                    const std::vector<Step>& steps, Passable&& passable,
                    Heuristic&& heuristic_cells);
+  /// Whether some plane of the box across an axis that every step crosses one cell at a time,
+  /// strictly between start and goal, holds no cell passable(index) admits: every path inside
+  /// the box would have to enter that plane, so there is none (an exact proof of kNoPath).
+  template <class Passable>
+  [[nodiscard]] bool walled_off(const Eigen::Vector3i& start, const Eigen::Vector3i& goal,
+                                const CellBox& box, const std::vector<Step>& steps,
+                                Passable&& passable) const;
   [[nodiscard]] CellBox search_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   void next_generation();
 

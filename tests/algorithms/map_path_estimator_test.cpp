@@ -95,8 +95,18 @@ TEST(MapPathEstimatorTest, FarPointsAndBudgetHitsFallBackToTheTopoGraph) {
   const double lower_leg = 10.55 - 2.55, turn = 2.0 * std::hypot(1.0, 0.5);
   EXPECT_NEAR(e.length_m, 2.0 * lower_leg + turn, 1e-9);
 
-  // Near, but the voxel search runs out of its expansion budget: the topo-graph answers.
-  const MapPathEstimator tight = s.estimator({.voxel = {.max_expansions = 20}});
+  // Near, but the wall spans the whole search box between them (the box reaches x = 4.05 m,
+  // the wall's end is at 10 m): no voxel path, proven without expanding a cell; the topo-graph
+  // answers.
+  const MapPathEstimator near = s.estimator();
+  e = near.estimate(a, b, CostModality::kAerial);
+  EXPECT_TRUE(e.voxel_tried);
+  EXPECT_EQ(e.voxel_status, SearchStatus::kNoPath);
+  EXPECT_EQ(e.stage, EstimateStage::kTopoGraph);
+  EXPECT_NEAR(e.length_m, r.length_m, 1e-12);
+  // Near, with the wall's end inside a wider box, but the voxel search runs out of its
+  // expansion budget: the topo-graph answers.
+  const MapPathEstimator tight = s.estimator({.voxel = {.max_expansions = 20, .box_margin_m = 9.0}});
   e = tight.estimate(a, b, CostModality::kAerial);
   EXPECT_TRUE(e.voxel_tried);
   EXPECT_EQ(e.voxel_status, SearchStatus::kBudgetExhausted);
