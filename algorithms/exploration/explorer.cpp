@@ -426,6 +426,11 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     state.home = home_sensor_;
     state.paths = &stack_->paths();
     state.total = total_;
+    {
+      const OccupancyGrid& grid = stack_->map();
+      const double res = grid.resolution();
+      state.unknown_volume_m3 = double(grid.cell_count() - grid.known_count()) * res * res * res;
+    }
     // A finished trajectory reached its goal: nothing is under way to be kept.
     if (trigger != ReplanTrigger::kTrajectoryFinished && current_goal_) {
       state.current_goal = current_goal_->viewpoint;

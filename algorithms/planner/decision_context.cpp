@@ -123,6 +123,12 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
     energy_floor_ = remaining.energy - p_max * std::max(remaining.time_s, 0.0);
     time_floor_s_ = remaining.time_s - std::max(remaining.energy, 0.0) / p_min;
   }
+  if (options.unexplored_rate_m3_per_m > 0.0) {
+    const CostModality m = guidance_modality();
+    unexplored_.time_s = std::max(state.unknown_volume_m3, 0.0) /
+                         (options.unexplored_rate_m3_per_m * model_.speed_mps(m));
+    unexplored_.energy = model_.energy_for(unexplored_.time_s, m);
+  }
 }
 
 void ReturnSafety::validate() const {
@@ -207,12 +213,14 @@ CostModality DecisionContext::guidance_modality() const {
 }
 
 double DecisionContext::kappa_energy(double energy_remaining) const {
-  return algorithms::kappa_energy(std::max(energy_remaining, energy_floor_), state_.total.energy,
+  return algorithms::kappa_energy(std::max(energy_remaining, energy_floor_) - unexplored_.energy,
+                                  state_.total.energy,
                                   options_.penalty);
 }
 
 double DecisionContext::kappa_time(double time_remaining_s) const {
-  return algorithms::kappa_time(std::max(time_remaining_s, time_floor_s_), state_.total.time_s,
+  return algorithms::kappa_time(std::max(time_remaining_s, time_floor_s_) - unexplored_.time_s,
+                                state_.total.time_s,
                                 options_.penalty);
 }
 

@@ -81,13 +81,17 @@ class DecisionContext {
   [[nodiscard]] CostModality guidance_modality() const;
 
   /// kappa_E(E_r) and kappa_T(T_r) of Supp. 9.1 over the state's total budgets, the
-  /// remainders raised to their physical floors (PlannerCommonOptions::resource_floor).
+  /// remainders raised to their physical floors (PlannerCommonOptions::resource_floor) and
+  /// lowered by unexplored() (PlannerCommonOptions::unexplored_rate_m3_per_m).
   [[nodiscard]] double kappa_energy(double energy_remaining) const;
   [[nodiscard]] double kappa_time(double time_remaining_s) const;
   /// The least energy and time the robot can have left at the end, whatever it does from now:
   /// E_R - P_max T_R and T_R - E_R / P_min over the set's modalities (-inf when the option is off).
   [[nodiscard]] double energy_floor() const { return energy_floor_; }
   [[nodiscard]] double time_floor_s() const { return time_floor_s_; }
+  /// The cost of seeing the unknown volume at the option's rate in the guidance modality (zero
+  /// when the option is off).
+  [[nodiscard]] const Cost& unexplored() const { return unexplored_; }
 
  private:
   const ExplorationState& state_;
@@ -104,6 +108,7 @@ class DecisionContext {
   Cost robot_return_;
   double energy_floor_ = -std::numeric_limits<double>::infinity();
   double time_floor_s_ = -std::numeric_limits<double>::infinity();
+  Cost unexplored_;
 };
 
 /// The plan step for candidate `c` reached with E_R = `energy`, T_R = `time_s`, moving in

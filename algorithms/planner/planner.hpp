@@ -37,6 +37,9 @@ struct ExplorationState {
   /// factor (eq. (9) as the paper writes it; the factor is Supp. 4 ii's margin on a return
   /// that nothing else would check).
   bool home_guarded = false;
+  /// The map's volume not yet observed, m^3 (cells neither free nor occupied in the map's box):
+  /// what PlannerCommonOptions::unexplored_rate_m3_per_m prices.
+  double unknown_volume_m3 = 0.0;
 
   /// Throws std::invalid_argument for a missing estimator or non-positive total budgets.
   void validate() const;

@@ -1,6 +1,7 @@
 #pragma once
 // Options every planner shares: the cost model, penalties, normalisation and guidance TSP.
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 
@@ -66,6 +67,15 @@ struct PlannerCommonOptions {
   /// scene's cells it changes coverage by -0.004 (-0.008 .. +0.001; README "Decision-layer
   /// variants"): eq. (5b) over the estimates as they come.
   bool resource_floor = false;
+  /// Price the space not yet seen (an experiment, issue 12; Supp. 10 i names the tree's
+  /// "locally myopic resource estimation" as its limit): E_r and T_r are lowered by the cost of
+  /// seeing the map's unknown volume (ExplorationState::unknown_volume_m3) at this many m^3 of
+  /// new space per metre travelled, at the guidance path's speed and power (DecisionContext).
+  /// A constant for the decision, so it steepens kappa_E by exp(a1 E_f / E_all) and kappa_T by
+  /// exp(a2 T_f / T_all): the budget the unseen building would exhaust first weighs most from
+  /// the first decision on, not once the known clusters' tour has used it up. 0: off (eq. (8)
+  /// prices the known clusters only).
+  double unexplored_rate_m3_per_m = 0.0;
 
   /// The options a run may set (`tabvbench options`). Not listed: `vehicle` (from
   /// vehicle::VehicleParams), `return_safety` (the explorer's ReturnPolicy and the vehicle's
@@ -82,6 +92,9 @@ struct PlannerCommonOptions {
       "chosen (issue 12): groups with no feasible way home take no part in a decision");
     v("resource_floor", resource_floor,
       "experiment (issue 12): E_r, T_r priced no lower than E_R - P_max T_R and T_R - E_R / P_min");
+    v("unexplored_rate_m3_per_m", unexplored_rate_m3_per_m,
+      "experiment (issue 12): E_r, T_r lowered by the cost of seeing the unknown volume at this "
+      "rate, m^3 per m (0: off)");
   }
 
   /// Throws std::invalid_argument naming the first bad value.
@@ -92,6 +105,8 @@ struct PlannerCommonOptions {
     penalty.validate();
     normalization.validate();
     guidance.validate();
+    if (!(unexplored_rate_m3_per_m >= 0.0) || !std::isfinite(unexplored_rate_m3_per_m))
+      throw std::invalid_argument("unexplored_rate_m3_per_m must be finite and >= 0");
   }
 };
 

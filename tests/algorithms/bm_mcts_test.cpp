@@ -577,5 +577,35 @@ TEST(DecisionContextTest, AResourceFloorHoldsEachPenaltyAtWhatPhysicsAllows) {
   EXPECT_EQ(tight.kappa_energy(-20.0), kappa_energy(-20.0, 300.0));
 }
 
+TEST(DecisionContextTest, TheUnseenVolumeLowersBothRemaindersByItsCostAtTheGuidanceModality) {
+  const std::vector<ViewpointGroup> groups = {group(1, {aerial(0.5, 0, 1.0, 10)}, {})};
+  const EuclideanPathEstimator paths;
+  ExplorationState state = test::state_of(groups, paths, ViewPose{}, {300, 400});
+  state.unknown_volume_m3 = 600.0;
+  PlannerCommonOptions common;
+  const DecisionContext off(state, {300, 400}, common, ModalitySet::kBimodal, ReturnModel::kRecorded);
+  EXPECT_EQ(off.kappa_energy(120.0), kappa_energy(120.0, 300.0));  // off: eq. (8)'s tour only
+  common.unexplored_rate_m3_per_m = 10.0;
+  // 600 m^3 at 10 m^3 per metre: 60 m at (T+A)/2, 0.75 m/s and 4 a second: 80 s and 320.
+  const DecisionContext bimodal(state, {300, 400}, common, ModalitySet::kBimodal,
+                                ReturnModel::kRecorded);
+  EXPECT_NEAR(bimodal.unexplored().time_s, 80.0, 1e-9);
+  EXPECT_NEAR(bimodal.unexplored().energy, 320.0, 1e-9);
+  EXPECT_NEAR(bimodal.kappa_energy(120.0), kappa_energy(120.0 - 320.0, 300.0), 1e-9);
+  EXPECT_NEAR(bimodal.kappa_time(200.0), kappa_time(200.0 - 80.0, 400.0), 1e-9);
+  // Each penalty is steepened by one factor, exp(a E_f / E_all), whatever the remainder.
+  EXPECT_NEAR(bimodal.kappa_energy(0.0) / kappa_energy(0.0, 300.0),
+              bimodal.kappa_energy(250.0) / kappa_energy(250.0, 300.0), 1e-9);
+  // A vehicle that only rolls sees it at v_T = 0.5 m/s and P_T = 1: 120 s and 120.
+  const DecisionContext ugv(state, {300, 400}, common, ModalitySet::kTerrestrialOnly,
+                            ReturnModel::kTerrestrial);
+  EXPECT_NEAR(ugv.unexplored().time_s, 120.0, 1e-9);
+  EXPECT_NEAR(ugv.unexplored().energy, 120.0, 1e-9);
+  // Nothing left unseen: nothing priced.
+  state.unknown_volume_m3 = 0.0;
+  const DecisionContext seen(state, {300, 400}, common, ModalitySet::kBimodal, ReturnModel::kRecorded);
+  EXPECT_EQ(seen.kappa_energy(120.0), kappa_energy(120.0, 300.0));
+}
+
 }  // namespace
 }  // namespace tabv::algorithms
