@@ -10,7 +10,11 @@
 // goal cell's to `b` (aerial: cell centres; terrestrial: GroundSegments::sensor_position).
 //
 // The search is bounded by a node-EXPANSION budget, never wall time (issue 3: results must not
-// depend on machine load), and by a box: the bounding box of a and b grown by box_margin_m.
+// depend on machine load), and by a box: the bounding box of a and b grown by box_margin_m. A box
+// that a plane of cells the search may not enter splits between a and b (a wall whose door lies
+// outside the box, a floor slab) is answered kNoPath before any expansion: exact, since every
+// path inside the box crosses that plane (a third of the searches that would exhaust their
+// budget in large_two_story are these: README Performance).
 // Not thread-safe: one VoxelAstar per thread (it keeps per-cell scratch between searches).
 
 #include <Eigen/Core>

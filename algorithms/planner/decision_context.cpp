@@ -214,14 +214,12 @@ CostModality DecisionContext::guidance_modality() const {
 
 double DecisionContext::kappa_energy(double energy_remaining) const {
   return algorithms::kappa_energy(std::max(energy_remaining, energy_floor_) - unexplored_.energy,
-                                  state_.total.energy,
-                                  options_.penalty);
+                                  state_.total.energy, options_.penalty);
 }
 
 double DecisionContext::kappa_time(double time_remaining_s) const {
   return algorithms::kappa_time(std::max(time_remaining_s, time_floor_s_) - unexplored_.time_s,
-                                state_.total.time_s,
-                                options_.penalty);
+                                state_.total.time_s, options_.penalty);
 }
 
 }  // namespace tabv::algorithms

@@ -74,7 +74,9 @@ struct PlannerCommonOptions {
   /// A constant for the decision, so it steepens kappa_E by exp(a1 E_f / E_all) and kappa_T by
   /// exp(a2 T_f / T_all): the budget the unseen building would exhaust first weighs most from
   /// the first decision on, not once the known clusters' tour has used it up. 0: off (eq. (8)
-  /// prices the known clusters only).
+  /// prices the known clusters only): over every scene's cells it changes coverage by -0.012
+  /// (-0.035 .. +0.011) at 17 m^3/m and +0.005 (-0.016 .. +0.025) at 50 (README "Decision-layer
+  /// variants").
   double unexplored_rate_m3_per_m = 0.0;
 
   /// The options a run may set (`tabvbench options`). Not listed: `vehicle` (from
