@@ -50,6 +50,9 @@ BmMctsTree::BmMctsTree(const DecisionContext& ctx, const BmMctsOptions& options,
   candidate_mark_.assign(ctx.candidates().size(), 0);
   group_mark_.assign(ctx.state().groups.size(), 0);
   group_strategy_.assign(ctx.state().groups.size(), Strategy::kAerial);
+  terrestrial_subtrees_ =
+      options_.terrestrial_subtrees_when_energy_binds &&
+      ctx.remaining().energy < ctx.options().vehicle.power_aerial * ctx.remaining().time_s;
 }
 
 int BmMctsTree::search(int iterations) {
@@ -107,17 +110,21 @@ void BmMctsTree::load_branch(int node) {
 
 // Potential children (Sec. V-A, Fig. 4): 1) not on the branch; 2) closer than the distance
 // threshold, relaxed to any distance when nothing qualifies; 3) a group already started on
-// the branch keeps its strategy (AS or HS).
+// the branch keeps its strategy (AS or HS); 4) with terrestrial_subtrees_when_energy_binds, a
+// rolling node's are rolling ones while energy can bind.
 void BmMctsTree::compute_potentials(int node) {
   load_branch(node);
   const auto candidates = ctx_.candidates();
   const Eigen::Vector3d from = nodes_[node].pose.position;
+  const bool rolling_only = terrestrial_subtrees_ && node > 0 &&
+                            candidates[nodes_[node].candidate].travel == CostModality::kTerrestrial;
   std::vector<int> near;
   std::vector<int> any;
   for (int c = 0; c < static_cast<int>(candidates.size()); ++c) {
     if (candidate_mark_[c] == stamp_) continue;
     const CandidateViewpoint& cand = candidates[c];
     if (group_mark_[cand.group] == stamp_ && group_strategy_[cand.group] != cand.strategy) continue;
+    if (rolling_only && cand.travel != CostModality::kTerrestrial) continue;
     any.push_back(c);
     if ((cand.viewpoint->position - from).norm() < options_.child_distance_m) near.push_back(c);
   }

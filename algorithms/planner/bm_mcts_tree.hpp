@@ -73,6 +73,16 @@ struct BmMctsOptions {
   /// return", so the time half is the paper's too. false: eq. (9) literally (the time budget is
   /// then enforced only by the explorer's return check, Supp. 4 ii).
   bool prune_time = true;
+  /// While the energy left cannot pay for flying all of the time left (E_R < P_A T_R at the
+  /// decision: energy can bind), a terrestrial node's potential children are terrestrial ones
+  /// only; the root's children and an aerial node's are as Sec. V-A has them. An experiment
+  /// (issue 12), false. Why: Alg. 2's kappas are a node's mean over its children, so one aerial
+  /// grandchild, expanded at random, brings its costly leaves into a rolling child's price, and
+  /// the choice between rolling children follows the expansion (office_partition E300/T400,
+  /// rolling the whole episode: goal_abandon_rate 0.22 against ugv-only's 0.08, the same tree
+  /// over terrestrial candidates alone). Where energy cannot bind, those aerial leaves are what
+  /// send a time-tight robot into the air, so the rule stays off there.
+  bool terrestrial_subtrees_when_energy_binds = false;
 
   /// Throws std::invalid_argument naming a value out of range.
   void validate() const;
@@ -89,6 +99,8 @@ struct BmMctsOptions {
     v("goal_keep_track", goal_keep_track, "experiment (issue 12): the goal's whole frontier (its track) continues it");
     v("price_switches", price_switches, "eq. (7) plus a take-off/landing where the modality changes (chosen)");
     v("prune_time", prune_time, "Supp. 4 (i): the prune of eq. (9) also on time, T_R - T(G_i, p_H) < 0");
+    v("terrestrial_subtrees_when_energy_binds", terrestrial_subtrees_when_energy_binds,
+      "experiment (issue 12): while E_R < P_A T_R, a terrestrial node's children are terrestrial");
   }
 };
 
@@ -162,6 +174,8 @@ class BmMctsTree {
   std::mt19937_64& rng_;
   std::vector<TreeNode> nodes_;
   int pruned_ = 0;
+  /// BmMctsOptions::terrestrial_subtrees_when_energy_binds, and energy can bind this decision.
+  bool terrestrial_subtrees_ = false;
   // Branch scratch: marks valid while equal to stamp_.
   int stamp_ = 0;
   std::vector<int> candidate_mark_;

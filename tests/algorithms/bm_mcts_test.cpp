@@ -540,6 +540,46 @@ TEST(DecisionContextTest, ModalitySwitchCostsItsTimeAtAerialPower) {
 // PlannerCommonOptions::resource_floor: the remainders the penalties see are raised to what
 // physics allows from the remaining budget (E_R - P_max T_R, T_R - E_R / P_min over the set's
 // modalities), checked against Supp. 9.1's formula (algorithms/cost/penalty.hpp) by hand.
+TEST(BmMctsTest, WhileEnergyCanBindRollingBranchesContinueOnTheGround) {
+  // Three groups, each with an aerial (AS) and a rolled (HS) viewpoint, all within the children's
+  // distance: the full tree mixes modalities at every depth, unless the option keeps a rolling
+  // node's children on the ground, which it does only while E_R < P_A T_R.
+  std::vector<ViewpointGroup> groups;
+  for (int i = 0; i < 3; ++i)
+    groups.push_back(group(i + 1, {aerial(1.0 + i, 1.0, 1.0, 40)}, {ground(1.0 + i, -1.0, 30)}));
+  const EuclideanPathEstimator paths;
+  // Whether some rolling node other than the root has an aerial child, and whether some aerial
+  // node has a rolling one, after a search that expands everything.
+  const auto mixes = [&](const Budget& budget, bool option) {
+    const ExplorationState state = test::state_of(groups, paths, ViewPose{}, budget);
+    const DecisionContext ctx(state, budget, PlannerCommonOptions{}, ModalitySet::kBimodal,
+                              ReturnModel::kRecorded);
+    BmMctsOptions o;
+    o.terrestrial_subtrees_when_energy_binds = option;
+    std::mt19937_64 rng(3);
+    BmMctsTree tree(ctx, o, rng);
+    tree.search(5000);
+    EXPECT_TRUE(tree.fully_expanded());
+    std::pair<bool, bool> found{false, false};
+    for (int v = 1; v < tree.size(); ++v) {
+      const auto travel = [&](int n) { return ctx.candidates()[tree.node(n).candidate].travel; };
+      for (int c : tree.node(v).children) {
+        if (travel(v) == CostModality::kTerrestrial && travel(c) == CostModality::kAerial)
+          found.first = true;
+        if (travel(v) == CostModality::kAerial && travel(c) == CostModality::kTerrestrial)
+          found.second = true;
+      }
+    }
+    return found;
+  };
+  // Energy can bind: 300 cannot pay for flying 400 s. Rolling branches stay on the ground,
+  // aerial ones may still land.
+  EXPECT_EQ(mixes({300, 400}, true), std::make_pair(false, true));
+  EXPECT_EQ(mixes({300, 400}, false), std::make_pair(true, true));
+  // Energy cannot bind (800 >= 7 x 100): the tree is Sec. V-A's with or without the option.
+  EXPECT_EQ(mixes({800, 100}, true), std::make_pair(true, true));
+}
+
 TEST(DecisionContextTest, AResourceFloorHoldsEachPenaltyAtWhatPhysicsAllows) {
   const std::vector<ViewpointGroup> groups = {group(1, {aerial(0.5, 0, 1.0, 10)}, {})};
   const EuclideanPathEstimator paths;
