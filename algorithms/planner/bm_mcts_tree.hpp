@@ -75,14 +75,16 @@ struct BmMctsOptions {
   bool prune_time = true;
   /// While the energy left cannot pay for flying all of the time left (E_R < P_A T_R at the
   /// decision: energy can bind), a terrestrial node's potential children are terrestrial ones
-  /// only; the root's children and an aerial node's are as Sec. V-A has them. An experiment
-  /// (issue 12), false. Why: Alg. 2's kappas are a node's mean over its children, so one aerial
-  /// grandchild, expanded at random, brings its costly leaves into a rolling child's price, and
+  /// only; the root's children and an aerial node's are as Sec. V-A has them. Chosen (issue 12;
+  /// false: Sec. V-A's tree): over every built-in scene's 13 cells at 10 seeds +0.014 (+0.005
+  /// .. +0.024; README "Decision-layer variants"). Why: Alg. 2's kappas are a node's mean over
+  /// its children, so one aerial grandchild, expanded at random, brings its costly leaves into a
+  /// rolling child's price, and
   /// the choice between rolling children follows the expansion (office_partition E300/T400,
   /// rolling the whole episode: goal_abandon_rate 0.22 against ugv-only's 0.08, the same tree
   /// over terrestrial candidates alone). Where energy cannot bind, those aerial leaves are what
   /// send a time-tight robot into the air, so the rule stays off there.
-  bool terrestrial_subtrees_when_energy_binds = false;
+  bool terrestrial_subtrees_when_energy_binds = true;
 
   /// Throws std::invalid_argument naming a value out of range.
   void validate() const;
@@ -100,7 +102,7 @@ struct BmMctsOptions {
     v("price_switches", price_switches, "eq. (7) plus a take-off/landing where the modality changes (chosen)");
     v("prune_time", prune_time, "Supp. 4 (i): the prune of eq. (9) also on time, T_R - T(G_i, p_H) < 0");
     v("terrestrial_subtrees_when_energy_binds", terrestrial_subtrees_when_energy_binds,
-      "experiment (issue 12): while E_R < P_A T_R, a terrestrial node's children are terrestrial");
+      "chosen (issue 12): while E_R < P_A T_R, a terrestrial node's children are terrestrial");
   }
 };
 

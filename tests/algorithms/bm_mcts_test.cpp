@@ -87,6 +87,7 @@ TEST(BmMctsTest, FullyExpandedTreeDoesNotChangeWithMoreIterations) {
   const DecisionContext ctx(state, {1000, 600}, common, ModalitySet::kBimodal,
                             ReturnModel::kRecorded);
   BmMctsOptions o;
+  o.terrestrial_subtrees_when_energy_binds = false;  // the count is Sec. V-A's tree
   std::mt19937_64 rng_a(3);
   BmMctsTree a(ctx, o, rng_a);
   const int ran = a.search(500);

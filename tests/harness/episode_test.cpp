@@ -205,8 +205,12 @@ TEST(EpisodeTest, AnUnforeseenTakeOffNearTheEndNeedsTheTransitionReserve) {
     o.params.time = 300;
     o.params.seed = 3;
     o.params.iterations = 400;
+    // The episode where the case was found, with the tree of Sec. V-A it was found with.
     o.params.options =
-        apply_options(o.options, {{"return.reserve_unforeseen_flight", reserve ? "true" : "false"}}, "test");
+        apply_options(o.options,
+                      {{"return.reserve_unforeseen_flight", reserve ? "true" : "false"},
+                       {"bm_mcts.terrestrial_subtrees_when_energy_binds", "false"}},
+                      "test");
     return run_episode(o);
   };
   const EpisodeResult reserved = with(true), unreserved = with(false);
