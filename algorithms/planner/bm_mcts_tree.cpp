@@ -50,9 +50,7 @@ BmMctsTree::BmMctsTree(const DecisionContext& ctx, const BmMctsOptions& options,
   candidate_mark_.assign(ctx.candidates().size(), 0);
   group_mark_.assign(ctx.state().groups.size(), 0);
   group_strategy_.assign(ctx.state().groups.size(), Strategy::kAerial);
-  terrestrial_subtrees_ =
-      options_.terrestrial_subtrees_when_energy_binds &&
-      ctx.remaining().energy < ctx.options().vehicle.power_aerial * ctx.remaining().time_s;
+  terrestrial_subtrees_ = options_.terrestrial_subtrees_when_energy_binds && ctx.energy_can_bind();
 }
 
 int BmMctsTree::search(int iterations) {

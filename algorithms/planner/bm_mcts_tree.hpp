@@ -74,16 +74,16 @@ struct BmMctsOptions {
   /// then enforced only by the explorer's return check, Supp. 4 ii).
   bool prune_time = true;
   /// While the energy left cannot pay for flying all of the time left (E_R < P_A T_R at the
-  /// decision: energy can bind), a terrestrial node's potential children are terrestrial ones
-  /// only; the root's children and an aerial node's are as Sec. V-A has them. Chosen (issue 12;
-  /// false: Sec. V-A's tree): over every built-in scene's 13 cells at 10 seeds +0.014 (+0.005
-  /// .. +0.024; README "Decision-layer variants"). Why: Alg. 2's kappas are a node's mean over
-  /// its children, so one aerial grandchild, expanded at random, brings its costly leaves into a
-  /// rolling child's price, and
-  /// the choice between rolling children follows the expansion (office_partition E300/T400,
-  /// rolling the whole episode: goal_abandon_rate 0.22 against ugv-only's 0.08, the same tree
-  /// over terrestrial candidates alone). Where energy cannot bind, those aerial leaves are what
-  /// send a time-tight robot into the air, so the rule stays off there.
+  /// decision: DecisionContext::energy_can_bind), a terrestrial node's potential children are
+  /// terrestrial ones only; the root's children and an aerial node's are as Sec. V-A has them.
+  /// Chosen (issue 12; false: Sec. V-A's tree): over every built-in scene's 13 cells at 10 seeds
+  /// +0.014 (+0.005 .. +0.024; README "Decision-layer variants"). Why: Alg. 2's kappas are a
+  /// node's mean over its children, so one aerial grandchild, expanded at random, brings its
+  /// costly leaves into a rolling child's price, and the choice between rolling children follows
+  /// the expansion (office_partition E300/T400, rolling the whole episode: goal_abandon_rate 0.22
+  /// against ugv-only's 0.08, the same tree over terrestrial candidates alone). Where energy
+  /// cannot bind, those aerial leaves are what send a time-tight robot into the air, so the rule
+  /// stays off there.
   bool terrestrial_subtrees_when_energy_binds = true;
 
   /// Throws std::invalid_argument naming a value out of range.

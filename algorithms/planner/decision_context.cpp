@@ -114,11 +114,12 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
     active_.push_back(g);
   }
   robot_return_ = state.home_planned ? *state.home_planned : return_from(state.robot.position);
+  // Energy is metered at P_M every second in the modality M (vehicle::Meter), so whatever the
+  // robot does for the T_R left it spends between P_min T_R and P_max T_R.
+  const double pt = options.vehicle.power_terrestrial, pa = options.vehicle.power_aerial;
+  const double p_max = set == ModalitySet::kTerrestrialOnly ? pt : std::max(pt, pa);
+  energy_can_bind_ = remaining.energy < p_max * remaining.time_s;
   if (options.resource_floor) {
-    // Energy is metered at P_M every second in the modality M (vehicle::Meter), so whatever the
-    // robot does for the T_R left it spends between P_min T_R and P_max T_R.
-    const double pt = options.vehicle.power_terrestrial, pa = options.vehicle.power_aerial;
-    const double p_max = set == ModalitySet::kTerrestrialOnly ? pt : std::max(pt, pa);
     const double p_min = set == ModalitySet::kAerialOnly ? pa : std::min(pt, pa);
     energy_floor_ = remaining.energy - p_max * std::max(remaining.time_s, 0.0);
     time_floor_s_ = remaining.time_s - std::max(remaining.energy, 0.0) / p_min;

@@ -89,6 +89,9 @@ class DecisionContext {
   /// E_R - P_max T_R and T_R - E_R / P_min over the set's modalities (-inf when the option is off).
   [[nodiscard]] double energy_floor() const { return energy_floor_; }
   [[nodiscard]] double time_floor_s() const { return time_floor_s_; }
+  /// Whether the energy left cannot pay for the set's highest power over all of the time left
+  /// (E_R < P_max T_R): energy, not time, may end the episode.
+  [[nodiscard]] bool energy_can_bind() const { return energy_can_bind_; }
   /// The cost of seeing the unknown volume at the option's rate in the guidance modality (zero
   /// when the option is off).
   [[nodiscard]] const Cost& unexplored() const { return unexplored_; }
@@ -109,6 +112,7 @@ class DecisionContext {
   double energy_floor_ = -std::numeric_limits<double>::infinity();
   double time_floor_s_ = -std::numeric_limits<double>::infinity();
   Cost unexplored_;
+  bool energy_can_bind_ = false;
 };
 
 /// The plan step for candidate `c` reached with E_R = `energy`, T_R = `time_s`, moving in
