@@ -61,6 +61,14 @@ struct ViewpointOptions {
   /// the upper half [0, +v/2] (vehicle::planning_fov; paper-gaps, corrected); false, the half
   /// about the horizon [-v/4, +v/4] (the withdrawn reading, kept for comparison).
   bool terrestrial_fov_upper_half = true;
+  /// What "visible" means for a frontier cell (Sec. V-C's IG, the greedy's coverage): false,
+  /// a clear line of sight to the cell (FUEL's test); true, a clear line of sight to one of
+  /// its unknown 6-neighbours, i.e. a ray that reaches the unknown side the frontier faces and
+  /// so can make it known. A frontier sheet over the top of a box or a ledge has its unknown
+  /// side below it: a rolling sensor under that top sees the free cells over it, never the
+  /// top, and with false its viewpoints promise a gain no scan can deliver. Off: over every
+  /// built-in scene's cells at 10 seeds it covers -0.006 (-0.019 .. +0.006; README).
+  bool reveal_unknown_side = false;
 
   /// Throws std::invalid_argument naming the first bad field and its value.
   void validate() const;
@@ -87,6 +95,7 @@ struct ViewpointOptions {
     v("min_gain_fraction", min_gain_fraction, "stop when the best Delta IG < this x C.size (Alg. 1)");
     v("hs_excludes_as_viewpoints", hs_excludes_as_viewpoints, "Alg. 1: HS greedy leaves out the AS viewpoints (chosen: false)");
     v("terrestrial_fov_upper_half", terrestrial_fov_upper_half, "Supp. 10, paper-gaps: a rolling viewpoint sees the upper half (false: the half about the horizon)");
+    v("reveal_unknown_side", reveal_unknown_side, "a frontier cell counts as visible only where a ray reaches its unknown side (false: a ray to the cell, FUEL's test; chosen)");
   }
 };
 

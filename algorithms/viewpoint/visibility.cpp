@@ -159,6 +159,48 @@ bool VisibilityEvaluator::line_of_sight(const Eigen::Vector3f& from,
   return clear;
 }
 
+bool VisibilityEvaluator::reveals(const Eigen::Vector3f& from, std::int32_t frontier_cell) const {
+  const Eigen::Vector3f at = grid_.index_to_coord(frontier_cell).cast<float>();
+  if (!line_of_sight(from, at)) return false;
+  const KeyBox& box = grid_.key_box();
+  const std::int32_t strides[3] = {grid_.stride(0), grid_.stride(1), grid_.stride(2)};
+  // Whether the walk from `a` to `b` meets an unknown cell before an occupied one (the walk
+  // never visits b's own cell: reaching it counts as unknown, b being unknown or beyond).
+  const auto unknown_first = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b,
+                                 std::int32_t skip) {
+    int verdict = 0;  // 1: unknown first, -1: occupied first
+    grid_.tracer().trace_indices(a, b, box, strides, [&](std::int32_t index) {
+      if (verdict != 0 || index == skip) return;
+      const CellState st = grid_.state(index);
+      if (st == CellState::kUnknown) verdict = 1;
+      else if (st == CellState::kOccupied) verdict = -1;
+    });
+    return verdict;
+  };
+  // The beam through the cell, continued three cells: entering unknown space right behind it
+  // (a view along the frontier's normal, or oblique to a sheet of frontier cells) reveals it.
+  const Eigen::Vector3f d = at - from;
+  const float len = d.norm();
+  if (len > 0.0f) {
+    const float extend = 3.0f * static_cast<float>(grid_.resolution()) / len;
+    if (unknown_first(at, at + d * extend, frontier_cell) == 1) return true;
+  }
+  // Else a ray to one of its unknown 6-neighbours that meets unknown space before anything
+  // occupied: it makes the cell's unknown side, or the unknown next to it, known.
+  const Eigen::Vector3i cell = grid_.index_to_cell(frontier_cell);
+  const Eigen::Vector3i& dims = grid_.dims();
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const int step : {-1, 1}) {
+      const int c = cell[axis] + step;
+      if (c < 0 || c >= dims[axis]) continue;
+      const std::int32_t n = frontier_cell + step * strides[axis];
+      if (grid_.state(n) != CellState::kUnknown) continue;
+      if (unknown_first(from, grid_.index_to_coord(n).cast<float>(), -1) >= 0) return true;
+    }
+  }
+  return false;
+}
+
 void VisibilityEvaluator::fov_windows(const Eigen::Vector3d& position, vehicle::Modality modality,
                                       const CoverageTargets& targets,
                                       std::vector<YawWindow>& out) const {
@@ -181,8 +223,10 @@ void VisibilityEvaluator::keep_in_sight(const Eigen::Vector3d& position,
                                         const CoverageTargets& targets,
                                         std::vector<YawWindow>& windows) const {
   const Eigen::Vector3f from = position.cast<float>();
+  const bool reveal = options_.reveal_unknown_side;
   const auto end = std::remove_if(windows.begin(), windows.end(), [&](const YawWindow& w) {
-    return !line_of_sight(from, targets.centres[static_cast<std::size_t>(w.target)]);
+    const auto i = static_cast<std::size_t>(w.target);
+    return reveal ? !reveals(from, targets.cells[i]) : !line_of_sight(from, targets.centres[i]);
   });
   windows.erase(end, windows.end());
 }

@@ -109,6 +109,10 @@ class VisibilityEvaluator {
   /// a cell outside the grid counts as unknown).
   [[nodiscard]] bool line_of_sight(const Eigen::Vector3f& from, const Eigen::Vector3f& to) const;
 
+  /// Whether a frontier cell (grid index) can be made known from `from`: a line of sight to
+  /// one of its unknown 6-neighbours (ViewpointOptions::reveal_unknown_side).
+  [[nodiscard]] bool reveals(const Eigen::Vector3f& from, std::int32_t frontier_cell) const;
+
   /// The windows (`out`, cleared first) of the targets visible from `position` in `modality`
   /// for some yaw: within the sensor's range, inside its vertical FoV, and in line of sight.
   /// Ascending target index. = fov_windows, then keep_in_sight.

@@ -285,6 +285,62 @@ TEST(VisibilityTest, LineOfSightAgreesWithAFineRayMarch) {
   EXPECT_GE(agree, rays * 99 / 100);
 }
 
+// ViewpointOptions::reveal_unknown_side. A 0.6 m box whose faces were seen from the floor and
+// whose top was not (its top layer and inside unknown), and a door in a wall at y = 3.5 to an
+// unknown room. The free cells over the box top are frontier cells whose unknown side is
+// below them: from a rolling sensor at 0.25 m the old test sees the front ones over the box's
+// edge, but no ray to the unknown top gets past the box's front face; from the air both tests
+// see them. Through the door every frontier cell in sight has its unknown side behind it.
+TEST(VisibilityTest, RevealTestSeesAFrontierOnlyWhereARayReachesItsUnknownSide) {
+  const Vector3d box_lo(3.0, 1.5, 0.0), box_hi(4.0, 2.5, 0.6);
+  const Vector3d inner_lo(3.1, 1.6, 0.0), inner_hi(3.9, 2.4, 0.6);
+  const OccupancyGrid grid = test::make_grid(
+      Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(6, 5, 2)), 0.1, [&](const Vector3d& p) {
+        if (p.y() >= 3.6) return Fill::kUnknown;  // the room behind the wall
+        if (p.y() >= 3.5) return p.x() >= 1.0 && p.x() < 2.0 ? Fill::kFree : Fill::kOccupied;
+        if (in_box(p, inner_lo, inner_hi)) return Fill::kUnknown;  // the top layer and inside
+        if (in_box(p, box_lo, box_hi)) return Fill::kOccupied;     // the faces seen
+        return Fill::kFree;
+      });
+  std::vector<std::int32_t> top, door;
+  for (std::int32_t i = 0; i < grid.cell_count(); ++i) {
+    const Vector3d p = grid.index_to_coord(i);
+    if (in_box(p, Vector3d(3.1, 1.6, 0.6), Vector3d(3.9, 2.4, 0.7))) top.push_back(i);
+    if (in_box(p, Vector3d(1.0, 3.5, 0.0), Vector3d(2.0, 3.6, 2.0))) door.push_back(i);
+  }
+  ViewpointOptions plain;
+  plain.use_downsampled = false;
+  ViewpointOptions reveal = plain;
+  reveal.reveal_unknown_side = true;
+  const vehicle::SensorModel depth = vehicle::sensor_by_name("depth");
+  const VisibilityEvaluator before(grid, depth, plain), after(grid, depth, reveal);
+  const CoverageTargets top_targets = make_targets(grid, test::make_cluster(grid, top, 1), plain);
+  const CoverageTargets door_targets =
+      make_targets(grid, test::make_cluster(grid, door, 2), plain);
+  const Vector3d rolling(1.05, 2.05, 0.25), above(2.25, 2.05, 1.45);
+  // Rolling, facing the box (+x): the old test counts the sheet's front rows, the new none.
+  EXPECT_GT(before.evaluate(rolling, Modality::kTerrestrial, top_targets, 0.0).viewpoint.ig, 0);
+  EXPECT_EQ(after.evaluate(rolling, Modality::kTerrestrial, top_targets, 0.0).viewpoint.ig, 0);
+  // From the air over its near edge, looking down at it, both see the top.
+  const int air_before = before.evaluate(above, Modality::kAerial, top_targets, 0.0).viewpoint.ig;
+  const int air_after = after.evaluate(above, Modality::kAerial, top_targets, 0.0).viewpoint.ig;
+  EXPECT_GT(air_after, 0);
+  EXPECT_EQ(air_after, air_before);
+  // The door, rolling and facing it (+y): the same cells by either test.
+  const double to_door = std::numbers::pi / 2;
+  const int door_before =
+      before.evaluate(rolling, Modality::kTerrestrial, door_targets, to_door).viewpoint.ig;
+  EXPECT_GT(door_before, 10);
+  EXPECT_EQ(after.evaluate(rolling, Modality::kTerrestrial, door_targets, to_door).viewpoint.ig,
+            door_before);
+  // reveals() by hand: a sheet cell whose unknown side is hidden, one over the box's far half
+  // seen from above, and a cell that is no frontier (no unknown neighbour).
+  const auto index = [&](double x, double y, double z) { return *grid.coord_to_index({x, y, z}); };
+  EXPECT_FALSE(after.reveals(rolling.cast<float>(), index(3.15, 2.05, 0.65)));
+  EXPECT_TRUE(after.reveals(above.cast<float>(), index(3.45, 2.05, 0.65)));
+  EXPECT_FALSE(after.reveals(rolling.cast<float>(), index(2.05, 2.05, 0.65)));
+}
+
 TEST(VisibilityTest, DownsampledTargetsWeighTheirBlocks) {
   // A 9 x 9 frontier plane of cells: 3 x 3 blocks of 9 cells each at down_sample 3.
   const OccupancyGrid grid =
