@@ -141,61 +141,57 @@ VisibilityEvaluator::VisibilityEvaluator(const OccupancyGrid& grid,
                                 std::to_string(aerial_sensor.v_fov_deg) + " deg");
 }
 
+std::optional<CellState> VisibilityEvaluator::first_not_free(const Eigen::Vector3f& from,
+                                                             const Eigen::Vector3f& to,
+                                                             std::int32_t skip) const {
+  // The map's index walk (RayKeyTracer::trace_indices, computeRayKeys' cells as grid indices,
+  // clipped to the grid). It has no early exit; after the first cell found the visits only
+  // count steps, which is still cheaper than the key walk with its per-step key checks.
+  std::optional<CellState> found;
+  const std::int32_t strides[3] = {grid_.stride(0), grid_.stride(1), grid_.stride(2)};
+  grid_.tracer().trace_indices(from, to, grid_.key_box(), strides, [&](std::int32_t index) {
+    if (found || index == skip) return;
+    const CellState st = grid_.state(index);
+    if (st != CellState::kFree) found = st;
+  });
+  return found;
+}
+
 bool VisibilityEvaluator::line_of_sight(const Eigen::Vector3f& from,
                                         const Eigen::Vector3f& to) const {
-  // Both ends inside the grid: the segment stays inside (the box is convex), so the map's
-  // index walk (RayKeyTracer::trace_indices, computeRayKeys' cells as grid indices) visits
-  // every cell. It has no early exit; after the first blocking cell the visits only count
-  // steps, which is still cheaper than the key walk with its per-step key checks.
+  // Both ends inside the grid: the segment stays inside (the box is convex), so the walk
+  // visits every cell.
   const KeyBox& box = grid_.key_box();
   const auto k_from = grid_.coord_to_key(from.cast<double>());
   const auto k_to = grid_.coord_to_key(to.cast<double>());
   if (!k_from || !k_to || !box.contains(*k_from) || !box.contains(*k_to)) return false;
-  bool clear = true;
-  const std::int32_t strides[3] = {grid_.stride(0), grid_.stride(1), grid_.stride(2)};
-  grid_.tracer().trace_indices(from, to, box, strides, [&](std::int32_t index) {
-    clear = clear && grid_.state(index) == CellState::kFree;
-  });
-  return clear;
+  return !first_not_free(from, to);
 }
 
 bool VisibilityEvaluator::reveals(const Eigen::Vector3f& from, std::int32_t frontier_cell) const {
   const Eigen::Vector3f at = grid_.index_to_coord(frontier_cell).cast<float>();
   if (!line_of_sight(from, at)) return false;
-  const KeyBox& box = grid_.key_box();
-  const std::int32_t strides[3] = {grid_.stride(0), grid_.stride(1), grid_.stride(2)};
-  // Whether the walk from `a` to `b` meets an unknown cell before an occupied one (the walk
-  // never visits b's own cell: reaching it counts as unknown, b being unknown or beyond).
-  const auto unknown_first = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b,
-                                 std::int32_t skip) {
-    int verdict = 0;  // 1: unknown first, -1: occupied first
-    grid_.tracer().trace_indices(a, b, box, strides, [&](std::int32_t index) {
-      if (verdict != 0 || index == skip) return;
-      const CellState st = grid_.state(index);
-      if (st == CellState::kUnknown) verdict = 1;
-      else if (st == CellState::kOccupied) verdict = -1;
-    });
-    return verdict;
-  };
   // The beam through the cell, continued three cells: entering unknown space right behind it
   // (a view along the frontier's normal, or oblique to a sheet of frontier cells) reveals it.
   const Eigen::Vector3f d = at - from;
   const float len = d.norm();
   if (len > 0.0f) {
     const float extend = 3.0f * static_cast<float>(grid_.resolution()) / len;
-    if (unknown_first(at, at + d * extend, frontier_cell) == 1) return true;
+    if (first_not_free(at, at + d * extend, frontier_cell) == CellState::kUnknown) return true;
   }
   // Else a ray to one of its unknown 6-neighbours that meets unknown space before anything
-  // occupied: it makes the cell's unknown side, or the unknown next to it, known.
+  // occupied (the walk ends before the neighbour: all free reaches it): it makes the cell's
+  // unknown side, or the unknown next to it, known.
   const Eigen::Vector3i cell = grid_.index_to_cell(frontier_cell);
   const Eigen::Vector3i& dims = grid_.dims();
   for (int axis = 0; axis < 3; ++axis) {
     for (const int step : {-1, 1}) {
       const int c = cell[axis] + step;
       if (c < 0 || c >= dims[axis]) continue;
-      const std::int32_t n = frontier_cell + step * strides[axis];
+      const std::int32_t n = frontier_cell + step * grid_.stride(axis);
       if (grid_.state(n) != CellState::kUnknown) continue;
-      if (unknown_first(from, grid_.index_to_coord(n).cast<float>(), -1) >= 0) return true;
+      if (first_not_free(from, grid_.index_to_coord(n).cast<float>()) != CellState::kOccupied)
+        return true;
     }
   }
   return false;

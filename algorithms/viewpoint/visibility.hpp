@@ -151,6 +151,13 @@ class VisibilityEvaluator {
                                            double reference_yaw_rad) const;
 
  private:
+  /// The state of the first cell that is not free on the walk from `from` toward the centre
+  /// of `to`'s cell (the cells computeRayKeys visits, clipped to the grid: never to's own
+  /// cell), `skip` left out; nullopt: every cell free.
+  [[nodiscard]] std::optional<CellState> first_not_free(const Eigen::Vector3f& from,
+                                                        const Eigen::Vector3f& to,
+                                                        std::int32_t skip = -1) const;
+
   const OccupancyGrid& grid_;
   vehicle::SensorModel aerial_sensor_;
   vehicle::SensorModel terrestrial_sensor_;
