@@ -417,6 +417,11 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
       previous_track >= 0 && std::any_of(clusters.begin(), clusters.end(), [&](const auto& c) {
         return c.track == previous_track;
       });
+  // The map's unseen volume (PlannerCommonOptions::unexplored_rate_m3_per_m): the same for
+  // every try, the map does not change between them.
+  const OccupancyGrid& grid = stack_->map();
+  const double res = grid.resolution();
+  const double unknown_volume_m3 = double(grid.cell_count() - grid.known_count()) * res * res * res;
   for (int attempt = 0; attempt < options_.replan.max_motion_failures; ++attempt) {
     const auto groups = without_blacklisted(stack_->groups(), blacklist_);
     ExplorationState state;
@@ -426,11 +431,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     state.home = home_sensor_;
     state.paths = &stack_->paths();
     state.total = total_;
-    {
-      const OccupancyGrid& grid = stack_->map();
-      const double res = grid.resolution();
-      state.unknown_volume_m3 = double(grid.cell_count() - grid.known_count()) * res * res * res;
-    }
+    state.unknown_volume_m3 = unknown_volume_m3;
     // A finished trajectory reached its goal: nothing is under way to be kept.
     if (trigger != ReplanTrigger::kTrajectoryFinished && current_goal_) {
       state.current_goal = current_goal_->viewpoint;

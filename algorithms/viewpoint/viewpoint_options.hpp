@@ -62,9 +62,10 @@ struct ViewpointOptions {
   /// about the horizon [-v/4, +v/4] (the withdrawn reading, kept for comparison).
   bool terrestrial_fov_upper_half = true;
   /// What "visible" means for a frontier cell (Sec. V-C's IG, the greedy's coverage): false,
-  /// a clear line of sight to the cell (FUEL's test); true, a clear line of sight to one of
-  /// its unknown 6-neighbours, i.e. a ray that reaches the unknown side the frontier faces and
-  /// so can make it known. A frontier sheet over the top of a box or a ledge has its unknown
+  /// a clear line of sight to the cell (FUEL's test); true, only where a ray reaches the
+  /// unknown side the frontier faces and so can make it known (VisibilityEvaluator::reveals:
+  /// the beam through the cell enters unknown space just behind it, or a ray to an unknown
+  /// neighbour meets unknown space before anything occupied). A frontier sheet over the top of a box or a ledge has its unknown
   /// side below it: a rolling sensor under that top sees the free cells over it, never the
   /// top, and with false its viewpoints promise a gain no scan can deliver. Off: over every
   /// built-in scene's cells at 10 seeds it covers -0.006 (-0.019 .. +0.006; README).

@@ -109,8 +109,10 @@ class VisibilityEvaluator {
   /// a cell outside the grid counts as unknown).
   [[nodiscard]] bool line_of_sight(const Eigen::Vector3f& from, const Eigen::Vector3f& to) const;
 
-  /// Whether a frontier cell (grid index) can be made known from `from`: a line of sight to
-  /// one of its unknown 6-neighbours (ViewpointOptions::reveal_unknown_side).
+  /// Whether a scan from `from` can make a frontier cell's unknown side known
+  /// (ViewpointOptions::reveal_unknown_side): a line of sight to the cell, and either the beam
+  /// through it enters unknown space within three cells behind it, or the ray to one of its
+  /// unknown 6-neighbours meets unknown space before anything occupied.
   [[nodiscard]] bool reveals(const Eigen::Vector3f& from, std::int32_t frontier_cell) const;
 
   /// The windows (`out`, cleared first) of the targets visible from `position` in `modality`
