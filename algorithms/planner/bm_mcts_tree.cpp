@@ -263,6 +263,9 @@ void BmMctsTree::simulate(int node) {
   n.time_after_return_s = n.time_at_arrival_s - legs_s - back.time_s;
   n.kappa_energy = ctx_.kappa_energy(n.energy_after_return);
   n.kappa_time = ctx_.kappa_time(n.time_after_return_s);
+  n.leaf_count = 1;
+  n.leaf_kappa_energy_sum = n.kappa_energy;
+  n.leaf_kappa_time_sum = n.kappa_time;
 }
 
 // Backpropagation, Alg. 2: n += 1, n_IG += gamma, IG += gamma IG(child), kappas = mean over
@@ -273,6 +276,13 @@ void BmMctsTree::backpropagate(int parent, int leaf) {
   const BackpropagationRule rule = options_.backpropagation;
   double leaf_share = gamma * nodes_[leaf].ig;
   double weight = gamma;  // the new leaf's weight gamma^d at d levels above it
+  // Sec. V-A's leaf average: the new leaf joins every ancestor's leaf set; a parent that was a
+  // leaf itself (not the root, which stands for the robot) leaves those sets.
+  const TreeNode& p = nodes_[parent];
+  const bool parent_was_leaf = parent > 0 && p.children.size() == 1;
+  const int count_delta = parent_was_leaf ? 0 : 1;
+  const double energy_delta = nodes_[leaf].kappa_energy - (parent_was_leaf ? p.leaf_kappa_energy_sum : 0.0);
+  const double time_delta = nodes_[leaf].kappa_time - (parent_was_leaf ? p.leaf_kappa_time_sum : 0.0);
   int child = leaf;
   for (int v = parent; v >= 0; v = nodes_[v].parent) {
     TreeNode& n = nodes_[v];
@@ -280,14 +290,22 @@ void BmMctsTree::backpropagate(int parent, int leaf) {
     n.n_ig += rule == BackpropagationRule::kDiscountedAverage ? weight : gamma;
     n.ig += rule == BackpropagationRule::kAlgorithm2 ? gamma * nodes_[child].ig : leaf_share;
     weight *= gamma;
-    double ke = 0.0;
-    double kt = 0.0;
-    for (int c : n.children) {
-      ke += nodes_[c].kappa_energy;
-      kt += nodes_[c].kappa_time;
+    n.leaf_count += count_delta;
+    n.leaf_kappa_energy_sum += energy_delta;
+    n.leaf_kappa_time_sum += time_delta;
+    if (options_.terminal_cost_over_leaves) {
+      n.kappa_energy = n.leaf_kappa_energy_sum / static_cast<double>(n.leaf_count);
+      n.kappa_time = n.leaf_kappa_time_sum / static_cast<double>(n.leaf_count);
+    } else {
+      double ke = 0.0;
+      double kt = 0.0;
+      for (int c : n.children) {
+        ke += nodes_[c].kappa_energy;
+        kt += nodes_[c].kappa_time;
+      }
+      n.kappa_energy = ke / static_cast<double>(n.children.size());
+      n.kappa_time = kt / static_cast<double>(n.children.size());
     }
-    n.kappa_energy = ke / static_cast<double>(n.children.size());
-    n.kappa_time = kt / static_cast<double>(n.children.size());
     leaf_share *= gamma;
     child = v;
   }

@@ -85,6 +85,12 @@ struct BmMctsOptions {
   /// cannot bind, those aerial leaves are what send a time-tight robot into the air, so the rule
   /// stays off there.
   bool terrestrial_subtrees_when_energy_binds = true;
+  /// Which average R_t(v) of eq. (5b) is. false: Alg. 2's lines, the mean of v's children's
+  /// kappas (each child weighs the same, however often it was visited). true: Sec. V-A's text,
+  /// "the average terminal energy and time cost computed over all leaf nodes in the subtree
+  /// rooted at v": every current leaf weighs the same, so a child that UCB visits often (and
+  /// whose subtree has more leaves) counts for more than one expanded once at random.
+  bool terminal_cost_over_leaves = false;
 
   /// Throws std::invalid_argument naming a value out of range.
   void validate() const;
@@ -103,6 +109,8 @@ struct BmMctsOptions {
     v("prune_time", prune_time, "Supp. 4 (i): the prune of eq. (9) also on time, T_R - T(G_i, p_H) < 0");
     v("terrestrial_subtrees_when_energy_binds", terrestrial_subtrees_when_energy_binds,
       "chosen (issue 12): while E_R < P_A T_R, a terrestrial node's children are terrestrial");
+    v("terminal_cost_over_leaves", terminal_cost_over_leaves,
+      "R_t (eq. 5b) averaged over the subtree's leaves (Sec. V-A's text) instead of over the children (Alg. 2)");
   }
 };
 
@@ -125,6 +133,10 @@ struct TreeNode {
   int visits = 0;                    ///< n(v)
   double kappa_energy = 0.0;         ///< leaf: kappa_E(E_r); inner: mean over children (Alg. 2)
   double kappa_time = 0.0;           ///< leaf: kappa_T(T_r); inner: mean over children (Alg. 2)
+  /// With terminal_cost_over_leaves: the subtree's current leaves, their kappas' sums.
+  int leaf_count = 0;
+  double leaf_kappa_energy_sum = 0.0;
+  double leaf_kappa_time_sum = 0.0;
 
   [[nodiscard]] double process_gain() const { return ig / n_ig; }  ///< R_p (eq. 5a)
   [[nodiscard]] double terminal_cost() const { return kappa_energy + kappa_time; }  ///< R_t

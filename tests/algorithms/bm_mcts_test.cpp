@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <random>
 #include <vector>
@@ -163,6 +164,78 @@ TEST(BmMctsTest, LeafBookkeepingFollowsAlgorithm2) {
   EXPECT_NEAR(leaf.energy_after_return, 700 - 7 * d - 2 * d, 1e-9);
   EXPECT_NEAR(leaf.time_after_return_s, 300 - d - 2 * d, 1e-9);
   EXPECT_NEAR(tree.node(0).kappa_energy, kappa_energy(700 - 9 * d, 700), 1e-12);
+}
+
+TEST(BmMctsTest, TerminalCostIsTheMeanOverTheChildrenOrOverTheSubtreesLeaves) {
+  // Alg. 2's R_t(v) is the mean of v's children's kappas; Sec. V-A's text averages over every
+  // leaf of v's subtree. Both checked by brute force on irregular trees (partial searches over
+  // five groups, aerial and rolled, so subtrees differ in shape), at every inner node.
+  std::vector<ViewpointGroup> groups;
+  for (int i = 0; i < 5; ++i)
+    groups.push_back(group(i + 1, {aerial(2.0 * i - 4, 2.0, 1.0, 30.0 + 7 * i)},
+                           {ground(4.0 - 2.0 * i, -1.5, 25.0 + 3 * i)}));
+  const EuclideanPathEstimator paths;
+  const Budget budget{150, 200};  // tight: the kappas differ a lot between branches
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, budget);
+  const DecisionContext ctx(state, budget, PlannerCommonOptions{}, ModalitySet::kBimodal,
+                            ReturnModel::kRecorded);
+  for (const bool over_leaves : {false, true}) {
+    for (const int iterations : {14, 30, 60}) {
+      BmMctsOptions o;
+      o.terminal_cost_over_leaves = over_leaves;
+      std::mt19937_64 rng(11);
+      BmMctsTree tree(ctx, o, rng);
+      tree.search(iterations);
+      ASSERT_GT(tree.size(), 4);
+      // A leaf's kappas are those of its own simulation (its E_r, T_r).
+      const auto own = [&](int v) {
+        return std::pair{ctx.kappa_energy(tree.node(v).energy_after_return),
+                         ctx.kappa_time(tree.node(v).time_after_return_s)};
+      };
+      std::function<void(int, double&, double&, int&)> leaves = [&](int v, double& e, double& t,
+                                                                     int& n) {
+        if (tree.node(v).children.empty()) {
+          e += own(v).first;
+          t += own(v).second;
+          ++n;
+          return;
+        }
+        for (int c : tree.node(v).children) leaves(c, e, t, n);
+      };
+      int inner = 0;
+      for (int v = 0; v < tree.size(); ++v) {
+        const TreeNode& n = tree.node(v);
+        if (n.children.empty()) {
+          EXPECT_NEAR(n.kappa_energy, own(v).first, 1e-9);
+          continue;
+        }
+        ++inner;
+        double e = 0.0, t = 0.0;
+        int count = 0;
+        if (over_leaves) {
+          leaves(v, e, t, count);
+        } else {
+          for (int c : n.children) {
+            e += tree.node(c).kappa_energy;
+            t += tree.node(c).kappa_time;
+            ++count;
+          }
+        }
+        EXPECT_NEAR(n.kappa_energy, e / count, 1e-9 * std::max(1.0, e / count))
+            << "node " << v << " over_leaves " << over_leaves << " iterations " << iterations;
+        EXPECT_NEAR(n.kappa_time, t / count, 1e-9 * std::max(1.0, t / count));
+      }
+      EXPECT_GT(inner, 1);  // the root and at least one deeper inner node
+    }
+  }
+  // The two readings differ on an irregular tree: the root of the 60-iteration search.
+  BmMctsOptions lit, text;
+  text.terminal_cost_over_leaves = true;
+  std::mt19937_64 r1(11), r2(11);
+  BmMctsTree a(ctx, lit, r1), b(ctx, text, r2);
+  a.search(60);
+  b.search(60);
+  EXPECT_GT(std::fabs(a.node(0).kappa_energy - b.node(0).kappa_energy), 1e-6);
 }
 
 TEST(BmMctsTest, BackpropagationRulesByHand) {
