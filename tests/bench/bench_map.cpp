@@ -8,7 +8,8 @@
 // per-frame median, 90th percentile and the median over the second half (mid-exploration),
 // in microseconds.
 //
-//   BM_MapUpdate            OccupancyGrid::update per frame
+//   BM_MapUpdate/0|1        OccupancyGrid::update per frame: depth frames (0), LiDAR scans
+//                           (1: 283 x 49 rays, 4.5 m, the large house's sensor) on the same path
 //   BM_MapAndFrontierUpdate OccupancyGrid::update + FrontierFinder::update per frame
 //   BM_OcTreeInsert         octomap::OcTree::insertPointCloud(discretize) per frame, for scale
 //   BM_RayKeys/0|1|2        one frame's rays: the grid's index walk (0), OcTree::computeRayKeys
@@ -98,9 +99,9 @@ std::vector<Eigen::Isometry3d> snake_path(const Eigen::AlignedBox3d& box, Cleara
   return poses;
 }
 
-Sequence record() {
+Sequence record(const std::string& sensor_name) {
   Sequence seq;
-  const tabv::vehicle::SensorModel depth = tabv::vehicle::sensor_by_name("depth");
+  const tabv::vehicle::SensorModel depth = tabv::vehicle::sensor_by_name(sensor_name);
   try {
     const tabv::scenarios::Scene scene = tabv::scenarios::load_scene("large_two_story", 0);
     const tabv::scenarios::World world(scene.mesh);
@@ -138,13 +139,20 @@ Sequence record() {
     rays += s.size();
     for (const auto h : s.hit) hits += h;
   }
-  seq.label += ", " + std::to_string(seq.scans.size()) + " depth frames, " +
+  seq.label += ", " + std::to_string(seq.scans.size()) + " " + sensor_name + " frames, " +
                std::to_string(100 * hits / std::max<std::size_t>(rays, 1)) + "% hits";
   return seq;
 }
 
 const Sequence& sequence() {
-  static const Sequence s = record();
+  static const Sequence s = record("depth");
+  return s;
+}
+
+/// The same path scanned by the 360 deg LiDAR (283 x 49 rays, 4.5 m): the large house's sensor
+/// in the episodes, whose map update is the episode's largest stage (issue 14).
+const Sequence& lidar_sequence() {
+  static const Sequence s = record("lidar");
   return s;
 }
 
@@ -179,7 +187,7 @@ struct Clock {
 double micros(double us) { return us; }
 
 void BM_MapUpdate(benchmark::State& state) {
-  const Sequence& seq = sequence();
+  const Sequence& seq = state.range(0) == 0 ? sequence() : lidar_sequence();
   std::vector<double> us;
   for (auto _ : state) {
     state.PauseTiming();
@@ -196,7 +204,7 @@ void BM_MapUpdate(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * seq.scans.size()));
   state.SetLabel(seq.label);
 }
-BENCHMARK(BM_MapUpdate)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_MapUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_MapAndFrontierUpdate(benchmark::State& state) {
   const Sequence& seq = sequence();
