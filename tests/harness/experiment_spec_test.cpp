@@ -182,15 +182,15 @@ TEST(ExperimentSpecTest, BadInputNamesTheKey) {
   }
 }
 
-// Every spec the project ships (harness/experiments/, its reproduce/, large_house/, claims/ and
-// the benchmarks') loads against the real vocabulary: a renamed scene or planner, or a key that
+// Every spec the project ships (harness/experiments/, its reproduce/, large_house/, claims/,
+// unseen/ and the benchmarks') loads against the real vocabulary: a renamed scene or planner, or a key that
 // went away, fails here rather than in a user's sweep.
 TEST(ExperimentSpecTest, EveryShippedSpecLoads) {
   const std::filesystem::path root(TABV_SOURCE_DIR);
   int loaded = 0;
   for (const auto& folder : {root / "harness/experiments", root / "harness/experiments/reproduce",
                              root / "harness/experiments/large_house", root / "harness/experiments/claims",
-                             root / "tests/bench/sweep"})
+                             root / "harness/experiments/unseen", root / "tests/bench/sweep"})
     for (const auto& e : std::filesystem::directory_iterator(folder)) {
       if (e.path().extension() != ".toml") continue;
       SCOPED_TRACE(e.path().string());
