@@ -46,12 +46,51 @@ void transform_1d(const std::vector<float>& f, std::vector<float>& d, std::vecto
   }
 }
 
+/// Marks with 2 every 8-connected group of 0 cells that does not touch the rectangle's border
+/// and spans at most `max_span` cells in x and in y.
+void bridge_small_holes(std::vector<std::uint8_t>& in, int w, int h, int max_span) {
+  std::vector<std::int32_t> group, stack;
+  std::vector<std::uint8_t> seen(in.size(), 0);
+  for (int start = 0; start < w * h; ++start) {
+    if (in[start] != 0 || seen[start]) continue;
+    group.clear();
+    stack.assign(1, start);
+    seen[start] = 1;
+    bool open = false;  // reaches the border: outside the footprint, not a hole
+    int x0 = w, x1 = -1, y0 = h, y1 = -1;
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      group.push_back(c);
+      const int x = c % w, y = c / w;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      if (x == 0 || y == 0 || x == w - 1 || y == h - 1) open = true;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const int n = nx + w * ny;
+          if (in[n] == 0 && !seen[n]) {
+            seen[n] = 1;
+            stack.push_back(n);
+          }
+        }
+    }
+    if (!open && x1 - x0 + 1 <= max_span && y1 - y0 + 1 <= max_span)
+      for (const int c : group) in[c] = 2;
+  }
+}
+
 }  // namespace
 
-GroundEsdf::GroundEsdf(std::span<const Eigen::Vector2i> footprint, double resolution_m) {
+GroundEsdf::GroundEsdf(std::span<const Eigen::Vector2i> footprint, double resolution_m,
+                       int bridged_hole_cells) {
   if (!(resolution_m > 0.0))
     throw std::invalid_argument("GroundEsdf: resolution_m must be > 0, got " +
                                 std::to_string(resolution_m));
+  if (bridged_hole_cells < 0)
+    throw std::invalid_argument("GroundEsdf: bridged_hole_cells must be >= 0, got " +
+                                std::to_string(bridged_hole_cells));
   if (footprint.empty()) return;
   Eigen::Vector2i lo = footprint.front(), hi = footprint.front();
   for (const auto& c : footprint) {
@@ -63,13 +102,15 @@ GroundEsdf::GroundEsdf(std::span<const Eigen::Vector2i> footprint, double resolu
   const int w = size_.x(), h = size_.y();
   std::vector<std::uint8_t> in(static_cast<std::size_t>(w) * h, 0);
   for (const auto& c : footprint) in[local(c)] = 1;
+  // in: 1 footprint, 2 a bridged hole (no edge, not in the field), 0 outside.
+  if (bridged_hole_cells > 0) bridge_small_holes(in, w, h, bridged_hole_cells);
   auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && in[x + w * y]; };
 
   // Sources: edge cells (a footprint cell with an 8-neighbour outside the footprint).
   std::vector<float> grid(in.size(), kFar);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      if (!in[x + w * y]) continue;
+      if (in[x + w * y] != 1) continue;
       bool edge = false;
       for (int dy = -1; dy <= 1 && !edge; ++dy)
         for (int dx = -1; dx <= 1 && !edge; ++dx)
@@ -99,7 +140,7 @@ GroundEsdf::GroundEsdf(std::span<const Eigen::Vector2i> footprint, double resolu
 
   distance_.assign(in.size(), -1.0f);
   for (std::size_t i = 0; i < in.size(); ++i) {
-    if (!in[i]) continue;
+    if (in[i] != 1) continue;
     const float metres = std::sqrt(grid[i]) * static_cast<float>(resolution_m);
     distance_[i] = metres;
     max_distance_ = std::max(max_distance_, static_cast<double>(metres));

@@ -6,7 +6,8 @@
 // away from edges (it takes off before an edge instead of rolling off).
 //
 // The footprint is the xy projection of the segment's cells (a column holding a segment cell
-// at any height is inside). Computed with the exact separable Euclidean distance transform of
+// at any height is inside). Holes narrower than the wheels can span (the floor a sensor saw
+// from afar is speckled with cells it missed) may be bridged: they are then no edge. Computed with the exact separable Euclidean distance transform of
 // Felzenszwalb & Huttenlocher (2012) over the footprint's bounding rectangle.
 
 #include <Eigen/Core>
@@ -22,8 +23,13 @@ class GroundEsdf {
 
   /// Builds the field of a footprint given as grid cell xy coordinates (duplicates allowed),
   /// with `resolution_m` per cell. An empty footprint gives an empty field.
-  /// Throws std::invalid_argument for a non-positive resolution.
-  GroundEsdf(std::span<const Eigen::Vector2i> footprint, double resolution_m);
+  /// `bridged_hole_cells` > 0: a hole in the footprint (an 8-connected group of cells outside
+  /// it that the footprint encloses: it does not reach the footprint's bounding rectangle's
+  /// border) spanning at most that many cells in x and in y is no edge: its rim is not a
+  /// source and the distance runs across it (the hole's own cells stay outside, -1).
+  /// Throws std::invalid_argument for a non-positive resolution or negative bridged_hole_cells.
+  GroundEsdf(std::span<const Eigen::Vector2i> footprint, double resolution_m,
+             int bridged_hole_cells = 0);
 
   /// Distance to the nearest edge cell, m; -1 for a cell outside the footprint.
   [[nodiscard]] double distance(const Eigen::Vector2i& cell) const {

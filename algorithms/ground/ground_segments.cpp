@@ -27,6 +27,8 @@ void GroundOptions::validate() const {
         "in [0, " + std::to_string(window) + "] for the window");
   if (min_segment_cells < 1) bad("min_segment_cells", min_segment_cells, ">= 1");
   if (!(sensor_height_m >= 0.0)) bad("sensor_height_m", sensor_height_m, ">= 0");
+  if (!(bridged_hole_m >= 0.0) || !std::isfinite(bridged_hole_m))
+    bad("bridged_hole_m", bridged_hole_m, ">= 0 and finite");
 }
 
 GroundSegments::GroundSegments(const OccupancyGrid& grid, const GroundOptions& options)
@@ -212,7 +214,9 @@ const GroundEsdf& GroundSegments::esdf(int id) const {
       const Eigen::Vector3i c = grid_.index_to_cell(i);
       footprint.emplace_back(c.x(), c.y());
     }
-    esdf_[id] = GroundEsdf(footprint, grid_.resolution());
+    esdf_[id] = GroundEsdf(
+        footprint, grid_.resolution(),
+        static_cast<int>(std::floor(options_.bridged_hole_m / grid_.resolution() + 1e-9)));
     esdf_fresh_[id] = 1;
   }
   return esdf_[id];

@@ -69,6 +69,12 @@ struct GroundOptions {
   int min_segment_cells = 50;
   /// Sensor height above the surface while rolling, m (paper-gaps "Vehicle and sensing").
   double sensor_height_m = 0.25;
+  /// Holes in a segment's footprint at most this wide in x and in y (m, whole cells) are no
+  /// edge of its ground ESDF (GroundEsdf's bridged_hole_cells): a floor seen from afar or from
+  /// the air is speckled with cells no ray hit, and every such cell would otherwise hold its
+  /// neighbours within the motion planner's edge margin, so that a rolling robot could not
+  /// enter the floor it needs to see up close. 0: every hole is an edge.
+  double bridged_hole_m = 0.0;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
@@ -81,6 +87,7 @@ struct GroundOptions {
     v("min_similar_neighbours", min_similar_neighbours, "surface cells of similar height needed in the window for ground (Supp. 3; chosen)");
     v("min_segment_cells", min_segment_cells, "Segments with fewer cells are not ground: 0.5 m^2 at 0.1 m (not given).");
     v("sensor_height_m", sensor_height_m, "Sensor height above the surface while rolling, m (paper-gaps 'Vehicle and sensing').");
+    v("bridged_hole_m", bridged_hole_m, "holes in the ground this wide or less are no edge of its ESDF, m (chosen)");
   }
 };
 

@@ -95,6 +95,50 @@ TEST(GroundEsdfTest, PlatformSegmentFieldIsZeroOnEdgesAndGrowsInward) {
   EXPECT_DOUBLE_EQ(ground.edge_distance(grid.cell_to_index({27, 14, 8})), -1.0);  // not ground
 }
 
+TEST(GroundEsdfTest, HolesNarrowerThanTheBridgeAreNoEdge) {
+  // A 24 x 20 floor with four gaps: a single cell, a 2 x 2 block, a 3 x 1 run (enclosed) and a
+  // 1-cell notch open to the outside. Bridging 2 cells fills the first two only: the field is
+  // then the brute-force distance over the footprint with exactly those two filled, read at the
+  // footprint's own cells; the gaps stay outside (-1).
+  std::set<Cell> floor;
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 24; ++x) floor.insert({x, y});
+  const std::set<Cell> single{{5, 5}}, block{{14, 4}, {15, 4}, {14, 5}, {15, 5}},
+      run{{5, 14}, {6, 14}, {7, 14}}, notch{{18, 0}, {18, 1}};
+  std::set<Cell> footprint = floor;
+  for (const auto* gap : {&single, &block, &run, &notch})
+    for (const Cell& c : *gap) footprint.erase(c);
+  std::set<Cell> filled = footprint;
+  for (const auto* gap : {&single, &block})
+    for (const Cell& c : *gap) filled.insert(c);
+  std::vector<Eigen::Vector2i> cells;
+  for (const auto& [x, y] : footprint) cells.emplace_back(x, y);
+  const GroundEsdf bridged(cells, 0.1, 2);
+  const GroundEsdf plain(cells, 0.1);
+  for (const Cell& c : footprint) {
+    ASSERT_NEAR(bridged.distance({c.first, c.second}), brute_force(filled, c, 0.1), 1e-5)
+        << c.first << "," << c.second;
+    ASSERT_NEAR(plain.distance({c.first, c.second}), brute_force(footprint, c, 0.1), 1e-5);
+  }
+  for (const auto* gap : {&single, &block, &run, &notch})
+    for (const Cell& c : *gap) EXPECT_DOUBLE_EQ(bridged.distance({c.first, c.second}), -1.0);
+  // Next to the single hole: 0 without the bridge, well inside with it.
+  EXPECT_NEAR(plain.distance({6, 5}), 0.0, 1e-9);
+  EXPECT_GT(bridged.distance({6, 5}), 0.3);
+  // The 3-cell run is wider than the bridge: still an edge.
+  EXPECT_NEAR(bridged.distance({6, 15}), 0.0, 1e-9);
+  // Bridging 3 cells fills the run too, never the notch (open to the outside).
+  const GroundEsdf wider(cells, 0.1, 3);
+  EXPECT_GT(wider.distance({6, 15}), 0.3);
+  EXPECT_NEAR(wider.distance({17, 0}), 0.0, 1e-9);
+  EXPECT_NEAR(wider.distance({19, 2}), 0.0, 1e-9);  // diagonal to the notch's inner end
+}
+
+TEST(GroundEsdfTest, RejectsANegativeBridge) {
+  const std::vector<Eigen::Vector2i> cells{{0, 0}};
+  EXPECT_THROW(GroundEsdf(cells, 0.1, -1), std::invalid_argument);
+}
+
 TEST(GroundEsdfTest, RejectsNonPositiveResolution) {
   const std::vector<Eigen::Vector2i> cells{{0, 0}};
   EXPECT_THROW(GroundEsdf(cells, 0.0), std::invalid_argument);
