@@ -142,15 +142,32 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
     // A vehicle pushed into the inflation (tracking error near a wall and a door's lintel) is
     // still in known free space: the nearest flyable cell is within the inflation radius of
     // it, so such a start may snap that much farther than a goal (else every plan from there,
-    // the way home included, fails and the vehicle hovers until the budget is gone). A start
-    // in an occupied or unknown cell keeps the goal's snap.
+    // the way home included, fails and the vehicle hovers until the budget is gone). So may a
+    // start in an occupied cell (a body cannot be inside a solid: the cell holds a surface the
+    // body touches; large_two_story E1200/T400, uav-only seed 3, hovered start_blocked 30 s
+    // under the upper storey's slab until its energy was gone), to a flyable cell on its own
+    // side: the straight line there meets no other occupied cell. A start in an unknown cell
+    // keeps the goal's snap.
     const std::int32_t here_cell = index_of(start.position);
-    const bool in_free = here_cell >= 0 && map_.state(here_cell) == CellState::kFree;
+    const CellState here_state = here_cell >= 0 ? map_.state(here_cell) : CellState::kUnknown;
     const int start_snap =
         snap_cells +
-        (in_free ? static_cast<int>(std::ceil(views_.options().aerial_radius_m / map_.resolution()))
-                 : 0);
-    from.cell = snap(map_, here_cell, start_snap, flyable);
+        (here_state != CellState::kUnknown
+             ? static_cast<int>(std::ceil(views_.options().aerial_radius_m / map_.resolution()))
+             : 0);
+    auto on_own_side = [&](std::int32_t c) {
+      if (!flyable(c)) return false;
+      if (here_state != CellState::kOccupied) return true;
+      const Eigen::Vector3d to = map_.index_to_coord(c);
+      const double length = (to - start.position).norm();
+      const int steps = static_cast<int>(std::ceil(length / (0.25 * map_.resolution())));
+      for (int k = 1; k < steps; ++k) {
+        const std::int32_t i = index_of(start.position + (to - start.position) * (double(k) / steps));
+        if (i != here_cell && (i < 0 || map_.state(i) == CellState::kOccupied)) return false;
+      }
+      return true;
+    };
+    from.cell = snap(map_, here_cell, start_snap, on_own_side);
   }
   // A terrestrial-only vehicle in the air (after a scene's preset flight) comes down and lands
   // (BimodalSearch: its only aerial moves).

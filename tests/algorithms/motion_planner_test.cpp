@@ -249,6 +249,28 @@ TEST(MotionAerialTest, AStartInsideTheInflationInACornerStillPlans) {
   EXPECT_TRUE(respects_limits(x, w->params()));
 }
 
+// A body cannot be inside a solid: a flying start whose cell the map holds occupied is a body
+// touching a surface (tracking error under a slab: large_two_story E1200/T400, uav-only seed 3,
+// hovered start_blocked until its energy was gone). It snaps as a start inside the inflation
+// does, and the plan leads out.
+TEST(MotionAerialTest, AStartInAnOccupiedCellBesideFreeSpaceStillPlans) {
+  const auto w = partition_world();  // the wall: x 2.0-2.1 m, up to 1.1 m
+  const auto start = w->flying({2.01, 1.5, 0.6}, 0.0);
+  ASSERT_EQ(w->grid().state(*w->grid().coord_to_index(start.position)), algorithms::CellState::kOccupied);
+  for (const double goal_x : {0.8, 3.3}) {  // on the body's side of the wall, and beyond it
+    const auto plan = w->planner().plan(start, w->air_goal({goal_x, 1.5, 1.0}, 0.0));
+    ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+    const Sampled x = sample_all(*plan.trajectory, Modality::kAerial);
+    EXPECT_TRUE(respects_limits(x, w->params()));
+    // It leaves on its own side (x < 2.0 m), never through the wall: until it is above the
+    // wall's top (1.1 m), it stays on the body's side.
+    for (const auto& p : x.s) {
+      if (p.position.z() > 1.1) break;
+      EXPECT_LE(p.position.x(), 2.01 + 1e-6) << goal_x;
+    }
+  }
+}
+
 TEST(MotionAerialTest, AerialTargetFromTheAirNeverTouchesDown) {
   const auto w = stair_world();
   const auto start = w->flying({0.85, 1.05, 1.05}, 1.0);

@@ -51,8 +51,11 @@ TEST(MotionStatusTest, BlockedStarts) {
   s = w->rolling({10, 15, 1});
   s.position.x() = -1.0;
   expect_status(planner.plan(s, goal), MotionStatus::kStartBlocked);
-  // Flying inside the wall (every cell within the snap distance is inflated).
-  expect_status(planner.plan(w->flying({2.05, 1.55, 0.55}), goal), MotionStatus::kStartBlocked);
+  // Flying in space never observed (above the wall), no flyable cell within the goal's snap
+  // (a start inside the wall plans out: MotionAerialTest.AStartInAnOccupiedCellBesideFreeSpace...).
+  const auto unseen = partition_world(Wall::kUnknownAbove);
+  expect_status(unseen->planner().plan(unseen->flying({2.05, 1.55, 1.65}), goal),
+                MotionStatus::kStartBlocked);
 }
 
 TEST(MotionStatusTest, BlockedGoals) {
