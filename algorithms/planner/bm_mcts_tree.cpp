@@ -281,8 +281,10 @@ void BmMctsTree::backpropagate(int parent, int leaf) {
   const TreeNode& p = nodes_[parent];
   const bool parent_was_leaf = parent > 0 && p.children.size() == 1;
   const int count_delta = parent_was_leaf ? 0 : 1;
-  const double energy_delta = nodes_[leaf].kappa_energy - (parent_was_leaf ? p.leaf_kappa_energy_sum : 0.0);
-  const double time_delta = nodes_[leaf].kappa_time - (parent_was_leaf ? p.leaf_kappa_time_sum : 0.0);
+  const double energy_delta =
+      nodes_[leaf].kappa_energy - (parent_was_leaf ? p.leaf_kappa_energy_sum : 0.0);
+  const double time_delta =
+      nodes_[leaf].kappa_time - (parent_was_leaf ? p.leaf_kappa_time_sum : 0.0);
   int child = leaf;
   for (int v = parent; v >= 0; v = nodes_[v].parent) {
     TreeNode& n = nodes_[v];
@@ -290,10 +292,10 @@ void BmMctsTree::backpropagate(int parent, int leaf) {
     n.n_ig += rule == BackpropagationRule::kDiscountedAverage ? weight : gamma;
     n.ig += rule == BackpropagationRule::kAlgorithm2 ? gamma * nodes_[child].ig : leaf_share;
     weight *= gamma;
-    n.leaf_count += count_delta;
-    n.leaf_kappa_energy_sum += energy_delta;
-    n.leaf_kappa_time_sum += time_delta;
     if (options_.terminal_cost_over_leaves) {
+      n.leaf_count += count_delta;
+      n.leaf_kappa_energy_sum += energy_delta;
+      n.leaf_kappa_time_sum += time_delta;
       n.kappa_energy = n.leaf_kappa_energy_sum / static_cast<double>(n.leaf_count);
       n.kappa_time = n.leaf_kappa_time_sum / static_cast<double>(n.leaf_count);
     } else {
