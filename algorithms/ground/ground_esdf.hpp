@@ -7,8 +7,9 @@
 //
 // The footprint is the xy projection of the segment's cells (a column holding a segment cell
 // at any height is inside). Holes narrower than the wheels can span (the floor a sensor saw
-// from afar is speckled with cells it missed) may be bridged: they are then no edge. Computed with the exact separable Euclidean distance transform of
-// Felzenszwalb & Huttenlocher (2012) over the footprint's bounding rectangle.
+// from afar is speckled with cells it missed) may be bridged: they are then no edge. Computed
+// with the exact separable Euclidean distance transform of Felzenszwalb & Huttenlocher (2012)
+// over the footprint's bounding rectangle.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -155,17 +155,18 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
         (here_state != CellState::kUnknown
              ? static_cast<int>(std::ceil(views_.options().aerial_radius_m / map_.resolution()))
              : 0);
+    // The cells the line crosses: the map's own index walk (RayKeyTracer::trace_indices).
+    const std::int32_t strides[3] = {map_.stride(0), map_.stride(1), map_.stride(2)};
     auto on_own_side = [&](std::int32_t c) {
       if (!flyable(c)) return false;
       if (here_state != CellState::kOccupied) return true;
-      const Eigen::Vector3d to = map_.index_to_coord(c);
-      const double length = (to - start.position).norm();
-      const int steps = static_cast<int>(std::ceil(length / (0.25 * map_.resolution())));
-      for (int k = 1; k < steps; ++k) {
-        const std::int32_t i = index_of(start.position + (to - start.position) * (double(k) / steps));
-        if (i != here_cell && (i < 0 || map_.state(i) == CellState::kOccupied)) return false;
-      }
-      return true;
+      bool through_solid = false;
+      map_.tracer().trace_indices(start.position.cast<float>(), map_.index_to_coord(c).cast<float>(),
+                                  map_.key_box(), strides, [&](std::int32_t i) {
+                                    if (i != here_cell && map_.state(i) == CellState::kOccupied)
+                                      through_solid = true;
+                                  });
+      return !through_solid;
     };
     from.cell = snap(map_, here_cell, start_snap, on_own_side);
   }
