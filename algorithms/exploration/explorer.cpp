@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include "algorithms/planner/planner_registry.hpp"
 
@@ -223,9 +224,17 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
       decide(robot, ReplanTrigger::kLanded, out);
       return out;
     }
-    // Re-plan the way home when it ended short of home, or tracking diverged.
+    // A viewpoint sought for a way home (ReturnPolicy::seek_way_home) and reached without one
+    // opening is not sought again.
+    if (finished && seek_goal_) {
+      seek_reached_.push_back(*seek_goal_);
+      seek_goal_.reset();
+    }
+    // Re-plan the way home when it ended short of home, or tracking diverged; while seeking
+    // one, also at every replan interval (the map grows on the way).
     const double wait = trajectory_ ? options_.replan.interval_s : options_.replan.retry_interval_s;
-    if (((finished && since >= wait) || diverged) &&
+    const bool seek_due = seek_goal_ && since >= options_.replan.interval_s;
+    if (((finished && since >= wait) || diverged || seek_due) &&
         home_attempts_ < options_.ret.max_home_attempts) {
       last_decision_t_ = t;
       DecisionRecord r;
@@ -235,7 +244,7 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
       r.decided_by = DecidedBy::kReturning;
       r.kind = r.planner_kind = DecisionKind::kReturnHome;
       r.reason = r.planner_reason = reason_;
-      plan_home(robot, r);
+      plan_home(robot, r, /*seeking_under_way=*/seek_due && !finished && !diverged);
       out.push_back(std::move(r));
     }
     return out;
@@ -293,7 +302,8 @@ Explorer::WayHome Explorer::way_home(const MotionStart& from, MotionObjective ob
   return way;
 }
 
-void Explorer::plan_home(const RobotState& robot, DecisionRecord& record) {
+void Explorer::plan_home(const RobotState& robot, DecisionRecord& record,
+                         bool seeking_under_way) {
   const auto t0 = Clock::now();
   WayHome way = way_home(robot, motion_->options().objective);  // Supp. 2's least energy
   record.motion_status = to_string(way.plan.status);
@@ -313,13 +323,95 @@ void Explorer::plan_home(const RobotState& robot, DecisionRecord& record) {
       record.motion_status = "ok_fastest";
     }
   }
-  record.motion_ms += ms_since(t0);
   if (way.plan.ok()) {
+    seek_goal_.reset();
     follow(std::move(way.plan.trajectory), robot.t);
+  } else if (seeking_under_way && seek_goal_) {
+    // Still no way home: carry on to the viewpoint being sought (a new pick at every interval
+    // would turn the robot back and forth between frontiers as the nearest one changes).
+    record.motion_status = "seek_home";
+    record.goal = Viewpoint{};
+    record.goal->position = *seek_goal_;
+    record.goal->modality = seek_modality_;
+    record.motion_ms += ms_since(t0);
+    return;
+  } else if (options_.ret.seek_way_home &&
+             (way.plan.status == MotionStatus::kNoPath ||
+              way.plan.status == MotionStatus::kBudgetExhausted) &&
+             seek_way_home(robot, record)) {
+    // On the way to find a way home: moving, so not an attempt that used up the limit (every
+    // viewpoint is sought once, and the map is finite).
+    record.motion_ms += ms_since(t0);
+    return;
   } else {
+    seek_goal_.reset();
     hold_at(robot);  // no way home from here yet: stop (not carry on) and retry soon
   }
+  record.motion_ms += ms_since(t0);
   ++home_attempts_;
+}
+
+// No way home is known from here: the known map holds none (a preset flight landed the robot
+// beyond floor its camera never saw from close by). Holding still would learn nothing; the
+// frontier nearest home is where a way there is most likely to open, so the robot goes to the
+// reachable viewpoint nearest home (straight-line distance; ties by key, for determinism) and
+// plans home again from there.
+bool Explorer::seek_way_home(const RobotState& robot, DecisionRecord& record) {
+  struct Candidate {
+    double to_home;
+    ViewpointKey key;
+    const Viewpoint* viewpoint;
+    int cluster_id, cluster_track;
+  };
+  auto usable = [this](Modality m) {
+    switch (traits_.modalities) {
+      case ModalitySet::kTerrestrialOnly:
+        return m == Modality::kTerrestrial;
+      case ModalitySet::kAerialOnly:
+        return m == Modality::kAerial;
+      case ModalitySet::kBimodal:
+        return true;
+    }
+    return true;
+  };
+  std::vector<Candidate> candidates;
+  for (const ViewpointGroup& g : stack_->groups())
+    for (const Strategy s : {Strategy::kAerial, Strategy::kHybrid})
+      for (const Viewpoint& v : g.strategy(s)) {
+        if (!usable(v.modality)) continue;
+        const ViewpointKey key = viewpoint_key(g.cluster_id, s, v);
+        const bool reached = std::any_of(
+            seek_reached_.begin(), seek_reached_.end(), [&](const Eigen::Vector3d& p) {
+              return (p - v.position).norm() <= options_.replan.reached_goal_m;
+            });
+        if (reached || blacklist_.count(key) != 0) continue;
+        candidates.push_back({(v.position - home_sensor_).norm(), key, &v, g.cluster_id,
+                              g.cluster_track});
+      }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return std::tie(a.to_home, a.key) < std::tie(b.to_home, b.key);
+  });
+  int tries = 0;
+  for (const Candidate& c : candidates) {
+    if (tries++ >= options_.replan.max_motion_failures) break;
+    const Viewpoint& v = *c.viewpoint;
+    MotionPlan plan =
+        motion_->plan(motion_start(robot), {v.position, v.yaw_rad, v.modality, yaw_free_});
+    if (plan.status == MotionStatus::kStartBlocked) return false;  // nothing leaves from here
+    if (!plan.ok()) {
+      blacklist_.insert(c.key);
+      continue;
+    }
+    follow(std::move(plan.trajectory), robot.t);
+    seek_goal_ = v.position;
+    seek_modality_ = v.modality;
+    record.goal = v;
+    record.cluster_id = c.cluster_id;
+    record.cluster_track = c.cluster_track;
+    record.motion_status = "seek_home";
+    return true;
+  }
+  return false;
 }
 
 // Near the end of a budget the planner's estimate home is made exact: the (time, energy) slack

@@ -100,7 +100,9 @@ struct DecisionRecord {
   double reward_diff = std::numeric_limits<double>::quiet_NaN();  ///< Fig. 7(e)
   double expected_energy_remaining = std::numeric_limits<double>::quiet_NaN();
   double expected_time_remaining = std::numeric_limits<double>::quiet_NaN();
-  std::string motion_status;  ///< "ok", "ok_fastest" (the fastest way home), or the failure
+  /// "ok", "ok_fastest" (the fastest way home), "seek_home" (no way home known: going to the
+  /// viewpoint nearest home, `goal`, to find one), or the failure
+  std::string motion_status;
   double plan_ms = 0.0;       ///< wall time of the planner's decide() (measurement only)
   double motion_ms = 0.0;     ///< wall time of motion planning (measurement only)
 };
@@ -168,7 +170,12 @@ class Explorer {
   };
 
   void decide(const RobotState& robot, ReplanTrigger trigger, std::vector<DecisionRecord>& out);
-  void plan_home(const RobotState& robot, DecisionRecord& record);
+  /// `seeking_under_way`: a replan on the way to a viewpoint sought for a way home
+  /// (seek_way_home); with still no way home, the robot carries on there.
+  void plan_home(const RobotState& robot, DecisionRecord& record, bool seeking_under_way = false);
+  /// ReturnPolicy::seek_way_home: follows a plan to the reachable viewpoint nearest home (the
+  /// vehicle's own modalities; none already reached while seeking); false when none is.
+  bool seek_way_home(const RobotState& robot, DecisionRecord& record);
   [[nodiscard]] WayHome way_home(const RobotState& robot, MotionObjective objective) const;
   [[nodiscard]] WayHome way_home(const MotionStart& from, MotionObjective objective) const;
   /// A planned way's time and energy as the exact return rule counts them: x margin_factor,
@@ -218,6 +225,12 @@ class Explorer {
   std::optional<GoalUnderWay> current_goal_;
   int home_attempts_ = 0;
   int divergences_ = 0;
+  /// The viewpoint a return that knows no way home is on its way to (seek_way_home), and where
+  /// the seeks so far ended: a place reached without a way home opening is not sought again
+  /// (nor any viewpoint within ReplanOptions::reached_goal_m of it, whatever cluster offers it).
+  std::optional<Eigen::Vector3d> seek_goal_;
+  vehicle::Modality seek_modality_ = vehicle::Modality::kTerrestrial;
+  std::vector<Eigen::Vector3d> seek_reached_;
 };
 
 }  // namespace tabv::algorithms

@@ -124,6 +124,13 @@ struct ReturnPolicy {
   /// to, and the slack home can drop by both transitions at once (one_way E300/T300 at 400
   /// iterations, seed 3: dry 0.5 energy short of home).
   bool reserve_unforeseen_flight = true;
+  /// A return that finds no way home in the known map (the motion planner's search ends
+  /// without a path) goes, instead of holding, to the reachable viewpoint nearest home, the
+  /// frontier most likely to open a way there, and plans home again on arriving and at every
+  /// replan interval on the way (Explorer::seek_way_home). Chosen (issue 12): a preset flight
+  /// lands ugv-only beyond floor its camera never saw from close by (single_path_elevated,
+  /// scene seed 3), and it held there until the run's time limit. false: hold and retry.
+  bool seek_way_home = true;
 
   void validate() const;
 
@@ -145,6 +152,8 @@ struct ReturnPolicy {
       "chosen: a rolling-only vehicle returning from the air for no_valid_node decides again once landed");
     v("reserve_unforeseen_flight", reserve_unforeseen_flight,
       "chosen: near the end, a goal whose plan takes off unforeseen needs the transition reserve");
+    v("seek_way_home", seek_way_home,
+      "chosen (issue 12): with no way home known, go to the viewpoint nearest home to find one");
   }
 };
 

@@ -266,6 +266,45 @@ TEST(EpisodeTest, ARollingOnlyVehicleLeftInTheAirByThePresetDecidesAgainOnceLand
   expect_energy_identity(again.summary);
 }
 
+// single_path_elevated at scene seed 3: the preset flight lands ugv-only in room 3 beyond
+// room 2's floor, which its camera saw only from 1.2 m up, speckled: the known map holds no
+// rolling way home. Holding still learns nothing (the run ended at its time limit, 2026-12-25);
+// seeking a way home (return.seek_way_home) rolls to the viewpoint nearest home, sees that floor
+// from close by and rolls home, past the time budget it could not have kept but with energy left.
+TEST(EpisodeTest, AReturnThatKnowsNoWayHomeGoesToFindOne) {
+  auto with = [](bool seek) {
+    EpisodeOptions o;
+    o.params.scene = "single_path_elevated";
+    o.params.scene_seed = 3;
+    o.params.planner = "ugv-only";
+    o.params.energy = 2000;
+    o.params.time = 100;
+    o.params.options =
+        apply_options(o.options, {{"return.seek_way_home", seek ? "true" : "false"}}, "test");
+    return run_episode(o);
+  };
+  const EpisodeResult sought = with(true), held = with(false);
+  ASSERT_EQ(sought.summary.status, "ok") << sought.summary.error;
+  ASSERT_EQ(held.summary.status, "ok") << held.summary.error;
+  EXPECT_FALSE(held.summary.returned_home) << "the case the option is for";
+  EXPECT_EQ(held.summary.exit_reason, "sim_time_limit");
+  EXPECT_TRUE(sought.summary.returned_home);
+  EXPECT_GE(sought.summary.energy_remaining, 0.0);
+  EXPECT_EQ(sought.summary.collisions, 0);
+  EXPECT_EQ(sought.summary.air_time, held.summary.air_time) << "only the preset flies";
+  int seeks = 0;
+  for (const auto& d : sought.decisions) {
+    if (d.motion_status != "seek_home") continue;
+    ++seeks;
+    EXPECT_EQ(d.kind, algorithms::DecisionKind::kReturnHome);
+    ASSERT_TRUE(d.goal.has_value());
+    EXPECT_EQ(d.goal->modality, vehicle::Modality::kTerrestrial);
+  }
+  EXPECT_GE(seeks, 1);
+  for (const auto& d : held.decisions) EXPECT_NE(d.motion_status, "seek_home");
+  expect_energy_identity(sought.summary);
+}
+
 // The bimodal planner crosses it by flying, and explores both halves.
 TEST(EpisodeTest, BmMctsFliesOverThePartitionAndExploresBothHalves) {
   const EpisodeResult e = run("small_partition.toml", "bm-mcts", 900, 900);
