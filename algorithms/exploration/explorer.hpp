@@ -173,8 +173,10 @@ class Explorer {
   /// `seeking_under_way`: a replan on the way to a viewpoint sought for a way home
   /// (seek_way_home); with still no way home, the robot carries on there.
   void plan_home(const RobotState& robot, DecisionRecord& record, bool seeking_under_way = false);
-  /// ReturnPolicy::seek_way_home: follows a plan to the reachable viewpoint nearest home (the
-  /// vehicle's own modalities; none already reached while seeking); false when none is.
+  /// ReturnPolicy::seek_way_home: follows a plan to the place nearest home where a rolling
+  /// robot looks at floor it has not seen (BimodalMotionPlanner::floor_lookout), else to the
+  /// reachable viewpoint nearest home (the vehicle's own modalities; none already reached
+  /// while seeking); false when there is none.
   bool seek_way_home(const RobotState& robot, DecisionRecord& record);
   [[nodiscard]] WayHome way_home(const RobotState& robot, MotionObjective objective) const;
   [[nodiscard]] WayHome way_home(const MotionStart& from, MotionObjective objective) const;

@@ -125,9 +125,10 @@ struct ReturnPolicy {
   /// iterations, seed 3: dry 0.5 energy short of home).
   bool reserve_unforeseen_flight = true;
   /// A return that finds no way home in the known map (the motion planner's search ends
-  /// without a path) goes, instead of holding, to the reachable viewpoint nearest home, the
-  /// frontier most likely to open a way there, and plans home again on arriving and at every
-  /// replan interval on the way (Explorer::seek_way_home). Chosen (issue 12): a preset flight
+  /// without a path) goes, instead of holding, where a way there is most likely to open: a
+  /// rolling robot to the place nearest home where it looks at floor it has not seen, else the
+  /// reachable viewpoint nearest home; it plans home again on arriving and at every replan
+  /// interval on the way (Explorer::seek_way_home). Chosen (issue 12): a preset flight
   /// lands ugv-only beyond floor its camera never saw from close by (single_path_elevated,
   /// scene seed 3), and it held there until the run's time limit. false: hold and retry.
   bool seek_way_home = true;

@@ -217,19 +217,11 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
       if (!aerial_target && !aerial_only) {
         // The lowest drivable cell of each xy neighbour's column within the step limit; a
         // diagonal move needs both cells it passes between drivable too (no corner cutting).
-        std::int32_t next[3][3];
-        for (int dx = -1; dx <= 1; ++dx)
-          for (int dy = -1; dy <= 1; ++dy)
-            next[dx + 1][dy + 1] = (dx || dy) ? ground_neighbour(c, dx, dy) : -1;
-        for (int dx = -1; dx <= 1; ++dx)
-          for (int dy = -1; dy <= 1; ++dy) {
-            const std::int32_t ni = next[dx + 1][dy + 1];
-            if (ni < 0) continue;
-            if (dx && dy && (next[dx + 1][1] < 0 || next[1][dy + 1] < 0)) continue;
-            const int dz = map_.index_to_cell(ni).z() - c.z();
-            const double len = res * std::sqrt(double(dx * dx + dy * dy + dz * dz));
-            relax(e.id, e.g, ni, Modality::kTerrestrial, len * per_m_ground);
-          }
+        for_each_rolling_move(c, [&](std::int32_t ni, int dx, int dy) {
+          const int dz = map_.index_to_cell(ni).z() - c.z();
+          const double len = res * std::sqrt(double(dx * dx + dy * dy + dz * dz));
+          relax(e.id, e.g, ni, Modality::kTerrestrial, len * per_m_ground);
+        });
       }
       if ((!aerial_target || at_start) && (!aerial_only || at_start) &&
           options_.modalities != ModalitySet::kTerrestrialOnly) {

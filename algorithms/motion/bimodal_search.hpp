@@ -70,6 +70,24 @@ class BimodalSearch {
   /// The lowest drivable cell of the column at xy offset (dx, dy) from cell `c` within the
   /// wheel's step limit; -1 if none.
   [[nodiscard]] std::int32_t ground_neighbour(const Eigen::Vector3i& c, int dx, int dy) const;
+  /// The rolling moves from ground cell `c`: `visit(next_cell, dx, dy)` for each xy neighbour's
+  /// ground_neighbour, a diagonal only when both cells it passes between are drivable too (no
+  /// corner cutting). The one rule of where a rolling vehicle may go (search() and
+  /// BimodalMotionPlanner::floor_lookout).
+  template <class Visit>
+  void for_each_rolling_move(const Eigen::Vector3i& c, Visit&& visit) const {
+    std::int32_t next[3][3];
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        next[dx + 1][dy + 1] = (dx || dy) ? ground_neighbour(c, dx, dy) : -1;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const std::int32_t ni = next[dx + 1][dy + 1];
+        if (ni < 0) continue;
+        if (dx && dy && (next[dx + 1][1] < 0 || next[1][dy + 1] < 0)) continue;
+        visit(ni, dx, dy);
+      }
+  }
 
   /// Searches from `start` to `goal`. `aerial_target`: only aerial moves (plus a take-off from
   /// the start cell when rolling), and no landing. At most options.max_expansions nodes are

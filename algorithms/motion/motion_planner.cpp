@@ -133,6 +133,14 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
     const auto g = ground_.ground_cell_below(start.position);
     const std::int32_t under = g ? *g : surface_cell(start.position, params_.rest_height_m());
     from.cell = snap(map_, under, snap_cells, ground_ok);
+    // A start within the edge margin (ground seen since moved its segment's edge under the
+    // wheels: holes in a speckled floor ahead) may have no rolling move that leads out, and
+    // every plan from it, the way home included, fails. The vehicle is there; the margin keeps
+    // plans off edges, it is no wall: such a start rolls on from the nearest drivable cell
+    // within the goal's snap (single_path_elevated scene seed 3, ugv-only seed 4, held in a
+    // doorway until the time limit, 2026-12-25).
+    if (from.cell >= 0 && !search.drivable(from.cell))
+      if (const std::int32_t d = snap(map_, under, snap_cells, drivable); d >= 0) from.cell = d;
     // Rolling where no ground is near (a tread, a patch too small to be ground, a segment
     // the map has since shrunk): the plan starts with a take-off from where the vehicle is.
     if (from.cell < 0 && under >= 0 && ground_.is_surface(under) &&
@@ -363,6 +371,78 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
     add(here, yaw, mode, end_limits);  // already there: a plan of one still piece
   plan.trajectory = std::move(traj);
   return plan;
+}
+
+std::optional<BimodalMotionPlanner::FloorLookout> BimodalMotionPlanner::floor_lookout(
+    const MotionStart& start, const Eigen::Vector3d& target) const {
+  if (start.modality != Modality::kTerrestrial) return std::nullopt;
+  const BimodalSearch search(map_, ground_, views_, params_, options_, nullptr);
+  const auto under = ground_.ground_cell_below(start.position);
+  if (!under) return std::nullopt;
+  const int snap_cells =
+      std::max(1, static_cast<int>(std::lround(options_.goal_snap_m / map_.resolution())));
+  const std::int32_t first =
+      snap(map_, *under, snap_cells, [&](std::int32_t c) { return search.drivable(c); });
+  if (first < 0) return std::nullopt;
+  // A drivable cell keeps the edge margin from its segment's edge, which holes of unknown
+  // floor are: look this many cells out for them.
+  const int reach =
+      static_cast<int>(std::ceil(options_.edge_margin_m / map_.resolution())) + 2;
+  // The directions in which unknown floor (the solid under a cell of the vehicle's level) lies
+  // within `reach` of cell c, with nothing occupied on the way; the one nearest the target's
+  // direction, or none.
+  auto unknown_floor_direction = [&](std::int32_t cell) -> std::optional<double> {
+    const Eigen::Vector3i c = map_.index_to_cell(cell);
+    const Eigen::Vector3d to_target = target - ground_.sensor_position(cell);
+    std::optional<double> best_yaw;
+    double best_dot = -2.0;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (!dx && !dy) continue;
+        for (int k = 1; k <= reach; ++k) {
+          const Eigen::Vector3i n = c + Eigen::Vector3i(k * dx, k * dy, 0);
+          const Eigen::Vector3i floor = n - Eigen::Vector3i::UnitZ();
+          if (!map_.contains_cell(n) || !map_.contains_cell(floor)) break;
+          if (map_.state(map_.cell_to_index(n)) == CellState::kOccupied) break;  // a wall
+          if (map_.state(map_.cell_to_index(floor)) != CellState::kUnknown) continue;
+          const Eigen::Vector2d dir = Eigen::Vector2d(dx, dy).normalized();
+          const double dot = to_target.head<2>().norm() > 0.0
+                                 ? dir.dot(to_target.head<2>().normalized())
+                                 : 0.0;
+          if (dot > best_dot) {
+            best_dot = dot;
+            best_yaw = std::atan2(double(dy), double(dx));
+          }
+          break;
+        }
+      }
+    return best_yaw;
+  };
+  // Breadth first over the rolling moves of BimodalSearch::search (for_each_rolling_move).
+  std::vector<std::int32_t> queue{first};
+  // A rare query (a return with no way home): a flag per map cell is simplest.
+  std::vector<bool> seen(static_cast<std::size_t>(map_.cell_count()), false);
+  seen[static_cast<std::size_t>(first)] = true;
+  std::optional<FloorLookout> best;
+  double best_d2 = 0.0;
+  std::int32_t best_cell = -1;
+  for (std::size_t head = 0;
+       head < queue.size() && static_cast<int>(head) < options_.max_expansions; ++head) {
+    const std::int32_t cell = queue[head];
+    const double d2 = (ground_.sensor_position(cell) - target).squaredNorm();
+    if (!best || d2 < best_d2 || (d2 == best_d2 && cell < best_cell))
+      if (const auto yaw = unknown_floor_direction(cell)) {
+        best = FloorLookout{ground_.sensor_position(cell), *yaw};
+        best_d2 = d2;
+        best_cell = cell;
+      }
+    search.for_each_rolling_move(map_.index_to_cell(cell), [&](std::int32_t ni, int, int) {
+      if (seen[static_cast<std::size_t>(ni)]) return;
+      seen[static_cast<std::size_t>(ni)] = true;
+      queue.push_back(ni);
+    });
+  }
+  return best;
 }
 
 double trajectory_energy(const BimodalTrajectory& trajectory, const vehicle::VehicleParams& params,

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "algorithms/cost/modality_set.hpp"
@@ -148,6 +149,22 @@ class BimodalMotionPlanner {
   /// The same with another objective than the options' (the same search state is reused).
   [[nodiscard]] MotionPlan plan(const MotionStart& start, const MotionGoal& goal,
                                 MotionObjective objective) const;
+
+  /// Where a rolling vehicle can look at floor it has not seen: a drivable cell it can reach
+  /// from `start` (on the ground) with unknown floor within a few cells of it in one of the 8
+  /// xy directions and no occupied cell between (so a camera there, turned that way, sees
+  /// that floor: not the unknown room behind a wall), the one nearest `target` (straight
+  /// line; ties by cell index). `yaw_rad` faces the unknown floor (of several directions, the
+  /// one nearest the direction of `target`). Reach is a breadth-first walk of the search's own
+  /// terrestrial moves (the same neighbours, step limit, edge margin and corner rule) over at
+  /// most options().max_expansions cells. nullopt when the start is not on drivable ground, or
+  /// no reachable cell looks at unknown floor. What a return that knows no way home drives to.
+  struct FloorLookout {
+    Eigen::Vector3d sensor_position;
+    double yaw_rad = 0.0;
+  };
+  [[nodiscard]] std::optional<FloorLookout> floor_lookout(const MotionStart& start,
+                                                          const Eigen::Vector3d& target) const;
 
   [[nodiscard]] const MotionPlannerOptions& options() const { return options_; }
 
