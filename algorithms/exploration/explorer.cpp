@@ -213,7 +213,7 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
     // A viewpoint sought for a way home (ReturnPolicy::seek_way_home) and reached without one
     // opening is not sought again.
     if (finished && seek_goal_) {
-      seek_reached_.push_back(*seek_goal_);
+      seek_reached_.push_back(seek_goal_->position);
       seek_goal_.reset();
     }
     // Re-plan the way home when it ended short of home, or tracking diverged; while seeking

@@ -100,8 +100,8 @@ struct DecisionRecord {
   double reward_diff = std::numeric_limits<double>::quiet_NaN();  ///< Fig. 7(e)
   double expected_energy_remaining = std::numeric_limits<double>::quiet_NaN();
   double expected_time_remaining = std::numeric_limits<double>::quiet_NaN();
-  /// "ok", "ok_fastest" (the fastest way home), "seek_home" (no way home known: going to the
-  /// viewpoint nearest home, `goal`, to find one), or the failure
+  /// "ok", "ok_fastest" (the fastest way home), "seek_home" (no way home known: going to
+  /// `goal`, where one may open: Explorer::seek_way_home), or the failure
   std::string motion_status;
   double plan_ms = 0.0;       ///< wall time of the planner's decide() (measurement only)
   double motion_ms = 0.0;     ///< wall time of motion planning (measurement only)
@@ -230,8 +230,7 @@ class Explorer {
   /// The viewpoint a return that knows no way home is on its way to (seek_way_home), and where
   /// the seeks so far ended: a place reached without a way home opening is not sought again
   /// (nor any viewpoint within ReplanOptions::reached_goal_m of it, whatever cluster offers it).
-  std::optional<Eigen::Vector3d> seek_goal_;
-  vehicle::Modality seek_modality_ = vehicle::Modality::kTerrestrial;
+  std::optional<Viewpoint> seek_goal_;
   std::vector<Eigen::Vector3d> seek_reached_;
 };
 

@@ -154,7 +154,7 @@ struct ReturnPolicy {
     v("reserve_unforeseen_flight", reserve_unforeseen_flight,
       "chosen: near the end, a goal whose plan takes off unforeseen needs the transition reserve");
     v("seek_way_home", seek_way_home,
-      "chosen (issue 12): with no way home known, go to the viewpoint nearest home to find one");
+      "chosen (issue 12): with no way home known, go where one may open (unseen floor nearest home, else the viewpoint nearest home)");
   }
 };
 

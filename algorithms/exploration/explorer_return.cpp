@@ -60,9 +60,7 @@ void Explorer::plan_home(const RobotState& robot, DecisionRecord& record,
     // Still no way home: carry on to the viewpoint being sought (a new pick at every interval
     // would turn the robot back and forth between frontiers as the nearest one changes).
     record.motion_status = "seek_home";
-    record.goal = Viewpoint{};
-    record.goal->position = *seek_goal_;
-    record.goal->modality = seek_modality_;
+    record.goal = *seek_goal_;
     record.motion_ms += ms_since(t0);
     return;
   } else if (options_.ret.seek_way_home &&
@@ -104,8 +102,7 @@ bool Explorer::seek_way_home(const RobotState& robot, DecisionRecord& record) {
   };
   auto go = [&](const Viewpoint& v, MotionPlan& plan) {
     follow(std::move(plan.trajectory), robot.t);
-    seek_goal_ = v.position;
-    seek_modality_ = v.modality;
+    seek_goal_ = v;
     record.goal = v;
     record.motion_status = "seek_home";
   };
