@@ -46,6 +46,10 @@ double CostModel::power(CostModality m) const {
     case CostModality::kAerial:
       return params_.power_aerial;
     case CostModality::kAverage:
+      if (params_.mean_cost_average)  // (P_T / v_T + P_A / v_A) / (1 / v_T + 1 / v_A)
+        return (params_.power_terrestrial / params_.speed_terrestrial_mps +
+                params_.power_aerial / params_.speed_aerial_mps) /
+               (1.0 / params_.speed_terrestrial_mps + 1.0 / params_.speed_aerial_mps);
       return 0.5 * (params_.power_terrestrial + params_.power_aerial);
   }
   return 0.0;
@@ -58,6 +62,8 @@ double CostModel::speed_mps(CostModality m) const {
     case CostModality::kAerial:
       return params_.speed_aerial_mps;
     case CostModality::kAverage:
+      if (params_.mean_cost_average)
+        return 2.0 / (1.0 / params_.speed_terrestrial_mps + 1.0 / params_.speed_aerial_mps);
       return 0.5 * (params_.speed_terrestrial_mps + params_.speed_aerial_mps);
   }
   return 0.0;
@@ -70,6 +76,8 @@ double CostModel::yaw_rate_radps(CostModality m) const {
     case CostModality::kAerial:
       return params_.yaw_rate_aerial_radps;
     case CostModality::kAverage:
+      if (params_.mean_cost_average)
+        return 2.0 / (1.0 / params_.yaw_rate_terrestrial_radps + 1.0 / params_.yaw_rate_aerial_radps);
       return 0.5 * (params_.yaw_rate_terrestrial_radps + params_.yaw_rate_aerial_radps);
   }
   return 0.0;

@@ -22,6 +22,12 @@ struct VehicleCostParams {
   double speed_aerial_mps = 1.0;            ///< v_A,max, m/s (Sec. VII-A)
   double yaw_rate_terrestrial_radps = 1.0;  ///< omega_T,max, rad/s (not given; paper-gaps)
   double yaw_rate_aerial_radps = 1.0;       ///< omega_A,max, rad/s (not given; paper-gaps)
+  /// How (T+A)/2 is read (Sec. V-C: "we set M = (T+A)/2"; the paper gives no formula). false:
+  /// a modality with the mean speed, yaw rate and power (v = 0.75 m/s, P = 4: 5.33 energy and
+  /// 1.33 s per metre). true: the mean of the two modalities' time and energy per metre (the
+  /// harmonic mean of the speeds and yaw rates, the power weighted by time: v = 0.67 m/s,
+  /// P = 3: 4.5 energy and 1.5 s per metre). Set by PlannerCommonOptions::mean_cost_average.
+  bool mean_cost_average = false;
 
   /// Throws std::invalid_argument naming the first non-positive field.
   void validate() const;

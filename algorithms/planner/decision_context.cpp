@@ -62,7 +62,11 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
     : state_(state),
       remaining_(remaining),
       options_(options),
-      model_(options.vehicle),
+      model_([&] {
+        VehicleCostParams v = options.vehicle;
+        v.mean_cost_average = options.mean_cost_average;
+        return v;
+      }()),
       set_(set),
       return_model_(ret) {
   state.validate();

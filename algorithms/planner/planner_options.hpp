@@ -78,6 +78,10 @@ struct PlannerCommonOptions {
   /// (-0.035 .. +0.011) at 17 m^3/m and +0.005 (-0.016 .. +0.025) at 50 (README "Decision-layer
   /// variants").
   double unexplored_rate_m3_per_m = 0.0;
+  /// (T+A)/2 read as the mean of the two modalities' time and energy per metre
+  /// (VehicleCostParams::mean_cost_average; an experiment, issue 12). false: the mean speed and
+  /// power (Sec. IV-B's reading so far).
+  bool mean_cost_average = false;
 
   /// The options a run may set (`tabvbench options`). Not listed: `vehicle` (from
   /// vehicle::VehicleParams), `return_safety` (the explorer's ReturnPolicy and the vehicle's
@@ -94,6 +98,8 @@ struct PlannerCommonOptions {
       "chosen (issue 12): groups with no feasible way home take no part in a decision");
     v("resource_floor", resource_floor,
       "experiment (issue 12): E_r, T_r priced no lower than E_R - P_max T_R and T_R - E_R / P_min");
+    v("mean_cost_average", mean_cost_average,
+      "experiment (issue 12): (T+A)/2 as the mean of the two modalities' time and energy per metre");
     v("unexplored_rate_m3_per_m", unexplored_rate_m3_per_m,
       "experiment (issue 12): E_r, T_r lowered by the cost of seeing the unknown volume at this "
       "rate, m^3 per m (0: off)");

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 #include <vector>
 
 #include "algorithms/cost/euclidean_path_estimator.hpp"
@@ -26,6 +27,34 @@ TEST(CostModelTest, TimeIsTheSlowerOfTravelAndTurning) {
   EXPECT_DOUBLE_EQ(model.move(3.0, 0.0, CostModality::kAverage).energy, 16.0);
   EXPECT_DOUBLE_EQ(model.move(3.0, 0.0, CostModality::kTerrestrial).energy, 6.0);
   EXPECT_DOUBLE_EQ(model.move(3.0, 0.0, CostModality::kAerial).energy, 21.0);
+}
+
+// The other reading of (T+A)/2 (VehicleCostParams::mean_cost_average): a straight move costs
+// the mean of what rolling and flying it cost, in time and in energy, on random lengths and
+// vehicles.
+TEST(CostModelTest, MeanCostAverageIsTheMeanOfTheTwoModalitiesCosts) {
+  for (const double len : {0.3, 3.0, 17.5}) {
+    for (const auto& [pt, pa, vt, va] : {std::tuple{1.0, 7.0, 0.5, 1.0}, std::tuple{2.0, 5.0, 0.8, 2.5}}) {
+      VehicleCostParams p;
+      p.power_terrestrial = pt;
+      p.power_aerial = pa;
+      p.speed_terrestrial_mps = vt;
+      p.speed_aerial_mps = va;
+      p.mean_cost_average = true;
+      const CostModel model(p);
+      const Cost rolled = model.move(len, 0.0, CostModality::kTerrestrial);
+      const Cost flown = model.move(len, 0.0, CostModality::kAerial);
+      const Cost mean = model.move(len, 0.0, CostModality::kAverage);
+      EXPECT_NEAR(mean.time_s, 0.5 * (rolled.time_s + flown.time_s), 1e-9);
+      EXPECT_NEAR(mean.energy, 0.5 * (rolled.energy + flown.energy), 1e-9);
+      EXPECT_NEAR(model.energy_for(mean.time_s, CostModality::kAverage), mean.energy, 1e-9);
+    }
+  }
+  // The paper's numbers: 1.5 s and 4.5 energy per metre (the default reading: 1.33 s, 5.33).
+  VehicleCostParams p;
+  p.mean_cost_average = true;
+  EXPECT_DOUBLE_EQ(CostModel(p).move(3.0, 0.0, CostModality::kAverage).time_s, 4.5);
+  EXPECT_DOUBLE_EQ(CostModel(p).move(3.0, 0.0, CostModality::kAverage).energy, 13.5);
 }
 
 TEST(CostModelTest, YawDifferenceIsTheShortWayRound) {
