@@ -305,6 +305,33 @@ TEST(EpisodeTest, AReturnThatKnowsNoWayHomeGoesToFindOne) {
   expect_energy_identity(sought.summary);
 }
 
+// The same building at scene seed 4, E = 150: the viewpoints nearer home lie beyond unseen floor,
+// out of reach, and the drivable cell nearest home is against a wall; the robot must drive to
+// where its known floor ends nearest home and look at it (BimodalMotionPlanner::floor_lookout),
+// and from there it starts within the edge margin of the floor it just saw (the rolling start's
+// snap). Without either it ran dry in room 3 (2026-12-25).
+TEST(EpisodeTest, AReturnThatKnowsNoWayHomeLooksWhereItsKnownFloorEnds) {
+  auto with = [](bool seek) {
+    EpisodeOptions o;
+    o.params.scene = "single_path_elevated";
+    o.params.scene_seed = 4;
+    o.params.planner = "ugv-only";
+    o.params.energy = 150;
+    o.params.time = 300;
+    o.params.options =
+        apply_options(o.options, {{"return.seek_way_home", seek ? "true" : "false"}}, "test");
+    return run_episode(o);
+  };
+  const EpisodeResult sought = with(true), held = with(false);
+  ASSERT_EQ(sought.summary.status, "ok") << sought.summary.error;
+  ASSERT_EQ(held.summary.status, "ok") << held.summary.error;
+  EXPECT_FALSE(held.summary.returned_home) << "the case the lookout is for";
+  EXPECT_TRUE(sought.summary.returned_home);
+  EXPECT_GE(sought.summary.energy_remaining, 0.0);
+  EXPECT_GE(sought.summary.time_remaining, 0.0);
+  expect_energy_identity(sought.summary);
+}
+
 // The bimodal planner crosses it by flying, and explores both halves.
 TEST(EpisodeTest, BmMctsFliesOverThePartitionAndExploresBothHalves) {
   const EpisodeResult e = run("small_partition.toml", "bm-mcts", 900, 900);
