@@ -3,6 +3,8 @@
 
 #include <cstdint>
 
+#include "vehicle/model.hpp"
+
 namespace tabv::algorithms {
 
 /// Which viewpoints and motions a planner may use (Supp. 8.2 restricts BM-MCTS with these).
@@ -13,5 +15,11 @@ enum class ModalitySet : std::uint8_t {
   kAerialOnly,       ///< AS viewpoints, aerial motion only (`uav-only`, `fuel`)
   kTerrestrialOnly,  ///< the terrestrial viewpoints of HS, terrestrial motion (`ugv-only`)
 };
+
+/// Whether a vehicle restricted to `set` may be in modality `m` (view from, move in).
+[[nodiscard]] constexpr bool allows(ModalitySet set, vehicle::Modality m) {
+  return set == ModalitySet::kBimodal ||
+         (set == ModalitySet::kAerialOnly) == (m == vehicle::Modality::kAerial);
+}
 
 }  // namespace tabv::algorithms

@@ -53,30 +53,29 @@ void Explorer::plan_home(const RobotState& robot, DecisionRecord& record,
       record.motion_status = "ok_fastest";
     }
   }
+  // Seeking a way home (ReturnPolicy::seek_way_home) moves the robot, so it is not an attempt
+  // that uses up the limit (every place is sought once, and the map is finite).
+  bool seeking = false;
   if (way.plan.ok()) {
     seek_goal_.reset();
     follow(std::move(way.plan.trajectory), robot.t);
   } else if (seeking_under_way && seek_goal_) {
-    // Still no way home: carry on to the viewpoint being sought (a new pick at every interval
-    // would turn the robot back and forth between frontiers as the nearest one changes).
+    // Still no way home: carry on to the goal being sought (a new pick at every interval would
+    // turn the robot back and forth between places as the nearest one changes).
     record.motion_status = "seek_home";
     record.goal = *seek_goal_;
-    record.motion_ms += ms_since(t0);
-    return;
+    seeking = true;
   } else if (options_.ret.seek_way_home &&
              (way.plan.status == MotionStatus::kNoPath ||
               way.plan.status == MotionStatus::kBudgetExhausted) &&
              seek_way_home(robot, record)) {
-    // On the way to find a way home: moving, so not an attempt that used up the limit (every
-    // viewpoint is sought once, and the map is finite).
-    record.motion_ms += ms_since(t0);
-    return;
+    seeking = true;
   } else {
     seek_goal_.reset();
     hold_at(robot);  // no way home from here yet: stop (not carry on) and retry soon
   }
   record.motion_ms += ms_since(t0);
-  ++home_attempts_;
+  if (!seeking) ++home_attempts_;
 }
 
 // No way home is known from here: the known map holds none (a preset flight landed the robot
@@ -121,22 +120,11 @@ bool Explorer::seek_way_home(const RobotState& robot, DecisionRecord& record) {
       }
     }
   }
-  auto usable = [this](Modality m) {
-    switch (traits_.modalities) {
-      case ModalitySet::kTerrestrialOnly:
-        return m == Modality::kTerrestrial;
-      case ModalitySet::kAerialOnly:
-        return m == Modality::kAerial;
-      case ModalitySet::kBimodal:
-        return true;
-    }
-    return true;
-  };
   std::vector<Candidate> candidates;
   for (const ViewpointGroup& g : stack_->groups())
     for (const Strategy s : {Strategy::kAerial, Strategy::kHybrid})
       for (const Viewpoint& v : g.strategy(s)) {
-        if (!usable(v.modality)) continue;
+        if (!allows(traits_.modalities, v.modality)) continue;
         const ViewpointKey key = viewpoint_key(g.cluster_id, s, v);
         if (sought_before(v.position) || blacklist_.count(key) != 0) continue;
         candidates.push_back({(v.position - home_sensor_).norm(), key, &v, g.cluster_id,

@@ -89,9 +89,7 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
       for (int i = 0; i < static_cast<int>(vps.size()); ++i) {
         const Viewpoint& vp = vps[i];
         // AS holds aerial viewpoints by construction; keep only what the set may fly/roll to.
-        if (set == ModalitySet::kAerialOnly && vp.modality != vehicle::Modality::kAerial) continue;
-        if (set == ModalitySet::kTerrestrialOnly && vp.modality != vehicle::Modality::kTerrestrial)
-          continue;
+        if (!allows(set, vp.modality)) continue;
         CandidateViewpoint c;
         c.group = g;
         c.strategy = s;

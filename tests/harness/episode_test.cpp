@@ -27,9 +27,11 @@ EpisodeResult run(const std::string& scene, const std::string& planner, double e
 
 // A built-in scene's episode with one bool option on or off: the on/off comparisons below.
 EpisodeResult run_builtin_with(const std::string& scene, const std::string& planner, double energy,
-                               double time, const std::string& option, bool on) {
+                               double time, const std::string& option, bool on,
+                               long long scene_seed = 1) {
   EpisodeOptions o;
   o.params.scene = scene;
+  o.params.scene_seed = scene_seed;
   o.params.planner = planner;
   o.params.energy = energy;
   o.params.time = time;
@@ -269,19 +271,12 @@ TEST(EpisodeTest, ARollingOnlyVehicleLeftInTheAirByThePresetDecidesAgainOnceLand
 // single_path_elevated at scene seed 3: the preset flight lands ugv-only in room 3 beyond
 // room 2's floor, which its camera saw only from 1.2 m up, speckled: the known map holds no
 // rolling way home. Holding still learns nothing (the run ended at its time limit, 2026-12-25);
-// seeking a way home (return.seek_way_home) rolls to the viewpoint nearest home, sees that floor
-// from close by and rolls home, past the time budget it could not have kept but with energy left.
+// seeking a way home (return.seek_way_home) rolls to where its known floor ends nearest home,
+// sees that floor from close by and rolls home, with energy left.
 TEST(EpisodeTest, AReturnThatKnowsNoWayHomeGoesToFindOne) {
   auto with = [](bool seek) {
-    EpisodeOptions o;
-    o.params.scene = "single_path_elevated";
-    o.params.scene_seed = 3;
-    o.params.planner = "ugv-only";
-    o.params.energy = 2000;
-    o.params.time = 100;
-    o.params.options =
-        apply_options(o.options, {{"return.seek_way_home", seek ? "true" : "false"}}, "test");
-    return run_episode(o);
+    return run_builtin_with("single_path_elevated", "ugv-only", 2000, 100, "return.seek_way_home",
+                            seek, /*scene_seed=*/3);
   };
   const EpisodeResult sought = with(true), held = with(false);
   ASSERT_EQ(sought.summary.status, "ok") << sought.summary.error;
@@ -312,15 +307,8 @@ TEST(EpisodeTest, AReturnThatKnowsNoWayHomeGoesToFindOne) {
 // snap). Without either it ran dry in room 3 (2026-12-25).
 TEST(EpisodeTest, AReturnThatKnowsNoWayHomeLooksWhereItsKnownFloorEnds) {
   auto with = [](bool seek) {
-    EpisodeOptions o;
-    o.params.scene = "single_path_elevated";
-    o.params.scene_seed = 4;
-    o.params.planner = "ugv-only";
-    o.params.energy = 150;
-    o.params.time = 300;
-    o.params.options =
-        apply_options(o.options, {{"return.seek_way_home", seek ? "true" : "false"}}, "test");
-    return run_episode(o);
+    return run_builtin_with("single_path_elevated", "ugv-only", 150, 300, "return.seek_way_home",
+                            seek, /*scene_seed=*/4);
   };
   const EpisodeResult sought = with(true), held = with(false);
   ASSERT_EQ(sought.summary.status, "ok") << sought.summary.error;
