@@ -23,7 +23,9 @@ void GroundSegments::for_each_neighbour(std::int32_t index, F&& f) const {
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0) continue;
         const Eigen::Vector3i n(c.x() + dx, c.y() + dy, c.z() + dz);
-        if (grid_.contains_cell(n)) f(grid_.cell_to_index(n));
+        if (!grid_.contains_cell(n)) continue;
+        const std::int32_t ni = grid_.cell_to_index(n);
+        if (within_step(index, ni)) f(ni);
       }
 }
 
@@ -198,6 +200,43 @@ void GroundSegments::regrow(int id, std::vector<int>& touched) {
       for (const std::int32_t c : parts[p]) relabel(c, pid);
     segments_[pid].cells = std::move(parts[p]);
     touched.push_back(pid);
+  }
+}
+
+void GroundSegments::reconnect(
+    const std::vector<std::pair<std::int32_t, std::uint8_t>>& height_changed,
+    std::vector<int>& touched) {
+  // The old heights of the cells whose height changed (their neighbours' are current).
+  std::vector<std::pair<std::int32_t, std::uint8_t>> old(height_changed);
+  std::sort(old.begin(), old.end());
+  const auto old_height = [&](std::int32_t cell) {
+    const auto it = std::lower_bound(old.begin(), old.end(), std::make_pair(cell, std::uint8_t{0}));
+    return it != old.end() && it->first == cell ? it->second : height_[cell];
+  };
+  std::vector<int> split;                                // segments that lost a connection
+  std::vector<std::pair<std::int32_t, std::int32_t>> gained;  // cells newly connected
+  for (const auto& [cell, was] : height_changed) {
+    if (!(bits_[cell] & kConsistent) || label_[cell] < 0) continue;  // the labelling saw it
+    const Eigen::Vector3i c = grid_.index_to_cell(cell);
+    for (int dz = -max_step_cells_; dz <= max_step_cells_; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Eigen::Vector3i nc(c.x() + dx, c.y() + dy, c.z() + dz);
+          if ((dx == 0 && dy == 0) || !grid_.contains_cell(nc)) continue;
+          const std::int32_t n = grid_.cell_to_index(nc);
+          if (!(bits_[n] & kConsistent) || label_[n] < 0) continue;
+          const bool before = within_step(cell, was, n, old_height(n));
+          const bool now = within_step(cell, n);
+          if (before && !now) split.push_back(label_[cell]);
+          if (!before && now) gained.emplace_back(cell, n);
+        }
+  }
+  std::sort(split.begin(), split.end());
+  split.erase(std::unique(split.begin(), split.end()), split.end());
+  for (const int id : split) regrow(id, touched);
+  for (const auto& [a, b] : gained) {
+    const int la = label_[a], lb = label_[b];
+    if (la >= 0 && lb >= 0 && la != lb) merge_into(std::min(la, lb), std::max(la, lb), touched);
   }
 }
 

@@ -36,13 +36,21 @@ GroundSegments::GroundSegments(const OccupancyGrid& grid, const GroundOptions& o
   options_.validate();
   const double r = grid_.resolution();
   headroom_cells_ = std::max(1, static_cast<int>(std::ceil(options_.headroom_m / r - 1e-9)));
-  max_step_cells_ = static_cast<int>(std::floor(options_.max_step_m / r + 1e-9));
+  // Whole cells: a step of k cells is within the limit for k <= max_step / r. Measured: two
+  // tops at most max_step apart lie in layers at most ceil(max_step / r) apart.
+  max_step_cells_ = options_.measured_step_heights
+                        ? static_cast<int>(std::ceil(options_.max_step_m / r - 1e-9))
+                        : static_cast<int>(std::floor(options_.max_step_m / r + 1e-9));
   const auto n = static_cast<std::size_t>(grid_.cell_count());
   bits_.assign(n, 0);
   label_.assign(n, -1);
   scratch_.assign(n, 0);
+  if (options_.measured_step_heights) height_.assign(n, 0);
   for (std::int32_t i = 0; i < grid_.cell_count(); ++i)
-    if (is_surface(i)) bits_[i] |= kSurface;
+    if (is_surface(i)) {
+      bits_[i] |= kSurface;
+      if (options_.measured_step_heights) height_[i] = measure_height(i);
+    }
   std::vector<std::int32_t> added;
   for (std::int32_t i = 0; i < grid_.cell_count(); ++i)
     if (compute_consistent(i)) {
@@ -86,6 +94,38 @@ bool GroundSegments::bridged(const Eigen::Vector3i& c) const {
   return standing >= kBridgeNeighbours;
 }
 
+// What the surface cell stands on: the top of the occupied cell below as the scans' hit points
+// measured it; for a bridged hole the highest of its standing neighbours' measured tops. Where
+// none was measured, the cell's bottom face (the whole-cell height): code kTopSteps + 1.
+std::uint8_t GroundSegments::measure_height(std::int32_t index) const {
+  constexpr auto kWholeCell = static_cast<std::uint8_t>(OccupancyGrid::kTopSteps + 1);
+  const std::int32_t below = index - grid_.stride(2);
+  if (grid_.state(below) == CellState::kOccupied) {
+    const std::uint8_t code = grid_.hit_top_code(below);
+    return code != 0 ? code : kWholeCell;
+  }
+  const Eigen::Vector3i c = grid_.index_to_cell(below);
+  std::uint8_t best = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const Eigen::Vector3i n(c.x() + dx, c.y() + dy, c.z());
+      if ((dx == 0 && dy == 0) || !grid_.contains_cell(n)) continue;
+      const std::int32_t ni = grid_.cell_to_index(n);
+      if (grid_.state(ni) == CellState::kOccupied) best = std::max(best, grid_.hit_top_code(ni));
+    }
+  return best != 0 ? best : kWholeCell;
+}
+
+bool GroundSegments::within_step(std::int32_t a, std::uint8_t qa, std::int32_t b,
+                                 std::uint8_t qb) const {
+  if (!options_.measured_step_heights || qa == 0 || qb == 0) return true;
+  // Heights in 1/kTopSteps of a cell, from each cell's layer and its code (file comment).
+  constexpr int k = OccupancyGrid::kTopSteps;
+  const int sz = grid_.stride(2);
+  const long ha = long{a / sz} * k + qa, hb = long{b / sz} * k + qb;
+  return std::abs(ha - hb) <= options_.max_step_m / grid_.resolution() * k + 1e-6;
+}
+
 bool GroundSegments::compute_consistent(std::int32_t index) const {
   if (!(bits_[index] & kSurface)) return false;
   const Eigen::Vector3i c = grid_.index_to_cell(index);
@@ -96,7 +136,9 @@ bool GroundSegments::compute_consistent(std::int32_t index) const {
       if (dx == 0 && dy == 0) continue;
       for (int dz = -max_step_cells_; dz <= max_step_cells_; ++dz) {
         const Eigen::Vector3i n(c.x() + dx, c.y() + dy, c.z() + dz);
-        if (grid_.contains_cell(n) && (bits_[grid_.cell_to_index(n)] & kSurface)) {
+        if (!grid_.contains_cell(n)) continue;
+        const std::int32_t ni = grid_.cell_to_index(n);
+        if ((bits_[ni] & kSurface) && within_step(index, ni)) {
           ++similar;
           break;  // one per column of the window
         }
@@ -108,12 +150,13 @@ bool GroundSegments::compute_consistent(std::int32_t index) const {
 bool GroundSegments::ground_connected(std::int32_t a, std::int32_t b) const {
   const Eigen::Vector3i d = grid_.index_to_cell(a) - grid_.index_to_cell(b);
   return std::abs(d.x()) <= 1 && std::abs(d.y()) <= 1 && (d.x() != 0 || d.y() != 0) &&
-         std::abs(d.z()) <= max_step_cells_;
+         std::abs(d.z()) <= max_step_cells_ && within_step(a, b);
 }
 
 GroundUpdate GroundSegments::update(const MapUpdate& map_update) {
   GroundUpdate result;
-  if (map_update.empty()) return result;
+  const bool measured = options_.measured_step_heights;
+  if (map_update.empty() && (!measured || map_update.raised_tops.empty())) return result;
   auto queue = [&](const Eigen::Vector3i& n, std::vector<std::int32_t>& out) {
     if (!grid_.contains_cell(n)) return;
     const std::int32_t i = grid_.cell_to_index(n);
@@ -126,8 +169,9 @@ GroundUpdate GroundSegments::update(const MapUpdate& map_update) {
   };
   // 1) Surface status reads the cell, the cell below and headroom - 1 cells above: a changed
   //    cell can change the status of itself, the cell above and headroom - 1 cells below.
+  //    A raised top changes the measured height of the same cells (measure_height).
   std::vector<std::int32_t> candidates;
-  for (const std::int32_t changed : map_update.changed) {
+  const auto queue_around = [&](std::int32_t changed) {
     const Eigen::Vector3i c = grid_.index_to_cell(changed);
     for (int dz = -(headroom_cells_ - 1); dz <= 1; ++dz)
       queue(c + Eigen::Vector3i(0, 0, dz), candidates);
@@ -135,24 +179,38 @@ GroundUpdate GroundSegments::update(const MapUpdate& map_update) {
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
         if (dx != 0 || dy != 0) queue(c + Eigen::Vector3i(dx, dy, 1), candidates);
-  }
+  };
+  for (const std::int32_t changed : map_update.changed) queue_around(changed);
+  if (measured)
+    for (const std::int32_t raised : map_update.raised_tops) queue_around(raised);
   unqueue(candidates);
   std::vector<std::int32_t> surface_changed;
+  std::vector<std::pair<std::int32_t, std::uint8_t>> height_changed;  // cell, its old height
   for (const std::int32_t i : candidates) {
     const bool now = is_surface(i);
-    if (now == ((bits_[i] & kSurface) != 0)) continue;
+    if (now == ((bits_[i] & kSurface) != 0)) {
+      if (!now || !measured) continue;
+      const std::uint8_t q = measure_height(i);
+      if (q == height_[i]) continue;
+      height_changed.emplace_back(i, height_[i]);
+      height_[i] = q;
+      continue;
+    }
     bits_[i] ^= kSurface;
+    if (measured) height_[i] = now ? measure_height(i) : 0;
     surface_changed.push_back(i);
   }
   // 2) Consistency reads the surface bits of the cell's window at heights +- step.
   candidates.clear();
   const int w = options_.window_radius_cells;
-  for (const std::int32_t s : surface_changed) {
+  const auto queue_window = [&](std::int32_t s) {
     const Eigen::Vector3i c = grid_.index_to_cell(s);
     for (int dz = -max_step_cells_; dz <= max_step_cells_; ++dz)
       for (int dy = -w; dy <= w; ++dy)
         for (int dx = -w; dx <= w; ++dx) queue(c + Eigen::Vector3i(dx, dy, dz), candidates);
-  }
+  };
+  for (const std::int32_t s : surface_changed) queue_window(s);
+  for (const auto& [s, old] : height_changed) queue_window(s);
   unqueue(candidates);
   std::vector<std::int32_t> added, lost;
   for (const std::int32_t i : candidates) {
@@ -185,8 +243,16 @@ GroundUpdate GroundSegments::update(const MapUpdate& map_update) {
       regrow(id, touched);
   }
   absorb(added, touched);
+  // 4) Cells whose height changed but stayed ground-consistent: their connections.
+  if (!height_changed.empty()) reconnect(height_changed, touched);
   finish(touched, result);
   return result;
+}
+
+double GroundSegments::step_height(std::int32_t index) const {
+  if (!options_.measured_step_heights || height_[index] == 0) return surface_height(index);
+  return surface_height(index) +
+         grid_.resolution() * ((height_[index] - 1) / double(OccupancyGrid::kTopSteps) - 1.0);
 }
 
 double GroundSegments::surface_height(std::int32_t index) const {

@@ -11,7 +11,10 @@
 //   the bottom face of a surface cell ("the robot sits on the ground cell"); while rolling its
 //   sensor is `sensor_height_m` above that face (../shared/notes/paper-gaps.md).
 // - Two surface cells are *ground-connected* when they are xy 8-neighbours and their heights
-//   differ by at most `max_step_m` (the allowed step height).
+//   differ by at most `max_step_m` (the allowed step height). A cell's height is its bottom
+//   face (whole cells), or with `measured_step_heights` the highest hit point the scans put in
+//   the occupied cell it stands on (OccupancyGrid::hit_top; the cell's bottom where none was
+//   recorded): a 0.1 m map cannot tell a 0.15 m stair tread below a slab from a one-cell step.
 // - A surface cell is a *ground-consistent cell* when at least `min_similar_neighbours` of
 //   the surface cells in its (2 window_radius_cells + 1)^2 xy window sit within `max_step_m`
 //   of its height (Supp. 2: "a sufficient number of neighboring voxels at a similar height
@@ -75,6 +78,11 @@ struct GroundOptions {
   /// neighbours within the motion planner's edge margin, so that a rolling robot could not
   /// enter the floor it needs to see up close. 0: every hole is an edge.
   double bridged_hole_m = 0.0;
+  /// Step heights from the measured hit points (the file comment) instead of whole cells.
+  /// The motion search, the path shortcut and the terrestrial voxel search then roll only
+  /// between ground-connected cells (with whole cells every two neighbouring ground cells
+  /// within the step are, so for them nothing changes).
+  bool measured_step_heights = false;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
@@ -88,6 +96,7 @@ struct GroundOptions {
     v("min_segment_cells", min_segment_cells, "Segments with fewer cells are not ground: 0.5 m^2 at 0.1 m (not given).");
     v("sensor_height_m", sensor_height_m, "Sensor height above the surface while rolling, m (paper-gaps 'Vehicle and sensing').");
     v("bridged_hole_m", bridged_hole_m, "holes in the ground this wide or less are no edge of its ESDF, m (chosen)");
+    v("measured_step_heights", measured_step_heights, "step heights from the measured hit points, not whole cells (chosen)");
   }
 };
 
@@ -136,6 +145,9 @@ class GroundSegments {
   [[nodiscard]] bool is_surface(std::int32_t index) const;
   /// Height of the face the vehicle stands on (bottom of the cell), m.
   [[nodiscard]] double surface_height(std::int32_t index) const;
+  /// The height the step test compares (file comment), m; for a cell that is no surface
+  /// cell, surface_height.
+  [[nodiscard]] double step_height(std::int32_t index) const;
   /// Where the sensor is while rolling on this cell: the cell's xy centre,
   /// surface_height + sensor_height_m.
   [[nodiscard]] Eigen::Vector3d sensor_position(std::int32_t index) const;
@@ -167,6 +179,9 @@ class GroundSegments {
   /// Number of ground cells (cells of valid segments).
   [[nodiscard]] std::int64_t ground_cell_count() const;
 
+  /// Whether the step between two surface cells is within max_step_m: always with whole cells
+  /// (callers pair cells at most max_step_cells() apart), by their measured heights otherwise.
+  [[nodiscard]] bool step_ok(std::int32_t a, std::int32_t b) const { return within_step(a, b); }
   /// Whether two ground cells are ground-connected neighbours (file comment).
   [[nodiscard]] bool ground_connected(std::int32_t a, std::int32_t b) const;
   [[nodiscard]] int headroom_cells() const { return headroom_cells_; }
@@ -188,6 +203,19 @@ class GroundSegments {
   };
 
   [[nodiscard]] bool compute_consistent(std::int32_t index) const;  ///< from the kSurface bits
+  /// The step height of a surface cell from the map, as height_ stores it (file comment).
+  [[nodiscard]] std::uint8_t measure_height(std::int32_t index) const;
+  /// Whether two cells' step heights, `qa` and `qb` as height_ stores them, differ by at most
+  /// the step (true with whole cells: the callers only pair cells within max_step_cells).
+  [[nodiscard]] bool within_step(std::int32_t a, std::uint8_t qa, std::int32_t b,
+                                 std::uint8_t qb) const;
+  [[nodiscard]] bool within_step(std::int32_t a, std::int32_t b) const {
+    return !options_.measured_step_heights || within_step(a, height_[a], b, height_[b]);
+  }
+  /// Regrows the segments whose cells lost a ground connection because their heights changed
+  /// and merges those that gained one (the update's step 4).
+  void reconnect(const std::vector<std::pair<std::int32_t, std::uint8_t>>& height_changed,
+                 std::vector<int>& touched);
   /// A one-voxel hole in a floor the wheels roll over (see ground_segments.cpp).
   [[nodiscard]] bool bridged(const Eigen::Vector3i& cell) const;
   /// Calls f(neighbour) for the geometric ground neighbours (xy 8-neighbours, |dz| <= step).
@@ -214,6 +242,9 @@ class GroundSegments {
   int headroom_cells_ = 3;
   int max_step_cells_ = 1;
   std::vector<std::uint8_t> bits_;        ///< per cell: Bits
+  /// per surface cell with measured_step_heights: 1 + the height of what it stands on above
+  /// its own bottom less one cell, in 1/OccupancyGrid::kTopSteps of a cell; 0 elsewhere
+  std::vector<std::uint8_t> height_;
   std::vector<int> label_;                ///< per cell: segment id, -1 none
   std::vector<std::uint8_t> scratch_;     ///< per cell: Scratch bits
   std::vector<std::int32_t> tracked_;     ///< cells with kTracked set

@@ -2,6 +2,7 @@
 
 #include <octomap/octomap_utils.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -83,6 +84,17 @@ OccupancyGrid::OccupancyGrid(const Eigen::AlignedBox3d& box, const OccupancyGrid
 
   log_odds_.assign(static_cast<std::size_t>(cell_count_), kUnknownLogOdds);
   scan_marks_.assign(static_cast<std::size_t>(cell_count_), 0);
+  hit_top_.assign(static_cast<std::size_t>(cell_count_), 0);
+}
+
+void OccupancyGrid::record_hit_top(std::int32_t index, int key_z, float z) {
+  const double bottom = tracer_.key_to_coord(key_z) - 0.5 * resolution();
+  const double fraction = std::clamp((z - bottom) / resolution(), 0.0, 1.0);
+  const auto q = static_cast<std::uint8_t>(
+      1 + std::min(kTopSteps - 1, static_cast<int>(std::floor(fraction * kTopSteps))));
+  if (q <= hit_top_[index]) return;
+  hit_top_[index] = q;
+  scan_marks_[index] |= kMarkTopRaised;  // the hit marks the cell touched as well
 }
 
 MapUpdate OccupancyGrid::update(const vehicle::Scan& scan) {
@@ -99,8 +111,10 @@ MapUpdate OccupancyGrid::update(const vehicle::Scan& scan) {
       if (!key) continue;
       if (contains(*key)) {
         const std::int32_t index = key_to_index(*key);
-        if (scan_marks_[index] & kMarkOccupied) continue;
+        const bool duplicate = scan_marks_[index] & kMarkOccupied;
         mark(index, kMarkOccupied);
+        record_hit_top(index, (*key)[2], scan.endpoints[i].z());
+        if (duplicate) continue;
       }
       tracer_.trace_indices(origin,
                             options_.trace_to_hit_point ? scan.endpoints[i] : tracer_.key_to_point(*key),
@@ -153,6 +167,7 @@ MapUpdate OccupancyGrid::integrate_touched() {
     if (value < clamp_min_log_) value = clamp_min_log_;
     if (value > clamp_max_log_) value = clamp_max_log_;
     log_odds_[index] = value;
+    if (scan_marks_[index] & kMarkTopRaised) result.raised_tops.push_back(index);
     scan_marks_[index] = 0;
     if (state(index) != before) {
       result.changed.push_back(index);

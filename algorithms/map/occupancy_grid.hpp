@@ -60,6 +60,9 @@ struct MapUpdate {
   std::vector<CellState> previous;  ///< previous[i]: state of changed[i] before the update
   KeyBox changed_box;
   std::int32_t updated_cells = 0;  ///< cells that received a log-odds update (changed or not)
+  /// Cells whose recorded hit top (OccupancyGrid::hit_top) rose in this update, each once,
+  /// whatever their state: a surface's height is known better than its cell's.
+  std::vector<std::int32_t> raised_tops;
 
   [[nodiscard]] bool empty() const { return changed.empty(); }
 };
@@ -173,6 +176,23 @@ class OccupancyGrid {
     return i ? state(*i) : CellState::kUnknown;
   }
   [[nodiscard]] std::int32_t known_count() const { return known_count_; }
+
+  /// The highest hit point a scan has put in this cell, m, quantized down to 1/kTopSteps of a
+  /// cell; NaN if no scan's hit fell in it (update_cells records none). A floor's voxel says
+  /// only that its top lies somewhere in the cell's 0.1 m: the ground's step test reads the
+  /// measured top instead (GroundOptions::measured_step_heights), so that a 0.15 m stair
+  /// tread below a slab is not one cell's step.
+  [[nodiscard]] double hit_top(std::int32_t index) const {
+    const std::uint8_t q = hit_top_[index];
+    if (q == 0) return std::numeric_limits<double>::quiet_NaN();
+    return key_to_coord(index_to_key(index)).z() +
+           resolution() * ((q - 1) / double(kTopSteps) - 0.5);
+  }
+  /// hit_top as stored: 0 none, else 1 + the top's height above the cell's bottom in
+  /// 1/kTopSteps of a cell (rounded down).
+  [[nodiscard]] std::uint8_t hit_top_code(std::int32_t index) const { return hit_top_[index]; }
+  /// Resolution of hit_top within a cell (1/20 of 0.1 m: 5 mm).
+  static constexpr int kTopSteps = 20;
   /// How many updates (update or update_cells) the grid has integrated: a search that caches
   /// what it read of the map keys the cache on this.
   [[nodiscard]] std::uint64_t update_count() const { return update_count_; }
@@ -181,7 +201,10 @@ class OccupancyGrid {
   static constexpr float kUnknownLogOdds = -std::numeric_limits<float>::infinity();
 
  private:
-  enum ScanMark : std::uint8_t { kMarkFree = 1, kMarkOccupied = 2 };
+  enum ScanMark : std::uint8_t { kMarkFree = 1, kMarkOccupied = 2, kMarkTopRaised = 4 };
+
+  /// Records a hit at height z in the cell (its key's z); marks the cell when its top rose.
+  void record_hit_top(std::int32_t index, int key_z, float z);
 
   void mark(std::int32_t index, std::uint8_t what) {
     if (scan_marks_[index] == 0) touched_.push_back(index);
@@ -203,6 +226,8 @@ class OccupancyGrid {
   float hit_log_, miss_log_, clamp_min_log_, clamp_max_log_, occupancy_thres_log_;
 
   std::vector<float> log_odds_;  ///< per cell; kUnknownLogOdds until first updated
+  /// per cell: 0 no hit, else 1 + the highest hit's height in the cell in 1/kTopSteps (floor)
+  std::vector<std::uint8_t> hit_top_;
   // Per-scan scratch (not map state): marks of the cells touched by the scan being
   // integrated, all zero between updates; touched_ lists them once each.
   std::vector<std::uint8_t> scan_marks_;

@@ -68,11 +68,12 @@ bool BimodalSearch::flyable(std::int32_t cell) const {
 
 std::int32_t BimodalSearch::ground_neighbour(const Eigen::Vector3i& c, int dx, int dy) const {
   const int max_step = ground_.max_step_cells();
+  const std::int32_t from = map_.cell_to_index(c);
   for (int dz = -max_step; dz <= max_step; ++dz) {
     const Eigen::Vector3i n = c + Eigen::Vector3i(dx, dy, dz);
     if (!map_.contains_cell(n)) continue;
     const std::int32_t ni = map_.cell_to_index(n);
-    if (drivable(ni)) return ni;
+    if (drivable(ni) && ground_.step_ok(from, ni)) return ni;
   }
   return -1;
 }

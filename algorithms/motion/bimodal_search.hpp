@@ -68,7 +68,7 @@ class BimodalSearch {
   /// column up to it is flyable from there; -1 otherwise.
   [[nodiscard]] std::int32_t takeoff_cell(std::int32_t ground) const;
   /// The lowest drivable cell of the column at xy offset (dx, dy) from cell `c` within the
-  /// wheel's step limit; -1 if none.
+  /// wheel's step limit (GroundSegments::step_ok); -1 if none.
   [[nodiscard]] std::int32_t ground_neighbour(const Eigen::Vector3i& c, int dx, int dy) const;
   /// The rolling moves from ground cell `c`: `visit(next_cell, dx, dy)` for each xy neighbour's
   /// ground_neighbour, a diagonal only when both cells it passes between are drivable too (no

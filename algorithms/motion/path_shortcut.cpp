@@ -21,12 +21,14 @@ Eigen::Vector3d PathShortcut::position(const PathPoint& p) const {
   return {c.x(), c.y(), ground_.surface_height(p.cell) + params_.rest_height_m()};
 }
 
-int PathShortcut::height_near(int x, int y, int z) const {
+int PathShortcut::height_near(int x, int y, int z, std::int32_t from) const {
   const int max_step = ground_.max_step_cells();
   for (int dz = 0; dz <= max_step; ++dz)
     for (const int sign : {-1, 1}) {
       const Eigen::Vector3i c(x, y, z + sign * dz);
-      if (map_.contains_cell(c) && search_.drivable(map_.cell_to_index(c))) return c.z();
+      if (!map_.contains_cell(c)) continue;
+      const std::int32_t i = map_.cell_to_index(c);
+      if (search_.drivable(i) && (from < 0 || ground_.step_ok(from, i))) return c.z();
     }
   return -1;
 }
@@ -41,15 +43,16 @@ int PathShortcut::walk_ground(const Eigen::Vector3i& ca, int bx, int by) const {
   int x = ca.x(), y = ca.y(), z = ca.z();
   for (long ix = 0, iy = 0; ix < nx || iy < ny;) {
     const long decision = (2 * ix + 1) * ny - (2 * iy + 1) * nx;
+    const std::int32_t from = map_.cell_to_index({x, y, z});
     if (decision == 0) {
-      if (height_near(x + sx, y, z) < 0 || height_near(x, y + sy, z) < 0) return -1;
+      if (height_near(x + sx, y, z, from) < 0 || height_near(x, y + sy, z, from) < 0) return -1;
       x += sx, y += sy, ++ix, ++iy;
     } else if (decision < 0) {
       x += sx, ++ix;
     } else {
       y += sy, ++iy;
     }
-    z = height_near(x, y, z);
+    z = height_near(x, y, z, from);
     if (z < 0) return -1;
   }
   return z;
@@ -68,7 +71,7 @@ bool PathShortcut::ground_curve_ok(const std::vector<Eigen::Vector3d>& body_poin
   const auto first = map_.coord_to_index(body_points.front() - Eigen::Vector3d(0, 0, below));
   if (!first) return false;
   Eigen::Vector3i c = map_.index_to_cell(*first);
-  c.z() = height_near(c.x(), c.y(), c.z());
+  c.z() = height_near(c.x(), c.y(), c.z(), -1);
   if (c.z() < 0) return false;
   for (const Eigen::Vector3d& p : body_points) {
     const auto i = map_.coord_to_index(p - Eigen::Vector3d(0, 0, below));
@@ -82,7 +85,7 @@ bool PathShortcut::ground_curve_ok(const std::vector<Eigen::Vector3d>& body_poin
     // A cell of margin on each side: the tracker lags a little where the curvature starts
     // (no clothoid), and the inflation leaves no margin of its own (a door's 2 drivable cells).
     for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
-      if (height_near(c.x() + dx, c.y() + dy, z) < 0) return false;
+      if (height_near(c.x() + dx, c.y() + dy, z, map_.cell_to_index(c)) < 0) return false;
   }
   return true;
 }

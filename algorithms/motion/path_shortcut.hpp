@@ -40,9 +40,10 @@ class PathShortcut {
   [[nodiscard]] bool air_line_ok(std::int32_t a, std::int32_t b) const;
 
  private:
-  /// The height (cell z) of the drivable cell of column (x, y) nearest z within a wheel step;
-  /// -1 if none.
-  [[nodiscard]] int height_near(int x, int y, int z) const;
+  /// The height (cell z) of the drivable cell of column (x, y) nearest z within a wheel step
+  /// of cell `from` (GroundSegments::step_ok; -1: no step test, the column's own cell); -1 if
+  /// none.
+  [[nodiscard]] int height_near(int x, int y, int z, std::int32_t from) const;
   /// Walks the columns from cell `a` to column (bx, by) on drivable cells within a wheel step of
   /// each other; the height reached there, or -1 where the walk is blocked.
   [[nodiscard]] int walk_ground(const Eigen::Vector3i& a, int bx, int by) const;

@@ -269,7 +269,12 @@ VoxelPath VoxelAstar::terrestrial(const Eigen::Vector3d& a, const Eigen::Vector3
     return path;
   }
   const OccupancyGrid& grid = views_.grid();
-  const auto passable = [this](std::int32_t i) { return views_.traversable(i); };
+  // Within the ends' segment: with measured step heights, two segments may touch across a
+  // step too high to roll (with whole cells, neighbouring ground cells share a segment).
+  const int segment = ground.segment_id(*start);
+  const auto passable = [this, &ground, segment](std::int32_t i) {
+    return views_.traversable(i) && ground.segment_id(i) == segment;
+  };
   const CellBox box = search_box(grid.index_to_coord(*start), grid.index_to_coord(*goal));
   path = ground.max_step_cells() <= 1
              ? search(*start, *goal, box, terrestrial_steps_, passable, octile_3d)

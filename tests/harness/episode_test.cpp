@@ -320,6 +320,25 @@ TEST(EpisodeTest, AReturnThatKnowsNoWayHomeLooksWhereItsKnownFloorEnds) {
   expect_energy_identity(sought.summary);
 }
 
+// parking_garage scene seed 4, nbv E150: the way home passes the stairwell, whose top tread
+// lies 0.12-0.19 m below the slab, one cell's step in the 0.1 m map. By whole cells the robot
+// rolls onto it, cannot climb out with its 0.1 m wheels and runs dry; by the measured hit
+// points the tread is a step too high and the way home keeps to the slab.
+TEST(EpisodeTest, AWayHomePastAStairwellDoesNotRollOntoItsTopTread) {
+  auto with = [](bool measured) {
+    return run_builtin_with("parking_garage", "nbv", 150, 300, "stack.ground.measured_step_heights",
+                            measured, /*scene_seed=*/4);
+  };
+  const EpisodeResult measured = with(true), cells = with(false);
+  ASSERT_EQ(measured.summary.status, "ok") << measured.summary.error;
+  ASSERT_EQ(cells.summary.status, "ok") << cells.summary.error;
+  EXPECT_FALSE(cells.summary.returned_home) << "the case the measured steps are for";
+  EXPECT_TRUE(measured.summary.returned_home);
+  EXPECT_GE(measured.summary.energy_remaining, 0.0);
+  EXPECT_GE(measured.summary.time_remaining, 0.0);
+  expect_energy_identity(measured.summary);
+}
+
 // The bimodal planner crosses it by flying, and explores both halves.
 TEST(EpisodeTest, BmMctsFliesOverThePartitionAndExploresBothHalves) {
   const EpisodeResult e = run("small_partition.toml", "bm-mcts", 900, 900);
