@@ -102,6 +102,12 @@ struct ReturnPolicy {
   /// this many seconds (and seconds of P_A in energy). Chosen.
   double margin_factor = 1.1;
   double margin_s = 1.0;
+  /// The planned way home's time also keeps what the return check's shortest interval can
+  /// cost, 2 x min_budget_check_s, on top of margin_s (which then covers tracking alone): a
+  /// slack under it may be gone before the next check (two_story_house scene seed 5, ugv-only
+  /// E400/T300: slack 0.09 s at one check, -1.42 s at the next, home 0.8 s after T). Time
+  /// only: energy's margin_s in seconds of P_A already exceeds a rolling robot's loss. Chosen.
+  bool check_interval_allowance = true;
   /// Ways home planned at most this often before the vehicle holds where it is (chosen).
   int max_home_attempts = 20;
   /// When the planner returns for the budget (its conservative way home, Supp. 4 ii, no longer
@@ -146,6 +152,8 @@ struct ReturnPolicy {
     v("min_budget_check_s", min_budget_check_s, "chosen: the return check's shortest interval");
     v("margin_factor", margin_factor, "chosen: tracking margin on a planned way home");
     v("margin_s", margin_s, "chosen: tracking margin on a planned way home, s");
+    v("check_interval_allowance", check_interval_allowance,
+      "chosen: a planned way home's time also keeps 2 x min_budget_check_s");
     v("max_home_attempts", max_home_attempts, "chosen");
     v("plan_before_return", plan_before_return,
       "chosen (issue 12): plan the real way home before a budget return");

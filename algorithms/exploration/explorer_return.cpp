@@ -203,7 +203,8 @@ bool Explorer::unforeseen_flight_unaffordable(const RobotState& robot,
 
 Cost Explorer::with_tracking_margin(double time_s, double energy, double extra_s) const {
   const auto& r = options_.ret;
-  return {.time_s = r.margin_factor * time_s + r.margin_s + extra_s,
+  const double allowance_s = r.check_interval_allowance ? 2.0 * r.min_budget_check_s : 0.0;
+  return {.time_s = r.margin_factor * time_s + r.margin_s + extra_s + allowance_s,
           .energy = r.margin_factor * energy + (r.margin_s + extra_s) * vehicle_.power_aerial};
 }
 

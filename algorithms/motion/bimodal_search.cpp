@@ -241,6 +241,23 @@ SearchResult BimodalSearch::search(PathPoint start, PathPoint goal, bool aerial_
         const std::int32_t ni = map_.cell_to_index(n);
         if (flyable(ni)) relax(e.id, e.g, ni, Modality::kAerial, mv.cost);
       }
+      if (!aerial_target && descend_only && e.id == start_id) {
+        // Below the take-off height already (a landing interrupted by a new decision), such a
+        // vehicle could reach no landing, as it may not climb back: it lands from where it is,
+        // straight down onto the first drivable cell within the take-off height, every cell
+        // between free (single_path_elevated scene seed 4, ugv-only, hovered at 0.47 m until
+        // its energy was gone, 2026-12-25).
+        for (int k = 1; k < takeoff_cells_; ++k) {
+          const Eigen::Vector3i g = c - Eigen::Vector3i(0, 0, k);
+          if (!map_.contains_cell(g)) break;
+          const std::int32_t gi = map_.cell_to_index(g);
+          if (drivable(gi)) {
+            relax(e.id, e.g, gi, Modality::kTerrestrial, landing_cost);
+            break;
+          }
+          if (map_.state(gi) != CellState::kFree) break;
+        }
+      }
       if (!aerial_target) {
         // Landing: straight down onto a drivable ground cell whose take-off cell is this one.
         const Eigen::Vector3i g = c - Eigen::Vector3i(0, 0, takeoff_cells_);

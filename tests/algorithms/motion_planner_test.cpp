@@ -322,6 +322,29 @@ TEST(MotionAerialTest, ATerrestrialOnlyVehicleInTheAirComesDownLandsAndRolls) {
   EXPECT_FALSE(wall->planner(o).plan(wall->flying(start), wall->ground_goal({30, 5, 1})).ok());
 }
 
+// Below the take-off height (a landing cut short by a new decision) it may not climb back to
+// where landings start: it lands from where it is.
+TEST(MotionAerialTest, ATerrestrialOnlyVehicleBelowTheTakeOffHeightLandsFromWhereItIs) {
+  MotionPlannerOptions o;
+  o.modalities = algorithms::ModalitySet::kTerrestrialOnly;
+  const auto door = partition_world(Wall::kWithDoor);
+  const Eigen::Vector3d start(1.05, 0.55, 0.45);  // over cell (10, 5), under the take-off cell
+  const auto plan = door->planner(o).plan(door->flying(start), door->ground_goal({30, 5, 1}));
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  // Its first piece is the landing, straight down from the start's cell; nothing flies after.
+  const auto* pw = dynamic_cast<const algorithms::PiecewiseTrajectory*>(plan.trajectory.get());
+  ASSERT_NE(pw, nullptr);
+  const auto& landing = pw->pieces().front();
+  EXPECT_EQ(landing.modality, Modality::kTerrestrial);
+  EXPECT_LT((landing.p0 - start).head<2>().norm(), 0.1);
+  EXPECT_LT((landing.p1 - landing.p0).head<2>().norm(), 1e-9);
+  EXPECT_LT(landing.p1.z(), landing.p0.z());
+  for (const auto& piece : pw->pieces()) EXPECT_EQ(piece.modality, Modality::kTerrestrial);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kAerial);
+  EXPECT_TRUE(stays_safe(x, *door, kMargin));
+  expect_ends_at(x, door->rest_on({30, 5, 1}), 0.0, Modality::kTerrestrial);
+}
+
 TEST(MotionHoldTest, TransitionsHoldStillForTheControllersTakeOffAndLanding) {
   const auto w = partition_world();
   const MotionPlannerOptions o;

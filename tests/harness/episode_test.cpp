@@ -177,8 +177,14 @@ TEST(EpisodeTest, ShortTimeWithAmpleEnergyEndsHomeWithinTheTimeBudget) {
 
 // The conservative estimate of the way home (x1.25, a take-off and landing per flight) calls
 // the return early; planned for real first (return.plan_before_return), the way home lets the
-// robot explore on and still come back within the budget: more of T used, home, within T.
+// robot explore on and still come back within the budget: it returns later, home, within T.
+// (Its time used in all may be less: the real way home from where it ends can be shorter.)
 TEST(EpisodeTest, PlanningTheWayHomeBeforeABudgetReturnUsesMoreOfTheBudgetAndStillEndsHome) {
+  const auto return_time = [](const EpisodeResult& e) {
+    for (const auto& d : e.decisions)
+      if (d.kind == algorithms::DecisionKind::kReturnHome) return d.t;
+    return e.summary.time_used;
+  };
   auto with = [](bool plan) {
     return run_builtin_with("two_story_house", "bm-mcts", 2000, 60, "return.plan_before_return",
                             plan);
@@ -188,7 +194,7 @@ TEST(EpisodeTest, PlanningTheWayHomeBeforeABudgetReturnUsesMoreOfTheBudgetAndSti
   EXPECT_EQ(planned.summary.exit_reason, "budget_return");
   EXPECT_TRUE(planned.summary.returned_home);
   EXPECT_TRUE(estimated.summary.returned_home);
-  EXPECT_GT(planned.summary.time_used, estimated.summary.time_used);
+  EXPECT_GT(return_time(planned), return_time(estimated));
   EXPECT_LE(planned.summary.time_used, 60.0);
   expect_energy_identity(planned.summary);
 }
