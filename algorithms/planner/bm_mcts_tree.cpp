@@ -266,6 +266,8 @@ void BmMctsTree::simulate(int node) {
   n.leaf_count = 1;
   n.leaf_kappa_energy_sum = n.kappa_energy;
   n.leaf_kappa_time_sum = n.kappa_time;
+  n.energy_mean = n.leaf_energy_sum = n.energy_after_return;
+  n.time_mean_s = n.leaf_time_sum_s = n.time_after_return_s;
 }
 
 // Backpropagation, Alg. 2: n += 1, n_IG += gamma, IG += gamma IG(child), kappas = mean over
@@ -285,6 +287,11 @@ void BmMctsTree::backpropagate(int parent, int leaf) {
       nodes_[leaf].kappa_energy - (parent_was_leaf ? p.leaf_kappa_energy_sum : 0.0);
   const double time_delta =
       nodes_[leaf].kappa_time - (parent_was_leaf ? p.leaf_kappa_time_sum : 0.0);
+  const double remainder_e_delta =
+      nodes_[leaf].energy_after_return - (parent_was_leaf ? p.leaf_energy_sum : 0.0);
+  const double remainder_t_delta =
+      nodes_[leaf].time_after_return_s - (parent_was_leaf ? p.leaf_time_sum_s : 0.0);
+  const bool of_mean = options_.terminal_cost_of_mean_remainder;
   int child = leaf;
   for (int v = parent; v >= 0; v = nodes_[v].parent) {
     TreeNode& n = nodes_[v];
@@ -298,15 +305,27 @@ void BmMctsTree::backpropagate(int parent, int leaf) {
       n.leaf_kappa_time_sum += time_delta;
       n.kappa_energy = n.leaf_kappa_energy_sum / static_cast<double>(n.leaf_count);
       n.kappa_time = n.leaf_kappa_time_sum / static_cast<double>(n.leaf_count);
+      n.leaf_energy_sum += remainder_e_delta;
+      n.leaf_time_sum_s += remainder_t_delta;
+      n.energy_mean = n.leaf_energy_sum / static_cast<double>(n.leaf_count);
+      n.time_mean_s = n.leaf_time_sum_s / static_cast<double>(n.leaf_count);
     } else {
-      double ke = 0.0;
-      double kt = 0.0;
+      double ke = 0.0, kt = 0.0, re = 0.0, rt = 0.0;
       for (int c : n.children) {
         ke += nodes_[c].kappa_energy;
         kt += nodes_[c].kappa_time;
+        re += nodes_[c].energy_mean;
+        rt += nodes_[c].time_mean_s;
       }
-      n.kappa_energy = ke / static_cast<double>(n.children.size());
-      n.kappa_time = kt / static_cast<double>(n.children.size());
+      const auto k = static_cast<double>(n.children.size());
+      n.kappa_energy = ke / k;
+      n.kappa_time = kt / k;
+      n.energy_mean = re / k;
+      n.time_mean_s = rt / k;
+    }
+    if (of_mean && v > 0) {  // the root's R_t is never read
+      n.kappa_energy = ctx_.kappa_energy(n.energy_mean);
+      n.kappa_time = ctx_.kappa_time(n.time_mean_s);
     }
     leaf_share *= gamma;
     child = v;

@@ -91,6 +91,15 @@ struct BmMctsOptions {
   /// rooted at v": every current leaf weighs the same, so a child that UCB visits often (and
   /// whose subtree has more leaves) counts for more than one expanded once at random.
   bool terminal_cost_over_leaves = false;
+  /// R_t(v) as the kappas of the average remainders, kappa_E(mean E_r) + kappa_T(mean T_r),
+  /// instead of the average of the kappas (false: the paper's "average terminal energy and time
+  /// cost"). Where every tour is unaffordable (E_r < 0, most decisions near the end) kappa_E is
+  /// exponential and the mean of kappas follows the worst leaf: a child whose subtree drew one
+  /// expensive grandchild at random (a hop by air) scores worse than a child expanded once,
+  /// whatever their own remainders (large house case 1, seed 4: a terrestrial child with E_r
+  /// -88 scored kappa_E 101 against an aerial one's 47 at E_r -124). Averaged by the same rule
+  /// (children or leaves). Experiment (issue 12).
+  bool terminal_cost_of_mean_remainder = false;
 
   /// Throws std::invalid_argument naming a value out of range.
   void validate() const;
@@ -109,6 +118,8 @@ struct BmMctsOptions {
     v("prune_time", prune_time, "Supp. 4 (i): the prune of eq. (9) also on time, T_R - T(G_i, p_H) < 0");
     v("terrestrial_subtrees_when_energy_binds", terrestrial_subtrees_when_energy_binds,
       "chosen (issue 12): while E_R < P_A T_R, a terrestrial node's children are terrestrial");
+    v("terminal_cost_of_mean_remainder", terminal_cost_of_mean_remainder,
+      "experiment (issue 12): R_t as the kappas of the average E_r, T_r, not the average kappas");
     v("terminal_cost_over_leaves", terminal_cost_over_leaves,
       "R_t (eq. 5b) averaged over the subtree's leaves (Sec. V-A's text) instead of over the children (Alg. 2)");
   }
@@ -137,6 +148,12 @@ struct TreeNode {
   int leaf_count = 0;
   double leaf_kappa_energy_sum = 0.0;
   double leaf_kappa_time_sum = 0.0;
+  /// With terminal_cost_of_mean_remainder: E_r, T_r averaged as the kappas are (leaf: its own),
+  /// and the subtree's leaves' sums of them.
+  double energy_mean = 0.0;
+  double time_mean_s = 0.0;
+  double leaf_energy_sum = 0.0;
+  double leaf_time_sum_s = 0.0;
 
   [[nodiscard]] double process_gain() const { return ig / n_ig; }  ///< R_p (eq. 5a)
   [[nodiscard]] double terminal_cost() const { return kappa_energy + kappa_time; }  ///< R_t

@@ -20,6 +20,16 @@ using test::aerial;
 using test::ground;
 using test::group;
 
+// Five groups, each with an aerial and a rolled viewpoint, spread so that partial searches
+// grow irregular trees.
+std::vector<ViewpointGroup> five_groups() {
+  std::vector<ViewpointGroup> groups;
+  for (int i = 0; i < 5; ++i)
+    groups.push_back(group(i + 1, {aerial(2.0 * i - 4, 2.0, 1.0, 30.0 + 7 * i)},
+                           {ground(4.0 - 2.0 * i, -1.5, 25.0 + 3 * i)}));
+  return groups;
+}
+
 TEST(BmMctsTest, LeafBookkeepingFollowsAlgorithm2) {
   // One group with one viewpoint: the root's only child is a leaf with n = 1, n_IG = 1,
   // IG = its IG; the root received n += 1, n_IG += gamma, IG += gamma IG.
@@ -54,10 +64,7 @@ TEST(BmMctsTest, TerminalCostIsTheMeanOverTheChildrenOrOverTheSubtreesLeaves) {
   // Alg. 2's R_t(v) is the mean of v's children's kappas; Sec. V-A's text averages over every
   // leaf of v's subtree. Both checked by brute force on irregular trees (partial searches over
   // five groups, aerial and rolled, so subtrees differ in shape), at every inner node.
-  std::vector<ViewpointGroup> groups;
-  for (int i = 0; i < 5; ++i)
-    groups.push_back(group(i + 1, {aerial(2.0 * i - 4, 2.0, 1.0, 30.0 + 7 * i)},
-                           {ground(4.0 - 2.0 * i, -1.5, 25.0 + 3 * i)}));
+  const std::vector<ViewpointGroup> groups = five_groups();
   const EuclideanPathEstimator paths;
   const Budget budget{150, 200};  // tight: the kappas differ a lot between branches
   const ExplorationState state = test::state_of(groups, paths, ViewPose{}, budget);
@@ -120,6 +127,74 @@ TEST(BmMctsTest, TerminalCostIsTheMeanOverTheChildrenOrOverTheSubtreesLeaves) {
   a.search(60);
   b.search(60);
   EXPECT_GT(std::fabs(a.node(0).kappa_energy - b.node(0).kappa_energy), 1e-6);
+}
+
+// BmMctsOptions::terminal_cost_of_mean_remainder: R_t(v) = kappa_E(mean E_r) + kappa_T(mean T_r),
+// the remainders averaged by the same rule (children or leaves), checked by brute force at
+// every node below the root; and it differs from the mean of the kappas.
+TEST(BmMctsTest, TerminalCostOfTheMeanRemainderIsTheKappaOfTheAveragedRemainders) {
+  const std::vector<ViewpointGroup> groups = five_groups();
+  const EuclideanPathEstimator paths;
+  const Budget budget{150, 200};
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, budget);
+  const DecisionContext ctx(state, budget, PlannerCommonOptions{}, ModalitySet::kBimodal,
+                            ReturnModel::kRecorded);
+  for (const bool over_leaves : {false, true}) {
+    BmMctsOptions o;
+    o.terminal_cost_over_leaves = over_leaves;
+    o.terminal_cost_of_mean_remainder = true;
+    std::mt19937_64 rng(11);
+    BmMctsTree tree(ctx, o, rng);
+    tree.search(60);
+    // (sum of E_r, sum of T_r, count) over v's leaves, or v's mean over its children.
+    std::function<std::pair<double, double>(int)> mean = [&](int v) -> std::pair<double, double> {
+      const TreeNode& n = tree.node(v);
+      if (n.children.empty()) return {n.energy_after_return, n.time_after_return_s};
+      double e = 0.0, t = 0.0;
+      int count = 0;
+      std::function<void(int)> leaves = [&](int u) {
+        if (tree.node(u).children.empty()) {
+          e += tree.node(u).energy_after_return;
+          t += tree.node(u).time_after_return_s;
+          ++count;
+          return;
+        }
+        for (int c : tree.node(u).children) leaves(c);
+      };
+      if (over_leaves) {
+        leaves(v);
+      } else {
+        for (int c : n.children) {
+          const auto [ce, ct] = mean(c);
+          e += ce;
+          t += ct;
+          ++count;
+        }
+      }
+      return {e / count, t / count};
+    };
+    int inner = 0;
+    for (int v = 1; v < tree.size(); ++v) {
+      const auto [e, t] = mean(v);
+      inner += !tree.node(v).children.empty();
+      EXPECT_NEAR(tree.node(v).kappa_energy, ctx.kappa_energy(e),
+                  1e-9 * std::max(1.0, ctx.kappa_energy(e)))
+          << "node " << v << " over_leaves " << over_leaves;
+      EXPECT_NEAR(tree.node(v).kappa_time, ctx.kappa_time(t), 1e-9 * std::max(1.0, ctx.kappa_time(t)));
+    }
+    EXPECT_GT(inner, 0);
+    // Against the average of the kappas (the default): some child of the root differs.
+    BmMctsOptions plain;
+    plain.terminal_cost_over_leaves = over_leaves;
+    std::mt19937_64 r2(11);
+    BmMctsTree base(ctx, plain, r2);
+    base.search(60);
+    double largest = 0.0;
+    for (int v = 1; v < std::min(tree.size(), base.size()); ++v)
+      if (!tree.node(v).children.empty())
+        largest = std::max(largest, std::fabs(tree.node(v).kappa_energy - base.node(v).kappa_energy));
+    EXPECT_GT(largest, 1e-6);
+  }
 }
 
 TEST(BmMctsTest, BackpropagationRulesByHand) {
