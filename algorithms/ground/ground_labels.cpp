@@ -25,7 +25,7 @@ void GroundSegments::for_each_neighbour(std::int32_t index, F&& f) const {
         const Eigen::Vector3i n(c.x() + dx, c.y() + dy, c.z() + dz);
         if (!grid_.contains_cell(n)) continue;
         const std::int32_t ni = grid_.cell_to_index(n);
-        if (within_step(index, ni)) f(ni);
+        if (step_ok(index, ni)) f(ni);
       }
 }
 
@@ -226,7 +226,7 @@ void GroundSegments::reconnect(
           const std::int32_t n = grid_.cell_to_index(nc);
           if (!(bits_[n] & kConsistent) || label_[n] < 0) continue;
           const bool before = within_step(cell, was, n, old_height(n));
-          const bool now = within_step(cell, n);
+          const bool now = step_ok(cell, n);
           if (before && !now) split.push_back(label_[cell]);
           if (!before && now) gained.emplace_back(cell, n);
         }

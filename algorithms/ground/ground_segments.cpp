@@ -138,7 +138,7 @@ bool GroundSegments::compute_consistent(std::int32_t index) const {
         const Eigen::Vector3i n(c.x() + dx, c.y() + dy, c.z() + dz);
         if (!grid_.contains_cell(n)) continue;
         const std::int32_t ni = grid_.cell_to_index(n);
-        if ((bits_[ni] & kSurface) && within_step(index, ni)) {
+        if ((bits_[ni] & kSurface) && step_ok(index, ni)) {
           ++similar;
           break;  // one per column of the window
         }
@@ -150,7 +150,7 @@ bool GroundSegments::compute_consistent(std::int32_t index) const {
 bool GroundSegments::ground_connected(std::int32_t a, std::int32_t b) const {
   const Eigen::Vector3i d = grid_.index_to_cell(a) - grid_.index_to_cell(b);
   return std::abs(d.x()) <= 1 && std::abs(d.y()) <= 1 && (d.x() != 0 || d.y() != 0) &&
-         std::abs(d.z()) <= max_step_cells_ && within_step(a, b);
+         std::abs(d.z()) <= max_step_cells_ && step_ok(a, b);
 }
 
 GroundUpdate GroundSegments::update(const MapUpdate& map_update) {

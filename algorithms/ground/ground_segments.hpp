@@ -181,7 +181,9 @@ class GroundSegments {
 
   /// Whether the step between two surface cells is within max_step_m: always with whole cells
   /// (callers pair cells at most max_step_cells() apart), by their measured heights otherwise.
-  [[nodiscard]] bool step_ok(std::int32_t a, std::int32_t b) const { return within_step(a, b); }
+  [[nodiscard]] bool step_ok(std::int32_t a, std::int32_t b) const {
+    return !options_.measured_step_heights || within_step(a, height_[a], b, height_[b]);
+  }
   /// Whether two ground cells are ground-connected neighbours (file comment).
   [[nodiscard]] bool ground_connected(std::int32_t a, std::int32_t b) const;
   [[nodiscard]] int headroom_cells() const { return headroom_cells_; }
@@ -209,9 +211,7 @@ class GroundSegments {
   /// the step (true with whole cells: the callers only pair cells within max_step_cells).
   [[nodiscard]] bool within_step(std::int32_t a, std::uint8_t qa, std::int32_t b,
                                  std::uint8_t qb) const;
-  [[nodiscard]] bool within_step(std::int32_t a, std::int32_t b) const {
-    return !options_.measured_step_heights || within_step(a, height_[a], b, height_[b]);
-  }
+
   /// Regrows the segments whose cells lost a ground connection because their heights changed
   /// and merges those that gained one (the update's step 4).
   void reconnect(const std::vector<std::pair<std::int32_t, std::uint8_t>>& height_changed,
