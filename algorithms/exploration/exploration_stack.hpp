@@ -26,9 +26,9 @@ namespace tabv::algorithms {
 struct ExplorationStackOptions {
   OccupancyGridOptions map{.trace_to_hit_point = true};  ///< see OccupancyGridOptions
   FrontierOptions frontier;
-  /// Whole-cell step heights (GroundOptions::measured_step_heights off: README "Chosen
-  /// parameters" says why it is not the default yet).
-  GroundOptions ground;
+  /// Step heights from the hit points (GroundOptions::measured_step_heights; README "Chosen
+  /// parameters"): a 0.15 m stair tread below a slab is no one-cell step.
+  GroundOptions ground{.measured_step_heights = true};
   InflationOptions inflation;
   ViewpointOptions viewpoints;
   TopoGraphOptions topo;

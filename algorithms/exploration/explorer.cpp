@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <tuple>
 
@@ -180,6 +181,25 @@ TrajectorySample Explorer::setpoint(double t) {
   return sp;
 }
 
+bool Explorer::tracking_diverged(const TrajectorySample& sp, const RobotState& robot) const {
+  const ReplanOptions& o = options_.replan;
+  if (sp.modality == robot.modality) return (sp.position - robot.body_position).norm() > o.divergence_m;
+  // A landing under way, or one the plan expects done (sp on the wheels, the body in the air).
+  if (!o.landing_divergence || sp.modality != Modality::kTerrestrial) return false;
+  // Only the height: a landing lags its plan (the drive after it runs ahead in xy; the real
+  // descent slows near the ground), but a body below the surface is under something. The
+  // landing setpoint descends to the body's rest height over landing_time_s: the surface's
+  // rest height is the lower of the setpoint now and one landing time later. The plan's
+  // surface is a cell's face, up to one cell above the real one (a floor on a cell boundary
+  // whose hits fill the cell above it: uav-only on office_partition scene seed 2 rested 0.1 m
+  // below its planned landing at home, and a check without that cell held it hovering there
+  // until it ran dry): below by more than the wheel radius and one cell.
+  const double later = robot.t - trajectory_t0_ + vehicle_.landing_time_s;
+  const double rest_z = std::min(sp.position.z(), trajectory_->sample(later).position.z());
+  return robot.body_position.z() <
+         rest_z - vehicle_.wheel_radius_m - stack_->map().resolution();
+}
+
 std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
   std::vector<DecisionRecord> out;
   const double t = robot.t;
@@ -193,8 +213,7 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
       trajectory_ && !finished ? std::optional(trajectory_->sample(t - trajectory_t0_))
                                : std::nullopt;
   // Tracking diverged (a collision, a gust of the controller): replan from the real state.
-  const bool diverged = sp && sp->modality == robot.modality &&
-                        (sp->position - robot.body_position).norm() > options_.replan.divergence_m;
+  const bool diverged = sp && tracking_diverged(*sp, robot);
   if (diverged) ++divergences_;
   const double since = t - last_decision_t_;
 
@@ -319,8 +338,11 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
   const OccupancyGrid& grid = stack_->map();
   const double res = grid.resolution();
   const double unknown_volume_m3 = double(grid.cell_count() - grid.known_count()) * res * res * res;
+  // The viewpoints this decision may not choose: the blacklist, and the goals it has ruled
+  // out on the way (a flight declined for the budget is out of reach for this decision only).
+  std::set<ViewpointKey> excluded = blacklist_;
   for (int attempt = 0; attempt < options_.replan.max_motion_failures; ++attempt) {
-    const auto groups = without_blacklisted(stack_->groups(), blacklist_);
+    const auto groups = without_blacklisted(stack_->groups(), excluded);
     ExplorationState state;
     state.groups = groups;
     state.robot = {robot.sensor_position, robot.yaw};
@@ -427,9 +449,10 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     r.motion_ms += ms_since(t1);
     // The slack home is the real way home's where it was planned (near the end it always is:
     // the reserve is under exact_home_window_s), else the estimate's.
+    const bool unforeseen = !keep_reserve && goal.travel_modality == Modality::kTerrestrial;
+    const bool checked = unforeseen || options_.ret.check_foreseen_flight;
     const bool flight_unaffordable =
-        options_.ret.reserve_unforeseen_flight && plan.ok() && !keep_reserve && reserve_s > 0.0 &&
-        goal.travel_modality == Modality::kTerrestrial &&
+        options_.ret.reserve_unforeseen_flight && plan.ok() && reserve_s > 0.0 && checked &&
         unforeseen_flight_unaffordable(
             robot, *plan.trajectory, reserve_s,
             planned && *planned ? **planned : std::pair<double, double>{slack_s, slack_e});
@@ -446,7 +469,13 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     // Only the goal's own failures rule the goal out; a start the planner cannot leave (e.g.
     // still unmapped ground under the wheels) is retried after the interval.
     if (plan.status == MotionStatus::kStartBlocked) break;
-    blacklist_.insert(viewpoint_key(goal.cluster_id, goal.strategy, goal.viewpoint));
+    const ViewpointKey key = viewpoint_key(goal.cluster_id, goal.strategy, goal.viewpoint);
+    excluded.insert(key);
+    // A flight the decision chose whose way home does not fit now may fit from nearer by, and
+    // is not the goal's failure: it is left out of this decision only (with the return rule
+    // still to bring a budget-blind planner home). An unforeseen flight and the motion
+    // planner's failures rule the goal out for good.
+    if (!flight_unaffordable || unforeseen) blacklist_.insert(key);
   }
   hold_at(robot);  // every try failed: hold still and let the map grow
   current_goal_.reset();

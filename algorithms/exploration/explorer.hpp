@@ -195,6 +195,9 @@ class Explorer {
   [[nodiscard]] MotionStart motion_start(const RobotState& robot) const;
   void follow(std::unique_ptr<BimodalTrajectory> trajectory, double t);
   void hold_at(const RobotState& robot);
+  /// Whether the body is off its trajectory's setpoint `sp` by enough to replan from where it
+  /// is (ReplanOptions::divergence_m, landing_divergence).
+  [[nodiscard]] bool tracking_diverged(const TrajectorySample& sp, const RobotState& robot) const;
 
   ExplorerOptions options_;
   vehicle::VehicleParams vehicle_;

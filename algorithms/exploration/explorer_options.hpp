@@ -42,6 +42,16 @@ struct ReplanOptions {
   /// (chosen: a metre, far beyond the controllers' tracking error of a few cm,
   /// tests/vehicle/controller_test.cpp).
   double divergence_m = 1.0;
+  /// A landing diverges too (chosen, issue 12): while the plan has the vehicle on its wheels
+  /// and it is still in the air, the body below the surface it is to land on (by more than the
+  /// wheel radius, the body's half height, and one map cell, the surface's quantization; not
+  /// the xy distance: the drive after a landing runs ahead of a descent that slows near the
+  /// ground). The
+  /// controller lands straight down wherever it is: a landing begun under a slab's edge
+  /// (parking_garage scene seed 2, bm-mcts E300/T600 seed 1, its way home struck the slab's
+  /// underside) came down on the floor below and ran dry there. Off: only a setpoint in the
+  /// vehicle's own modality is compared.
+  bool landing_divergence = true;
   /// Goals the motion planner could not reach, tried per decision before holding still and
   /// waiting for the map (chosen). A failed goal's viewpoint is never chosen again.
   int max_motion_failures = 4;
@@ -61,6 +71,8 @@ struct ReplanOptions {
     v("interval_s", interval_s, "Supp. 4 iii (interval not given; chosen 3 s)");
     v("retry_interval_s", retry_interval_s, "chosen: retry after a decision without trajectory");
     v("divergence_m", divergence_m, "chosen: replan when tracking diverges (issue 5)");
+    v("landing_divergence", landing_divergence,
+      "chosen (issue 12): a landing below its surface is a divergence");
     v("max_motion_failures", max_motion_failures, "chosen: unreachable goals tried per decision");
     v("drop_reached_goals", drop_reached_goals, "chosen (issue 12): a goal reached is never offered again");
     v("reached_goal_m", reached_goal_m, "chosen: a goal this close when its trajectory ends is reached, m");
@@ -130,6 +142,14 @@ struct ReturnPolicy {
   /// to, and the slack home can drop by both transitions at once (one_way E300/T300 at 400
   /// iterations, seed 3: dry 0.5 energy short of home).
   bool reserve_unforeseen_flight = true;
+  /// The same check for a goal the decision flies to, from the ground or in the air (chosen,
+  /// issue 12): the transition reserve covers the take-off and landing, not the estimate of the
+  /// way home from the goal, and a real way home from the air can cost more than the estimate
+  /// (it flies on to where it can land). single_path_elevated scene seed 2, bm-mcts E300/T400
+  /// seed 2 (with stack.ground.measured_step_heights): 1 m from an aerial goal, its real way
+  /// home was 79 energy from the ground and 105 once it had taken off, 101 left: it ran dry 1 m
+  /// from home. false: only goals the decision rolls to are checked.
+  bool check_foreseen_flight = true;
   /// A return that finds no way home in the known map (the motion planner's search ends
   /// without a path) goes, instead of holding, where a way there is most likely to open: a
   /// rolling robot to the place nearest home where it looks at floor it has not seen, else the
@@ -161,6 +181,8 @@ struct ReturnPolicy {
       "chosen: a rolling-only vehicle returning from the air for no_valid_node decides again once landed");
     v("reserve_unforeseen_flight", reserve_unforeseen_flight,
       "chosen: near the end, a goal whose plan takes off unforeseen needs the transition reserve");
+    v("check_foreseen_flight", check_foreseen_flight,
+      "chosen (issue 12): near the end, a goal flown to needs a real way home from it too");
     v("seek_way_home", seek_way_home,
       "chosen (issue 12): with no way home known, go where one may open (unseen floor nearest home, else the viewpoint nearest home)");
   }

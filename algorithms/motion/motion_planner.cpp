@@ -107,6 +107,49 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
 
 MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal& goal,
                                       MotionObjective objective) const {
+  MotionPlan plan = plan_from(start, goal, objective);
+  if (!options_.brake_first || start.modality != Modality::kAerial || !plan.ok()) return plan;
+  // A plan that keeps some of the velocity (its first leg within 90 deg of it) is left as it
+  // is: the controller sheds the rest on the way, and braking to rest would cost what it
+  // keeps. A plan that starts at rest (it turns back, or begins with a hover turn or a
+  // landing) has the vehicle stop first anyway: it brakes where it really will, when the
+  // velocity would carry it more than half a cell (v^2 / 2a) off the plan's start.
+  const double a = params_.max_accel_aerial_mps2;
+  if (plan.trajectory->sample(0.0).velocity.norm() > 1e-9) return plan;
+  const double speed = start.velocity.norm();
+  if (speed * speed / (2.0 * a) <= 0.5 * map_.resolution()) return plan;
+  const Eigen::Vector3d stop = start.position + start.velocity * (speed / (2.0 * a));
+  if (!segment_flyable(start.position, stop)) return plan;
+  MotionPlan after = plan_from({stop, Eigen::Vector3d::Zero(), start.yaw, Modality::kAerial},
+                               goal, objective);
+  after.expansions += plan.expansions;
+  if (!after.ok()) {
+    plan.expansions = after.expansions;
+    return plan;
+  }
+  const PieceLimits air_limits{0.95 * params_.max_speed_aerial_mps, a,
+                               0.95 * params_.max_yaw_rate_aerial_radps,
+                               params_.max_yaw_accel_radps2};
+  auto braked = std::make_unique<PiecewiseTrajectory>();
+  braked->append_run(start.position, {stop}, start.yaw, start.yaw, Modality::kAerial, air_limits,
+                     speed);
+  braked->append_trajectory(static_cast<const PiecewiseTrajectory&>(*after.trajectory));
+  after.trajectory = std::move(braked);
+  return after;
+}
+
+bool BimodalMotionPlanner::segment_flyable(const Eigen::Vector3d& a,
+                                           const Eigen::Vector3d& b) const {
+  const double step = 0.5 * map_.resolution();
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+  for (int i = 0; i <= n; ++i)
+    if (!views_.aerial_free(Eigen::Vector3d(a + (b - a) * (static_cast<double>(i) / n))))
+      return false;
+  return true;
+}
+
+MotionPlan BimodalMotionPlanner::plan_from(const MotionStart& start, const MotionGoal& goal,
+                                           MotionObjective objective) const {
   MotionPlan plan;
   MotionPlannerOptions options = options_;
   options.objective = objective;

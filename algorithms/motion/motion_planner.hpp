@@ -100,6 +100,20 @@ struct MotionPlannerOptions {
   /// smooth_drive.hpp); false: stop, turn in place and drive straight at every vertex.
   bool smooth_drive = true;
   SmoothDriveOptions drive;
+  /// A plan from the air that starts at rest while the vehicle moves (a flight that turns back
+  /// by more than 90 deg, or starts with a hover turn or a landing) brakes to rest along the
+  /// velocity first, and the search starts from where it stops, when the velocity would carry
+  /// the vehicle more than half a map cell (v^2 / 2a: the cell-centre error the search already
+  /// accepts). A plan that keeps part of the velocity is not changed (braking to rest there
+  /// cost 0.008 of coverage over every_scene's 130 runs, a flight in one_way at T60 up to
+  /// 0.10: the controller sheds the rest on the way). Sec. VI's back end starts from the
+  /// vehicle's state; a plan that ignores the velocity was tracked 0.3 m beside it
+  /// (parking_garage scene seed 2, bm-mcts E300/T600 seed 1: a way home out of a stairwell
+  /// that turned back under a slab's edge struck its underside). Off (chosen): braking only
+  /// where the plan starts at rest still costs 0.006 of coverage over every_scene's 130 runs
+  /// (-0.008 with the landing check below against -0.002 without it), and the landing check of
+  /// ReplanOptions::landing_divergence alone brings that run home.
+  bool brake_first = false;
   /// The modalities the vehicle may use (the planner's, from the registry): kTerrestrialOnly
   /// (`ugv-only`) never takes off and aerial goals are blocked. Not an option: the explorer
   /// sets it from the planner.
@@ -129,6 +143,8 @@ struct MotionPlannerOptions {
       "Sec. VI back end's terminal heading (chosen off: costs coverage with a 90 deg camera)");
     v("drive_max_corner_turn_rad", drive.max_corner_turn_rad,
       "chosen: 120 deg; sharper corners turn in place");
+    v("brake_first", brake_first,
+      "experiment (issue 12, off): a flight that starts at rest while the vehicle moves brakes first");
   }
 };
 
@@ -169,6 +185,12 @@ class BimodalMotionPlanner {
   [[nodiscard]] const MotionPlannerOptions& options() const { return options_; }
 
  private:
+  /// plan() without the braking start (MotionPlannerOptions::brake_first).
+  [[nodiscard]] MotionPlan plan_from(const MotionStart& start, const MotionGoal& goal,
+                                     MotionObjective objective) const;
+  /// Whether every point of the segment a-b, sampled every half cell, is flyable.
+  [[nodiscard]] bool segment_flyable(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+
   const OccupancyGrid& map_;
   const GroundSegments& ground_;
   const InflatedViews& views_;

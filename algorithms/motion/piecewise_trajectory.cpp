@@ -197,6 +197,14 @@ void PiecewiseTrajectory::append_turn(const Eigen::Vector3d& at, double yaw0, do
   pieces_.push_back(p);
 }
 
+void PiecewiseTrajectory::append_trajectory(const PiecewiseTrajectory& rest) {
+  const double t0 = duration();
+  for (TrajectoryPiece p : rest.pieces_) {
+    p.t0 += t0;
+    pieces_.push_back(p);
+  }
+}
+
 double PiecewiseTrajectory::duration() const {
   return pieces_.empty() ? 0.0 : pieces_.back().t0 + pieces_.back().duration;
 }

@@ -77,6 +77,10 @@ class PiecewiseTrajectory final : public BimodalTrajectory {
   void append_turn(const Eigen::Vector3d& at, double yaw0, double yaw1, vehicle::Modality modality,
                    const PieceLimits& limits);
 
+  /// Appends every piece of `rest` after this trajectory's end, in order (`rest` is meant to
+  /// start where this one ends: a plan from the stop point after a braking run).
+  void append_trajectory(const PiecewiseTrajectory& rest);
+
   [[nodiscard]] double duration() const override;
   [[nodiscard]] TrajectorySample sample(double t) const override;
   [[nodiscard]] const std::vector<TrajectoryPiece>& pieces() const { return pieces_; }

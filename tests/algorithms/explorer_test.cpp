@@ -163,6 +163,41 @@ TEST(ExplorerTest, TrackingThatDivergesIsReplannedAtOnce) {
   EXPECT_GE(explorer.divergences(), 1);
 }
 
+// A landing that comes down below the surface it was planned on (the body under a slab's edge:
+// the controller lands straight down wherever it is) is a divergence
+// (ReplanOptions::landing_divergence): the next tick replans from where the body is. Off, as the
+// control: the setpoint on the wheels is not compared with a body in the air, and no divergence
+// is seen at that tick.
+TEST(ExplorerTest, ALandingBelowItsSurfaceIsReplannedAtOnce) {
+  const auto world = test::small_office();
+  const auto sensor = vehicle::sensor_by_name("depth");
+  const vehicle::VehicleParams vp;
+  const Budget total{3000, 900};
+  for (const bool on : {true, false}) {
+    ExplorerOptions o;
+    o.replan.landing_divergence = on;
+    Explorer explorer(map_box(world), sensor, kHomeFloor, vp, total, "bm-mcts", 1, o);
+    // The first landing's descent: the body is put 1 m below the setpoint for one tick (the
+    // setpoint descends from the take-off height, ~0.5 m above the body's rest height: the
+    // body is then ~0.5 m below its rest height at least).
+    double pushed_at = -1.0;
+    const ScriptedRun run = run_scripted(
+        explorer, world, sensor, vp, total, 60.0,
+        [&](double t, const TrajectorySample& sp) -> Eigen::Vector3d {
+          if (pushed_at >= 0.0 || sp.modality != Modality::kTerrestrial || sp.velocity.z() > -0.05)
+            return Eigen::Vector3d::Zero();
+          pushed_at = t;
+          return Eigen::Vector3d(0, 0, -1.0);
+        });
+    ASSERT_GE(pushed_at, 0.0) << "the robot never landed";
+    bool replanned = false;
+    for (const auto& d : run.decisions)
+      replanned = replanned ||
+                  (d.trigger == ReplanTrigger::kDiverged && std::abs(d.t - (pushed_at + kDt)) < 0.06);
+    EXPECT_EQ(replanned, on) << "landing_divergence " << on << ", pushed at " << pushed_at;
+  }
+}
+
 // A planner that ignores budgets: always the farthest viewpoint from home, no cost home.
 class FarthestPlanner : public Planner {
  public:

@@ -271,6 +271,47 @@ TEST(MotionAerialTest, AStartInAnOccupiedCellBesideFreeSpaceStillPlans) {
   }
 }
 
+// A plan from the air starts from the vehicle's state (MotionPlannerOptions::brake_first): moving
+// at 0.9 m/s away from its goal, the vehicle first brakes to rest along its velocity (v^2 / 2a
+// = 0.2 m on) and flies back from there; the trajectory's first setpoint has the vehicle's
+// velocity, its acceleration is within the limits and every sample is flyable. Off, as the
+// control, the plan starts at rest where the vehicle is: the 0.9 m/s are dropped, which the
+// controller cannot follow. Moving toward the goal, the plan keeps the speed and does not brake.
+TEST(MotionAerialTest, AFlightThatTurnsBackBrakesToRestFirst) {
+  const auto w = partition_world();
+  MotionStart start = w->flying({1.05, 1.55, 1.55});
+  start.velocity = Eigen::Vector3d(0.9, 0.0, 0.0);
+  const MotionGoal back = w->air_goal({0.45, 1.55, 1.55}, 0.0);
+  MotionPlannerOptions on;
+  on.brake_first = true;
+  const auto plan = w->planner(on).plan(start, back);
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  const Sampled x = sample_all(*plan.trajectory, Modality::kAerial);
+  EXPECT_LE((x.s.front().velocity - start.velocity).norm(), 1e-9);
+  EXPECT_TRUE(respects_limits(x, w->params()));
+  EXPECT_TRUE(stays_safe(x, *w, kMargin));
+  double farthest = 0.0;
+  for (const auto& s : x.s) farthest = std::max(farthest, s.position.x());
+  const double a = w->params().max_accel_aerial_mps2;
+  EXPECT_NEAR(farthest, 1.05 + 0.9 * 0.9 / (2.0 * a), 1e-6);
+  expect_ends_at(x, back.sensor_position - Eigen::Vector3d(0, 0, w->params().sensor_mount_z_m()),
+                 0.0, Modality::kAerial, 0.06);
+
+  MotionPlannerOptions off;
+  off.brake_first = false;
+  const auto dropped = w->planner(off).plan(start, back);
+  ASSERT_TRUE(dropped.ok());
+  EXPECT_GT((dropped.trajectory->sample(0.0).velocity - start.velocity).norm(), 0.5);
+
+  // Toward the goal: the speed along the first leg is kept, the same plan either way.
+  const MotionGoal ahead = w->air_goal({1.85, 1.55, 1.55}, 0.0);
+  const auto on_way = w->planner(on).plan(start, ahead);
+  const auto on_way_off = w->planner(off).plan(start, ahead);
+  ASSERT_TRUE(on_way.ok() && on_way_off.ok());
+  EXPECT_LE((on_way.trajectory->sample(0.0).velocity - start.velocity).norm(), 1e-9);
+  EXPECT_EQ(on_way.trajectory->duration(), on_way_off.trajectory->duration());
+}
+
 TEST(MotionAerialTest, AerialTargetFromTheAirNeverTouchesDown) {
   const auto w = stair_world();
   const auto start = w->flying({0.85, 1.05, 1.05}, 1.0);

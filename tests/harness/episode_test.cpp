@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace tabv::harness {
 namespace {
@@ -25,18 +27,27 @@ EpisodeResult run(const std::string& scene, const std::string& planner, double e
   return run_episode(o);
 }
 
-// A built-in scene's episode with one bool option on or off: the on/off comparisons below.
-EpisodeResult run_builtin_with(const std::string& scene, const std::string& planner, double energy,
-                               double time, const std::string& option, bool on,
-                               long long scene_seed = 1) {
+// A built-in scene's episode with the given options (name -> value).
+EpisodeResult run_builtin_set(const std::string& scene, const std::string& planner, double energy,
+                              double time, long long scene_seed, long long seed,
+                              const OptionOverrides& options) {
   EpisodeOptions o;
   o.params.scene = scene;
   o.params.scene_seed = scene_seed;
+  o.params.seed = seed;
   o.params.planner = planner;
   o.params.energy = energy;
   o.params.time = time;
-  o.params.options = apply_options(o.options, {{option, on ? "true" : "false"}}, "test");
+  o.params.options = apply_options(o.options, options, "test");
   return run_episode(o);
+}
+
+// A built-in scene's episode with one bool option on or off: the on/off comparisons below.
+EpisodeResult run_builtin_with(const std::string& scene, const std::string& planner, double energy,
+                               double time, const std::string& option, bool on,
+                               long long scene_seed = 1, long long seed = 1) {
+  return run_builtin_set(scene, planner, energy, time, scene_seed, seed,
+                         {{option, on ? "true" : "false"}});
 }
 
 // energy_used == P_T x ground_time + P_A x air_time (+- 0.5%), the meter against its own clock.
@@ -44,6 +55,19 @@ void expect_energy_identity(const SummaryRow& r) {
   const double expected = 1.0 * r.ground_time + 7.0 * r.air_time;
   EXPECT_NEAR(r.energy_used, expected, 0.005 * expected + 1e-9) << r.scene << " " << r.planner;
   EXPECT_NEAR(r.time_used, r.ground_time + r.air_time, 1e-6);
+}
+
+// An option-pair case: with the option (`fixed`) the run is home within both budgets and meters
+// its energy right; without it (`control`) it is not home, the case the option is for.
+void expect_home_only_with_the_option(const EpisodeResult& fixed, const EpisodeResult& control,
+                                      const char* what) {
+  ASSERT_EQ(fixed.summary.status, "ok") << fixed.summary.error;
+  ASSERT_EQ(control.summary.status, "ok") << control.summary.error;
+  EXPECT_FALSE(control.summary.returned_home) << what;
+  EXPECT_TRUE(fixed.summary.returned_home);
+  EXPECT_GE(fixed.summary.energy_remaining, 0.0);
+  EXPECT_GE(fixed.summary.time_remaining, 0.0);
+  expect_energy_identity(fixed.summary);
 }
 
 TEST(EpisodeTest, TwoRoomsWithAmpleBudgetIsExploredAndTheVehicleEndsHome) {
@@ -177,26 +201,35 @@ TEST(EpisodeTest, ShortTimeWithAmpleEnergyEndsHomeWithinTheTimeBudget) {
 
 // The conservative estimate of the way home (x1.25, a take-off and landing per flight) calls
 // the return early; planned for real first (return.plan_before_return), the way home lets the
-// robot explore on and still come back within the budget: it returns later, home, within T.
-// (Its time used in all may be less: the real way home from where it ends can be shorter.)
+// robot explore on and still come back within the budget: over four planner seeds it never
+// returns earlier, returns later in all, and is home within T every time. (Its time used in
+// all may be less: the real way home from where it ends can be shorter. One seed is not a
+// claim: with the braking start of motion.brake_first, an option, seed 1 returns at 45.5 s
+// either way.)
 TEST(EpisodeTest, PlanningTheWayHomeBeforeABudgetReturnUsesMoreOfTheBudgetAndStillEndsHome) {
   const auto return_time = [](const EpisodeResult& e) {
     for (const auto& d : e.decisions)
       if (d.kind == algorithms::DecisionKind::kReturnHome) return d.t;
     return e.summary.time_used;
   };
-  auto with = [](bool plan) {
-    return run_builtin_with("two_story_house", "bm-mcts", 2000, 60, "return.plan_before_return",
-                            plan);
-  };
-  const EpisodeResult planned = with(true), estimated = with(false);
-  ASSERT_EQ(planned.summary.status, "ok") << planned.summary.error;
-  EXPECT_EQ(planned.summary.exit_reason, "budget_return");
-  EXPECT_TRUE(planned.summary.returned_home);
-  EXPECT_TRUE(estimated.summary.returned_home);
-  EXPECT_GT(return_time(planned), return_time(estimated));
-  EXPECT_LE(planned.summary.time_used, 60.0);
-  expect_energy_identity(planned.summary);
+  double planned_sum = 0.0, estimated_sum = 0.0;
+  for (long long seed = 1; seed <= 4; ++seed) {
+    auto with = [&](bool plan) {
+      return run_builtin_with("two_story_house", "bm-mcts", 2000, 60, "return.plan_before_return",
+                              plan, 1, seed);
+    };
+    const EpisodeResult planned = with(true), estimated = with(false);
+    ASSERT_EQ(planned.summary.status, "ok") << planned.summary.error;
+    EXPECT_EQ(planned.summary.exit_reason, "budget_return") << "seed " << seed;
+    EXPECT_TRUE(planned.summary.returned_home) << "seed " << seed;
+    EXPECT_TRUE(estimated.summary.returned_home) << "seed " << seed;
+    EXPECT_GE(return_time(planned), return_time(estimated)) << "seed " << seed;
+    EXPECT_LE(planned.summary.time_used, 60.0) << "seed " << seed;
+    expect_energy_identity(planned.summary);
+    planned_sum += return_time(planned);
+    estimated_sum += return_time(estimated);
+  }
+  EXPECT_GT(planned_sum, estimated_sum);
 }
 
 // one_way E300/T300 at 400 iterations, seed 3 (found by harness/experiments/every_scene.toml):
@@ -317,13 +350,7 @@ TEST(EpisodeTest, AReturnThatKnowsNoWayHomeLooksWhereItsKnownFloorEnds) {
                             seek, /*scene_seed=*/4);
   };
   const EpisodeResult sought = with(true), held = with(false);
-  ASSERT_EQ(sought.summary.status, "ok") << sought.summary.error;
-  ASSERT_EQ(held.summary.status, "ok") << held.summary.error;
-  EXPECT_FALSE(held.summary.returned_home) << "the case the lookout is for";
-  EXPECT_TRUE(sought.summary.returned_home);
-  EXPECT_GE(sought.summary.energy_remaining, 0.0);
-  EXPECT_GE(sought.summary.time_remaining, 0.0);
-  expect_energy_identity(sought.summary);
+  expect_home_only_with_the_option(sought, held, "the case the lookout is for");
 }
 
 // parking_garage scene seed 4, nbv E150: the way home passes the stairwell, whose top tread
@@ -336,13 +363,49 @@ TEST(EpisodeTest, AWayHomePastAStairwellDoesNotRollOntoItsTopTread) {
                             measured, /*scene_seed=*/4);
   };
   const EpisodeResult measured = with(true), cells = with(false);
-  ASSERT_EQ(measured.summary.status, "ok") << measured.summary.error;
-  ASSERT_EQ(cells.summary.status, "ok") << cells.summary.error;
-  EXPECT_FALSE(cells.summary.returned_home) << "the case the measured steps are for";
-  EXPECT_TRUE(measured.summary.returned_home);
-  EXPECT_GE(measured.summary.energy_remaining, 0.0);
-  EXPECT_GE(measured.summary.time_remaining, 0.0);
-  expect_energy_identity(measured.summary);
+  expect_home_only_with_the_option(measured, cells, "the case the measured steps are for");
+}
+
+// parking_garage scene seed 2, bm-mcts E300/T600 seed 1, with the measured step heights: the
+// way home is planned from under the slab's edge in the stairwell while the vehicle flies on
+// at 0.8 m/s; a plan that starts at rest there has it overshoot, climb under the slab, strike
+// its underside and land straight down onto the garage floor, where it runs dry. With the
+// braking start (motion.brake_first) or the landing compared with its surface
+// (replan.landing_divergence) it is home; with neither, as the control, it is not. (The check
+// of return.check_foreseen_flight is off here: it changes where that run goes before.)
+TEST(EpisodeTest, AWayHomeOutOfAStairwellBrakesFirstAndNeverLandsUnderTheSlab) {
+  auto with = [](bool brake, bool landing) {
+    return run_builtin_set("parking_garage", "bm-mcts", 300, 600, 2, 1,
+                           {{"stack.ground.measured_step_heights", "true"},
+                            {"return.check_foreseen_flight", "false"},
+                            {"motion.brake_first", brake ? "true" : "false"},
+                            {"replan.landing_divergence", landing ? "true" : "false"}});
+  };
+  const EpisodeResult neither = with(false, false);
+  ASSERT_EQ(neither.summary.status, "ok") << neither.summary.error;
+  EXPECT_FALSE(neither.summary.returned_home) << "the case the two are for";
+  for (const auto& [brake, landing] : {std::pair{true, false}, {false, true}}) {
+    const EpisodeResult e = with(brake, landing);
+    ASSERT_EQ(e.summary.status, "ok") << e.summary.error;
+    EXPECT_TRUE(e.summary.returned_home) << "brake " << brake << " landing " << landing;
+    EXPECT_GE(e.summary.energy_remaining, 0.0);
+    expect_energy_identity(e.summary);
+  }
+}
+
+// single_path_elevated scene seed 2, bm-mcts E300/T400 seed 2, with the measured step heights:
+// near the end the robot takes off for an aerial goal 1 m away; its real way home, 79 energy
+// from the ground, is 105 from the air with 101 left, and it runs dry 1 m from home. With the
+// goal's plan and the real way home from its end required to fit (return.check_foreseen_flight)
+// it is home; without, as the control, it is not.
+TEST(EpisodeTest, AFlightNearTheEndNeedsARealWayHomeFromItsEnd) {
+  auto with = [](bool check) {
+    return run_builtin_set("single_path_elevated", "bm-mcts", 300, 400, 2, 2,
+                           {{"stack.ground.measured_step_heights", "true"},
+                            {"return.check_foreseen_flight", check ? "true" : "false"}});
+  };
+  const EpisodeResult checked = with(true), unchecked = with(false);
+  expect_home_only_with_the_option(checked, unchecked, "the case the check is for");
 }
 
 // The bimodal planner crosses it by flying, and explores both halves.
