@@ -183,7 +183,8 @@ TrajectorySample Explorer::setpoint(double t) {
 
 bool Explorer::tracking_diverged(const TrajectorySample& sp, const RobotState& robot) const {
   const ReplanOptions& o = options_.replan;
-  if (sp.modality == robot.modality) return (sp.position - robot.body_position).norm() > o.divergence_m;
+  if (sp.modality == robot.modality)
+    return (sp.position - robot.body_position).norm() > o.divergence_m;
   // A landing under way, or one the plan expects done (sp on the wheels, the body in the air).
   if (!o.landing_divergence || sp.modality != Modality::kTerrestrial) return false;
   // Only the height: a landing lags its plan (the drive after it runs ahead in xy; the real
@@ -453,7 +454,7 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     const bool checked = unforeseen || options_.ret.check_foreseen_flight;
     const bool flight_unaffordable =
         options_.ret.reserve_unforeseen_flight && plan.ok() && reserve_s > 0.0 && checked &&
-        unforeseen_flight_unaffordable(
+        flight_home_unaffordable(
             robot, *plan.trajectory, reserve_s,
             planned && *planned ? **planned : std::pair<double, double>{slack_s, slack_e});
     r.motion_status = flight_unaffordable ? "flight_unaffordable" : to_string(plan.status);

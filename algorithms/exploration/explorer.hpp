@@ -183,11 +183,12 @@ class Explorer {
   /// A planned way's time and energy as the exact return rule counts them: x margin_factor,
   /// plus margin_s (and `extra_s`, e.g. a landing's wait) in time and the same seconds at P_A.
   [[nodiscard]] Cost with_tracking_margin(double time_s, double energy, double extra_s = 0.0) const;
-  /// ReturnPolicy::reserve_unforeseen_flight's test of a plan to a goal decided as rolled.
-  [[nodiscard]] bool unforeseen_flight_unaffordable(const RobotState& robot,
-                                                    const BimodalTrajectory& to_goal,
-                                                    double reserve_s,
-                                                    std::pair<double, double> home_slack) const;
+  /// ReturnPolicy::reserve_unforeseen_flight's test of a plan to a goal decided as rolled
+  /// (and check_foreseen_flight's of one decided as flown): near the end, a plan that takes off
+  /// must leave a real way home from its end.
+  [[nodiscard]] bool flight_home_unaffordable(const RobotState& robot,
+                                              const BimodalTrajectory& to_goal, double reserve_s,
+                                              std::pair<double, double> home_slack) const;
   /// The (time, energy) slack of the best real way home with the tracking margin, or none.
   [[nodiscard]] std::optional<std::pair<double, double>> planned_home_slack(
       const RobotState& robot) const;

@@ -183,10 +183,12 @@ std::optional<std::pair<double, double>> Explorer::planned_home_slack(
 // transitions at once, faster than the budget check assumes. When the slack home is under that
 // reserve, the plan and the real way home from its end must fit together with the exact return
 // rule's margins (ReturnPolicy::reserve_unforeseen_flight). A plan takes off when it meters more
-// than rolling all the way would.
-bool Explorer::unforeseen_flight_unaffordable(const RobotState& robot,
-                                              const BimodalTrajectory& to_goal, double reserve_s,
-                                              std::pair<double, double> home_slack) const {
+// than rolling all the way would. The same test serves a goal the decision flies to
+// (ReturnPolicy::check_foreseen_flight): the transition reserve it was decided with covers the
+// take-off and landing, not the estimate of the way home from the goal.
+bool Explorer::flight_home_unaffordable(const RobotState& robot,
+                                        const BimodalTrajectory& to_goal, double reserve_s,
+                                        std::pair<double, double> home_slack) const {
   const double p_air = vehicle_.power_aerial;
   if (home_slack.first >= reserve_s && home_slack.second >= reserve_s * p_air) return false;
   const double to_goal_s = to_goal.duration();

@@ -45,6 +45,13 @@ std::int32_t snap(const OccupancyGrid& map, std::int32_t cell, int radius, Ok&& 
   return best;
 }
 
+// The limits a trajectory keeps in the air (95% of the vehicle's speeds: the controllers'
+// tracking headroom).
+PieceLimits air_limits_of(const vehicle::VehicleParams& p) {
+  return {0.95 * p.max_speed_aerial_mps, p.max_accel_aerial_mps2,
+          0.95 * p.max_yaw_rate_aerial_radps, p.max_yaw_accel_radps2};
+}
+
 }  // namespace
 
 const char* to_string(MotionStatus s) {
@@ -127,12 +134,9 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
     plan.expansions = after.expansions;
     return plan;
   }
-  const PieceLimits air_limits{0.95 * params_.max_speed_aerial_mps, a,
-                               0.95 * params_.max_yaw_rate_aerial_radps,
-                               params_.max_yaw_accel_radps2};
   auto braked = std::make_unique<PiecewiseTrajectory>();
-  braked->append_run(start.position, {stop}, start.yaw, start.yaw, Modality::kAerial, air_limits,
-                     speed);
+  braked->append_run(start.position, {stop}, start.yaw, start.yaw, Modality::kAerial,
+                     air_limits_of(params_), speed);
   braked->append_trajectory(static_cast<const PiecewiseTrajectory&>(*after.trajectory));
   after.trajectory = std::move(braked);
   return after;
@@ -259,9 +263,7 @@ MotionPlan BimodalMotionPlanner::plan_from(const MotionStart& start, const Motio
   const PieceLimits ground_limits{
       0.95 * params_.max_speed_terrestrial_mps, params_.max_accel_terrestrial_mps2,
       0.95 * params_.max_yaw_rate_terrestrial_radps, params_.max_yaw_accel_radps2};
-  const PieceLimits air_limits{0.95 * params_.max_speed_aerial_mps, params_.max_accel_aerial_mps2,
-                               0.95 * params_.max_yaw_rate_aerial_radps,
-                               params_.max_yaw_accel_radps2};
+  const PieceLimits air_limits = air_limits_of(params_);
   Eigen::Vector3d here = start.position;
   double yaw = start.yaw;
   Modality mode = start.modality;
