@@ -126,7 +126,7 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
   const double speed = start.velocity.norm();
   if (speed * speed / (2.0 * a) <= 0.5 * map_.resolution()) return plan;
   const Eigen::Vector3d stop = start.position + start.velocity * (speed / (2.0 * a));
-  if (!segment_flyable(start.position, stop)) return plan;
+  if (!views_.aerial_line_free(start.position, stop)) return plan;
   MotionPlan after = plan_from({stop, Eigen::Vector3d::Zero(), start.yaw, Modality::kAerial},
                                goal, objective);
   after.expansions += plan.expansions;
@@ -140,16 +140,6 @@ MotionPlan BimodalMotionPlanner::plan(const MotionStart& start, const MotionGoal
   braked->append_trajectory(static_cast<const PiecewiseTrajectory&>(*after.trajectory));
   after.trajectory = std::move(braked);
   return after;
-}
-
-bool BimodalMotionPlanner::segment_flyable(const Eigen::Vector3d& a,
-                                           const Eigen::Vector3d& b) const {
-  const double step = 0.5 * map_.resolution();
-  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
-  for (int i = 0; i <= n; ++i)
-    if (!views_.aerial_free(Eigen::Vector3d(a + (b - a) * (static_cast<double>(i) / n))))
-      return false;
-  return true;
 }
 
 MotionPlan BimodalMotionPlanner::plan_from(const MotionStart& start, const MotionGoal& goal,

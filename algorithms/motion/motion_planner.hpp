@@ -188,8 +188,6 @@ class BimodalMotionPlanner {
   /// plan() without the braking start (MotionPlannerOptions::brake_first).
   [[nodiscard]] MotionPlan plan_from(const MotionStart& start, const MotionGoal& goal,
                                      MotionObjective objective) const;
-  /// Whether every point of the segment a-b, sampled every half cell, is flyable.
-  [[nodiscard]] bool segment_flyable(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
   const OccupancyGrid& map_;
   const GroundSegments& ground_;
