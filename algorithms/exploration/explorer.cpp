@@ -412,15 +412,19 @@ void Explorer::decide(const RobotState& robot, ReplanTrigger trigger,
     const auto t_home = Clock::now();
     const double window = options_.ret.exact_home_window_s;
     if (traits_.budget_aware && d.is_goto() && (slack_s < window || slack_e < window * p_air)) {
-      if (const auto& exact = planned_slack()) {
+      const auto& exact = planned_slack();
+      if (exact) {
         slack_s = std::min(slack_s, exact->first);
         slack_e = std::min(slack_e, exact->second);
-        if (exact->first <= 0.0 || exact->second <= 0.0) {
-          r.decided_by = DecidedBy::kReturnRule;
-          r.kind = DecisionKind::kReturnHome;
-          r.reason = DecisionReason::kBudgetReturn;
-          r.expected_energy_remaining = r.expected_time_remaining = std::nan("");
-        }
+      }
+      // No way home the motion planner can find is known: the estimate's slack is what seeking
+      // one may take (ReturnOptions::unplanned_way_home_returns).
+      if (exact ? exact->first <= 0.0 || exact->second <= 0.0
+                : options_.ret.unplanned_way_home_returns) {
+        r.decided_by = DecidedBy::kReturnRule;
+        r.kind = DecisionKind::kReturnHome;
+        r.reason = DecisionReason::kBudgetReturn;
+        r.expected_energy_remaining = r.expected_time_remaining = std::nan("");
       }
     }
     r.motion_ms = ms_since(t_home);

@@ -158,6 +158,15 @@ struct ReturnPolicy {
   /// lands ugv-only beyond floor its camera never saw from close by (single_path_elevated,
   /// scene seed 3), and it held there until the run's time limit. false: hold and retry.
   bool seek_way_home = true;
+  /// Near the end (within exact_home_window_s of slack), a way home that the motion planner
+  /// cannot plan in the known map is not relied on: the robot returns then, seeking one
+  /// (seek_way_home), while the estimate's slack still lasts, instead of exploring on until
+  /// the estimate alone says go. Chosen (issue 12): the estimate prices a route through floor
+  /// the map has not seen as if it were known; single_path_elevated scene seed 3, ugv-only
+  /// E2000/T100 seeds 1, 3, 4 returned on the estimate (44 s) with no planned way home since
+  /// 17 s before, sought it for 25 s and were home 6-8 s after T. false: the estimate's slack
+  /// rules until a way home is planned.
+  bool unplanned_way_home_returns = true;
 
   void validate() const;
 
@@ -185,6 +194,8 @@ struct ReturnPolicy {
       "chosen (issue 12): near the end, a goal flown to needs a real way home from it too");
     v("seek_way_home", seek_way_home,
       "chosen (issue 12): with no way home known, go where one may open (unseen floor nearest home, else the viewpoint nearest home)");
+    v("unplanned_way_home_returns", unplanned_way_home_returns,
+      "chosen (issue 12): near the end, no planned way home means return (and seek one) while the estimate's slack lasts");
   }
 };
 

@@ -51,6 +51,12 @@ BmMctsTree::BmMctsTree(const DecisionContext& ctx, const BmMctsOptions& options,
   group_mark_.assign(ctx.state().groups.size(), 0);
   group_strategy_.assign(ctx.state().groups.size(), Strategy::kAerial);
   terrestrial_subtrees_ = options_.terrestrial_subtrees_when_energy_binds && ctx.energy_can_bind();
+  if (ctx.modality_set() == ModalitySet::kBimodal) {
+    if (options_.aerial_when_energy_cannot_bind && !ctx.energy_can_bind())
+      only_ = CostModality::kAerial;
+    else if (options_.terrestrial_when_time_cannot_bind && !ctx.time_can_bind())
+      only_ = CostModality::kTerrestrial;
+  }
 }
 
 int BmMctsTree::search(int iterations) {
@@ -109,7 +115,9 @@ void BmMctsTree::load_branch(int node) {
 // Potential children (Sec. V-A, Fig. 4): 1) not on the branch; 2) closer than the distance
 // threshold, relaxed to any distance when nothing qualifies; 3) a group already started on
 // the branch keeps its strategy (AS or HS); 4) with terrestrial_subtrees_when_energy_binds, a
-// rolling node's are rolling ones while energy can bind.
+// rolling node's are rolling ones while energy can bind; 5) with aerial_when_energy_cannot_bind,
+// aerial ones only while energy cannot bind (terrestrial_when_time_cannot_bind: terrestrial
+// ones while time cannot), as long as one is left.
 void BmMctsTree::compute_potentials(int node) {
   load_branch(node);
   const auto candidates = ctx_.candidates();
@@ -118,13 +126,18 @@ void BmMctsTree::compute_potentials(int node) {
                             candidates[nodes_[node].candidate].travel == CostModality::kTerrestrial;
   std::vector<int> near;
   std::vector<int> any;
-  for (int c = 0; c < static_cast<int>(candidates.size()); ++c) {
-    if (candidate_mark_[c] == stamp_) continue;
-    const CandidateViewpoint& cand = candidates[c];
-    if (group_mark_[cand.group] == stamp_ && group_strategy_[cand.group] != cand.strategy) continue;
-    if (rolling_only && cand.travel != CostModality::kTerrestrial) continue;
-    any.push_back(c);
-    if ((cand.viewpoint->position - from).norm() < options_.child_distance_m) near.push_back(c);
+  // 5) applies while it leaves a child: a frontier only the other modality sees is still visited.
+  for (const bool one_modality : {only_.has_value(), false}) {
+    for (int c = 0; c < static_cast<int>(candidates.size()); ++c) {
+      if (candidate_mark_[c] == stamp_) continue;
+      const CandidateViewpoint& cand = candidates[c];
+      if (group_mark_[cand.group] == stamp_ && group_strategy_[cand.group] != cand.strategy) continue;
+      if (rolling_only && cand.travel != CostModality::kTerrestrial) continue;
+      if (one_modality && cand.travel != *only_) continue;
+      any.push_back(c);
+      if ((cand.viewpoint->position - from).norm() < options_.child_distance_m) near.push_back(c);
+    }
+    if (!any.empty() || !one_modality) break;
   }
   TreeNode& n = nodes_[node];
   n.unexpanded = near.empty() ? std::move(any) : std::move(near);

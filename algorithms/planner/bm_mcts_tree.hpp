@@ -85,6 +85,21 @@ struct BmMctsOptions {
   /// cannot bind, those aerial leaves are what send a time-tight robot into the air, so the rule
   /// stays off there.
   bool terrestrial_subtrees_when_energy_binds = true;
+  /// Where energy cannot bind (E_R >= P_max T_R: whatever the robot does, time runs out
+  /// first), rolling only costs time: a bimodal tree's nodes are aerial viewpoints alone.
+  /// Experiment (issue 12): in the large house's case 2 bm-mcts rolled 10 s of its 100 at
+  /// half the aerial speed (seed 1, 60-74 s), with 233 of its 800 energy left at home. Off:
+  /// over every scene's cells at 10 seeds +0.002 (-0.007 .. +0.011), within noise, and more
+  /// contacts with walls (README "Decision-layer variants").
+  bool aerial_when_energy_cannot_bind = false;
+  /// Where time cannot bind (T_R >= E_R / P_T: even rolling every second left, energy runs out
+  /// first), a second flown buys what rolling does at 7x the energy and 2x the speed: a bimodal
+  /// tree's nodes are terrestrial viewpoints alone, aerial ones where no rolling one is left
+  /// (upstairs, a raised floor). Experiment (issue 12): the large house's case 1 bm-mcts runs
+  /// that fly 9-17 s cover 0.06-0.20 less than ugv-only with the same seed. Off: over every
+  /// scene's cells at 10 seeds -0.013 (-0.022 .. -0.003); it gains in the large house's case 1
+  /// and loses where flying pays (the Fig. 7 house 0.426 -> 0.309).
+  bool terrestrial_when_time_cannot_bind = false;
   /// Which average R_t(v) of eq. (5b) is. false: Alg. 2's lines, the mean of v's children's
   /// kappas (each child weighs the same, however often it was visited). true: Sec. V-A's text,
   /// "the average terminal energy and time cost computed over all leaf nodes in the subtree
@@ -118,6 +133,10 @@ struct BmMctsOptions {
     v("prune_time", prune_time, "Supp. 4 (i): the prune of eq. (9) also on time, T_R - T(G_i, p_H) < 0");
     v("terrestrial_subtrees_when_energy_binds", terrestrial_subtrees_when_energy_binds,
       "chosen (issue 12): while E_R < P_A T_R, a terrestrial node's children are terrestrial");
+    v("aerial_when_energy_cannot_bind", aerial_when_energy_cannot_bind,
+      "experiment (issue 12): while E_R >= P_max T_R, a bimodal tree's nodes are aerial");
+    v("terrestrial_when_time_cannot_bind", terrestrial_when_time_cannot_bind,
+      "experiment (issue 12): while T_R >= E_R / P_T, a bimodal tree's nodes are terrestrial");
     v("terminal_cost_of_mean_remainder", terminal_cost_of_mean_remainder,
       "experiment (issue 12): R_t as the kappas of the average E_r, T_r, not the average kappas");
     v("terminal_cost_over_leaves", terminal_cost_over_leaves,
@@ -207,6 +226,9 @@ class BmMctsTree {
   int pruned_ = 0;
   /// BmMctsOptions::terrestrial_subtrees_when_energy_binds, and energy can bind this decision.
   bool terrestrial_subtrees_ = false;
+  /// BmMctsOptions::aerial_when_energy_cannot_bind (terrestrial_when_time_cannot_bind),
+  /// bimodal, and energy (time) cannot bind: the one modality nodes are of while one is left.
+  std::optional<CostModality> only_;
   // Branch scratch: marks valid while equal to stamp_.
   int stamp_ = 0;
   std::vector<int> candidate_mark_;

@@ -121,6 +121,8 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
   const double pt = options.vehicle.power_terrestrial, pa = options.vehicle.power_aerial;
   const double p_max = set == ModalitySet::kTerrestrialOnly ? pt : std::max(pt, pa);
   energy_can_bind_ = remaining.energy < p_max * remaining.time_s;
+  const double p_cheapest = set == ModalitySet::kAerialOnly ? pa : std::min(pt, pa);
+  time_can_bind_ = remaining.energy > p_cheapest * remaining.time_s;
   if (options.resource_floor) {
     const double p_min = set == ModalitySet::kAerialOnly ? pa : std::min(pt, pa);
     energy_floor_ = remaining.energy - p_max * std::max(remaining.time_s, 0.0);

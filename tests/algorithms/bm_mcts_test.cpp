@@ -462,5 +462,80 @@ TEST(BmMctsTest, WhileEnergyCanBindRollingBranchesContinueOnTheGround) {
   EXPECT_EQ(mixes({800, 100}, true), std::make_pair(true, true));
 }
 
+// Three groups with an aerial (AS) and a rolled (HS) viewpoint each, and one group only the
+// other modality sees. The modality a fully expanded tree's nodes may not take, counted: how many
+// nodes take it, and how many of those have a sibling of the preferred modality (none may, with
+// the option: a node takes it only where nothing else was left to expand).
+struct ModalityCount {
+  int nodes = 0;
+  int beside_preferred = 0;
+  bool operator==(const ModalityCount&) const = default;
+};
+ModalityCount count_tree(const std::vector<ViewpointGroup>& groups, const Budget& budget,
+                         const BmMctsOptions& o, CostModality avoided) {
+  const EuclideanPathEstimator paths;
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, budget);
+  const DecisionContext ctx(state, budget, PlannerCommonOptions{}, ModalitySet::kBimodal,
+                            ReturnModel::kRecorded);
+  std::mt19937_64 rng(3);
+  BmMctsTree tree(ctx, o, rng);
+  tree.search(20000);
+  EXPECT_TRUE(tree.fully_expanded());
+  ModalityCount out;
+  const auto travel = [&](int n) { return ctx.candidates()[tree.node(n).candidate].travel; };
+  for (int v = 1; v < tree.size(); ++v) {
+    if (travel(v) != avoided) continue;
+    ++out.nodes;
+    for (int c : tree.node(tree.node(v).parent).children)
+      if (travel(c) != avoided) ++out.beside_preferred;
+  }
+  return out;
+}
+
+std::vector<ViewpointGroup> three_mixed_groups_and(ViewpointGroup last) {
+  std::vector<ViewpointGroup> groups;
+  for (int i = 0; i < 3; ++i)
+    groups.push_back(group(i + 1, {aerial(1.0 + i, 1.0, 1.0, 40)}, {ground(1.0 + i, -1.0, 30)}));
+  groups.push_back(std::move(last));
+  return groups;
+}
+
+// With the option (`on`) and the budget where it applies, the avoided modality is still taken
+// (the fourth group needs it) but never beside the preferred one, and less than without it; at
+// the budget where it does not apply, the tree is the same with or without it.
+void expect_avoided_only_where_nothing_else_is_left(const std::vector<ViewpointGroup>& groups,
+                                                    const BmMctsOptions& on, const BmMctsOptions& off,
+                                                    CostModality avoided, const Budget& applies,
+                                                    const Budget& does_not) {
+  const ModalityCount with = count_tree(groups, applies, on, avoided);
+  const ModalityCount without = count_tree(groups, applies, off, avoided);
+  EXPECT_GT(with.nodes, 0) << "group 4 is still visited";
+  EXPECT_EQ(with.beside_preferred, 0) << "the avoided modality only where nothing else was left";
+  EXPECT_GT(without.nodes, with.nodes);
+  EXPECT_GT(without.beside_preferred, 0);
+  EXPECT_EQ(count_tree(groups, does_not, on, avoided), count_tree(groups, does_not, off, avoided));
+}
+
+TEST(BmMctsTest, WhereEnergyCannotBindTheTreeFliesUnlessOnlyRollingSeesAFrontier) {
+  BmMctsOptions on, off;
+  on.aerial_when_energy_cannot_bind = true;
+  // 800 >= 7 x 100: energy cannot bind; 300 < 7 x 400: it can.
+  expect_avoided_only_where_nothing_else_is_left(
+      three_mixed_groups_and(group(4, {}, {ground(2.0, -2.0, 30)})), on, off,
+      CostModality::kTerrestrial, {800, 100}, {300, 400});
+}
+
+TEST(BmMctsTest, WhereTimeCannotBindTheTreeRollsUnlessOnlyFlyingSeesAFrontier) {
+  // Rule 4 (terrestrial_subtrees_when_energy_binds) would keep a rolling node's children on the
+  // ground whatever is left; off here, so that rule 5 alone decides below the root.
+  BmMctsOptions on, off;
+  on.terrestrial_subtrees_when_energy_binds = off.terrestrial_subtrees_when_energy_binds = false;
+  on.terrestrial_when_time_cannot_bind = true;
+  // Rolling all of 400 s would take 400 of the 300 energy: time cannot bind; 800 > 1 x 100: it can.
+  expect_avoided_only_where_nothing_else_is_left(
+      three_mixed_groups_and(group(4, {aerial(2.0, 2.0, 2.0, 30)}, {})), on, off,
+      CostModality::kAerial, {300, 400}, {800, 100});
+}
+
 }  // namespace
 }  // namespace tabv::algorithms

@@ -339,6 +339,36 @@ TEST(EpisodeTest, AReturnThatKnowsNoWayHomeGoesToFindOne) {
   expect_energy_identity(sought.summary);
 }
 
+// The same case near its end: the estimate prices the way home through room 2's unseen floor
+// as if it were known, and with it alone ugv-only explored on for 17 s with no way home planned,
+// returned on the estimate (44 s), sought the way for 25 s and was home 6-8 s after T (seeds 1
+// and 3, 2026-12-25). Within the exact rule's window a way home the motion planner cannot find
+// is not relied on (return.unplanned_way_home_returns): the robot returns then, seeking it, and
+// is home within both budgets.
+TEST(EpisodeTest, NearTheEndAWayHomeNotPlannedIsSoughtWhileTheSlackLasts) {
+  for (const long long seed : {1LL, 3LL}) {
+    auto with = [&](bool on) {
+      return run_builtin_with("single_path_elevated", "ugv-only", 2000, 100,
+                              "return.unplanned_way_home_returns", on, /*scene_seed=*/3, seed);
+    };
+    const EpisodeResult early = with(true), late = with(false);
+    ASSERT_EQ(early.summary.status, "ok") << early.summary.error;
+    ASSERT_EQ(late.summary.status, "ok") << late.summary.error;
+    EXPECT_TRUE(late.summary.returned_home) << "seed " << seed;
+    EXPECT_LT(late.summary.time_remaining, 0.0) << "the case the option is for, seed " << seed;
+    EXPECT_TRUE(early.summary.returned_home) << "seed " << seed;
+    EXPECT_GE(early.summary.time_remaining, 0.0) << "seed " << seed;
+    EXPECT_GE(early.summary.energy_remaining, 0.0) << "seed " << seed;
+    expect_energy_identity(early.summary);
+    // The return was the rule's, taken while no way home could be planned.
+    const auto first_return = std::find_if(early.decisions.begin(), early.decisions.end(),
+                                           [](const auto& d) { return d.kind == algorithms::DecisionKind::kReturnHome; });
+    ASSERT_NE(first_return, early.decisions.end()) << "seed " << seed;
+    EXPECT_EQ(first_return->decided_by, algorithms::DecidedBy::kReturnRule) << "seed " << seed;
+    EXPECT_EQ(first_return->motion_status, "seek_home") << "seed " << seed;
+  }
+}
+
 // The same building at scene seed 4, E = 150: the viewpoints nearer home lie beyond unseen floor,
 // out of reach, and the drivable cell nearest home is against a wall; the robot must drive to
 // where its known floor ends nearest home and look at it (BimodalMotionPlanner::floor_lookout),
