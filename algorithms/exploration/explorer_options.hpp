@@ -150,6 +150,14 @@ struct ReturnPolicy {
   /// home was 79 energy from the ground and 105 once it had taken off, 101 left: it ran dry 1 m
   /// from home. false: only goals the decision rolls to are checked.
   bool check_foreseen_flight = true;
+  /// The two checks above run while the energy slack home is under exact_home_window_s
+  /// seconds of P_A (where the real ways home are planned anyway) instead of under the take-off
+  /// and landing reserve; the time slack still under the reserve. Chosen (issue 12): a take-off
+  /// and landing take longer than the reserve's two switch times (parking_garage scene seed 7,
+  /// ugv-cross E100/T600: a rolled goal 1.1 m ahead whose plan took off with 38 energy of slack
+  /// over the way home, above the 28 of the reserve; 2.1 s of climb and a 4.6 s landing back:
+  /// dry 2 m from home). false: only under the reserve.
+  bool check_flights_in_energy_window = true;
   /// A return that finds no way home in the known map (the motion planner's search ends
   /// without a path) goes, instead of holding, where a way there is most likely to open: a
   /// rolling robot to the place nearest home where it looks at floor it has not seen, else the
@@ -192,6 +200,8 @@ struct ReturnPolicy {
       "chosen: near the end, a goal whose plan takes off unforeseen needs the transition reserve");
     v("check_foreseen_flight", check_foreseen_flight,
       "chosen (issue 12): near the end, a goal flown to needs a real way home from it too");
+    v("check_flights_in_energy_window", check_flights_in_energy_window,
+      "chosen (issue 12): the flight checks run within exact_home_window_s of P_A of energy slack, not only under the reserve");
     v("seek_way_home", seek_way_home,
       "chosen (issue 12): with no way home known, go where one may open (unseen floor nearest home, else the viewpoint nearest home)");
     v("unplanned_way_home_returns", unplanned_way_home_returns,

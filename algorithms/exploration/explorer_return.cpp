@@ -190,7 +190,12 @@ bool Explorer::flight_home_unaffordable(const RobotState& robot,
                                         const BimodalTrajectory& to_goal, double reserve_s,
                                         std::pair<double, double> home_slack) const {
   const double p_air = vehicle_.power_aerial;
-  if (home_slack.first >= reserve_s && home_slack.second >= reserve_s * p_air) return false;
+  // Energy is what a flight spends 7x as fast as rolling: its slack is checked from the exact
+  // rule's window on (ReturnPolicy::check_flights_in_energy_window), time's under the reserve.
+  const double near_energy_s = options_.ret.check_flights_in_energy_window
+                                   ? std::max(reserve_s, options_.ret.exact_home_window_s)
+                                   : reserve_s;
+  if (home_slack.first >= reserve_s && home_slack.second >= near_energy_s * p_air) return false;
   const double to_goal_s = to_goal.duration();
   const double to_goal_e = trajectory_energy(to_goal, vehicle_, robot.modality);
   if (to_goal_e <= vehicle_.power_terrestrial * to_goal_s + 1e-6) return false;  // rolls only

@@ -377,12 +377,23 @@ MotionPlan BimodalMotionPlanner::plan_from(const MotionStart& start, const Motio
       double target = r + 1 == runs.size() && !goal.any_yaw ? goal.yaw : yaw;
       if (r + 1 < runs.size())
         if (const auto heading = first_heading(runs[r + 1])) target = *heading;
-      const double turn = wrap_pi(target - yaw);
+      double turn = wrap_pi(target - yaw);
       std::vector<Eigen::Vector3d> legs;  // the vertices actually flown to (moves of >= 2 cm)
+      double flown_m = 0.0;
       for (const Eigen::Vector3d& p : run.points) {
         const double len = (p - (legs.empty() ? here : legs.back())).norm();
         if (len < 0.02) continue;
         legs.push_back(p);
+        flown_m += len;
+      }
+      // A flight that lands: only the turn its own (rest-to-rest, straight) duration covers;
+      // the drive after the landing turns the rest on the wheels (landing_turn_on_ground).
+      if (options_.landing_turn_on_ground && r + 1 < runs.size()) {
+        const double v = air_limits.max_speed_mps, a = air_limits.max_accel_mps2;
+        const double t_flight =
+            flown_m >= v * v / a ? flown_m / v + v / a : 2.0 * std::sqrt(flown_m / a);
+        const double free_turn = air_limits.max_yaw_rate_radps * t_flight;
+        turn = std::clamp(turn, -free_turn, free_turn);
       }
       if (!legs.empty()) {
         // One run through the flight's vertices (no stop at each); a first flight keeps the

@@ -114,6 +114,15 @@ struct MotionPlannerOptions {
   /// (-0.008 with the landing check below against -0.002 without it), and the landing check of
   /// ReplanOptions::landing_divergence alone brings that run home.
   bool brake_first = false;
+  /// A flight that lands turns toward the drive after it only as far as the flight, timed
+  /// without the turn, lets it at the aerial yaw rate; the rest is turned on the wheels after
+  /// the landing. Sec. VI spreads the yaw over the flight, which is free while the flight is
+  /// long; a short flight stretched by its turn hovers at P_A = 7 P_T for what costs P_T on the
+  /// ground (parking_garage scene seed 7, ugv-cross E100/T600: a way home from 1 m up descended
+  /// 0.9 m in 3.1 s, turning 3 rad, and ran dry 2 m from home; the yaw rates are the same in
+  /// both modalities, so the time is the same). Chosen (issue 12). false: the whole turn in the
+  /// air, the flight slowed to fit it.
+  bool landing_turn_on_ground = true;
   /// The modalities the vehicle may use (the planner's, from the registry): kTerrestrialOnly
   /// (`ugv-only`) never takes off and aerial goals are blocked. Not an option: the explorer
   /// sets it from the planner.
@@ -145,6 +154,8 @@ struct MotionPlannerOptions {
       "chosen: 120 deg; sharper corners turn in place");
     v("brake_first", brake_first,
       "experiment (issue 12, off): a flight that starts at rest while the vehicle moves brakes first");
+    v("landing_turn_on_ground", landing_turn_on_ground,
+      "chosen (issue 12): a flight that lands turns in the air only what its own duration allows, the rest on the wheels");
   }
 };
 

@@ -141,5 +141,45 @@ TEST(MotionObjectiveTest, AFlightThatLandsArrivesFacingTheDriveAfterIt) {
   EXPECT_TRUE(respects_limits(x, w->params()));
 }
 
+// A short flight that lands (1.55 m up, the goal on the floor behind): it turns in the air only
+// what its descent's own duration covers at the yaw rate (MotionPlannerOptions::
+// landing_turn_on_ground), the rest on the wheels at P_T; the whole turn in the air stretches
+// the descent at P_A. A long flight's turn fits in it either way: the same plan.
+TEST(MotionObjectiveTest, AShortFlightThatLandsTurnsOnTheWheelsWhatItCannotCover) {
+  const auto w = partition_world();
+  const auto& p = w->params();
+  MotionPlannerOptions on, off;
+  off.landing_turn_on_ground = false;
+  const auto start = w->flying({1.05, 1.55, 1.55}, 0.0);
+  const auto goal = w->ground_goal({3, 15, 1});
+  const auto a = w->planner(on).plan(start, goal);
+  const auto b = w->planner(off).plan(start, goal);
+  ASSERT_TRUE(a.ok() && b.ok()) << to_string(a.status) << " " << to_string(b.status);
+  // Time metered in the air: every piece up to and with the landing (the first terrestrial one).
+  const auto air_s = [](const algorithms::MotionPlan& plan) {
+    double t = 0.0;
+    for (const auto& piece : pieces_of(plan).pieces()) {
+      t += piece.duration;
+      if (piece.modality == Modality::kTerrestrial) break;
+    }
+    return t;
+  };
+  EXPECT_LT(air_s(a) + 1.0, air_s(b));
+  EXPECT_LT(trajectory_energy(*a.trajectory, p, Modality::kAerial) + 5.0,
+            trajectory_energy(*b.trajectory, p, Modality::kAerial));
+  EXPECT_LE(a.trajectory->duration(), b.trajectory->duration() + 0.5);
+  const Sampled x = sample_all(*a.trajectory, Modality::kAerial);
+  EXPECT_TRUE(stays_safe(x, *w, kMargin));
+  EXPECT_TRUE(respects_limits(x, p));
+  const auto end = a.trajectory->sample(a.trajectory->duration());
+  EXPECT_LT((end.position - w->rest_on({3, 15, 1})).norm(), 0.06);
+  EXPECT_EQ(end.modality, Modality::kTerrestrial);
+
+  const auto long_start = w->flying({1.05, 1.55, 1.05}, 2.5);
+  const auto far = w->ground_goal({30, 15, 1});
+  EXPECT_EQ(w->planner(on).plan(long_start, far).trajectory->duration(),
+            w->planner(off).plan(long_start, far).trajectory->duration());
+}
+
 }  // namespace
 }  // namespace tabv::test

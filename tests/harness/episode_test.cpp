@@ -50,6 +50,16 @@ EpisodeResult run_builtin_with(const std::string& scene, const std::string& plan
                          {{option, on ? "true" : "false"}});
 }
 
+// The options below plus the two changes of 2026-12-25 that alter what these episodes do before
+// their case (motion.landing_turn_on_ground, return.check_flights_in_energy_window) off: each
+// option-pair test runs its episode as it ran when the case was found, so that its control
+// still shows the case the option is for.
+OptionOverrides as_found(OptionOverrides options) {
+  options.emplace_back("motion.landing_turn_on_ground", "false");
+  options.emplace_back("return.check_flights_in_energy_window", "false");
+  return options;
+}
+
 // energy_used == P_T x ground_time + P_A x air_time (+- 0.5%), the meter against its own clock.
 void expect_energy_identity(const SummaryRow& r) {
   const double expected = 1.0 * r.ground_time + 7.0 * r.air_time;
@@ -249,8 +259,8 @@ TEST(EpisodeTest, AnUnforeseenTakeOffNearTheEndNeedsTheTransitionReserve) {
     // The episode where the case was found, with the tree of Sec. V-A it was found with.
     o.params.options =
         apply_options(o.options,
-                      {{"return.reserve_unforeseen_flight", reserve ? "true" : "false"},
-                       {"bm_mcts.terrestrial_subtrees_when_energy_binds", "false"}},
+                      as_found({{"return.reserve_unforeseen_flight", reserve ? "true" : "false"},
+                                {"bm_mcts.terrestrial_subtrees_when_energy_binds", "false"}}),
                       "test");
     return run_episode(o);
   };
@@ -344,12 +354,13 @@ TEST(EpisodeTest, AReturnThatKnowsNoWayHomeGoesToFindOne) {
 // returned on the estimate (44 s), sought the way for 25 s and was home 6-8 s after T (seeds 1
 // and 3, 2026-12-25). Within the exact rule's window a way home the motion planner cannot find
 // is not relied on (return.unplanned_way_home_returns): the robot returns then, seeking it, and
-// is home within both budgets.
+// is home within both budgets. (As found: with the landing turn on the wheels the preset's landing
+// differs and seed 1's seek takes 52 s, home 9.5 s after T all the same: README.)
 TEST(EpisodeTest, NearTheEndAWayHomeNotPlannedIsSoughtWhileTheSlackLasts) {
   for (const long long seed : {1LL, 3LL}) {
     auto with = [&](bool on) {
-      return run_builtin_with("single_path_elevated", "ugv-only", 2000, 100,
-                              "return.unplanned_way_home_returns", on, /*scene_seed=*/3, seed);
+      return run_builtin_set("single_path_elevated", "ugv-only", 2000, 100, /*scene_seed=*/3, seed,
+                             as_found({{"return.unplanned_way_home_returns", on ? "true" : "false"}}));
     };
     const EpisodeResult early = with(true), late = with(false);
     ASSERT_EQ(early.summary.status, "ok") << early.summary.error;
@@ -367,6 +378,25 @@ TEST(EpisodeTest, NearTheEndAWayHomeNotPlannedIsSoughtWhileTheSlackLasts) {
     EXPECT_EQ(first_return->decided_by, algorithms::DecidedBy::kReturnRule) << "seed " << seed;
     EXPECT_EQ(first_return->motion_status, "seek_home") << "seed " << seed;
   }
+}
+
+// parking_garage at scene seed 7, ugv-cross with E = 100: a rolled goal 1.1 m ahead whose plan
+// takes off (the wheels do not fit where it goes) was decided with 38 energy of slack over the
+// way home, above the 28 of the take-off and landing reserve, so its flight went unchecked; the
+// climb and the landing back took 6.7 s at P_A and the robot ran dry 2 m from home (2026-12-25).
+// Within the exact rule's window of energy slack (return.check_flights_in_energy_window) that
+// plan and the real way home from its end must fit together: the goal is passed over and the
+// robot is home.
+TEST(EpisodeTest, AFlightWithinTheWindowNeedsARealWayHomeEvenAboveTheReserve) {
+  auto with = [](bool on) {
+    return run_builtin_with("parking_garage", "ugv-cross", 100, 600,
+                            "return.check_flights_in_energy_window", on, /*scene_seed=*/7);
+  };
+  const EpisodeResult checked = with(true), unchecked = with(false);
+  expect_home_only_with_the_option(checked, unchecked, "the case the option is for");
+  EXPECT_TRUE(std::any_of(checked.decisions.begin(), checked.decisions.end(), [](const auto& d) {
+    return d.motion_status == "flight_unaffordable";
+  }));
 }
 
 // The same building at scene seed 4, E = 150: the viewpoints nearer home lie beyond unseen floor,
@@ -389,8 +419,8 @@ TEST(EpisodeTest, AReturnThatKnowsNoWayHomeLooksWhereItsKnownFloorEnds) {
 // points the tread is a step too high and the way home keeps to the slab.
 TEST(EpisodeTest, AWayHomePastAStairwellDoesNotRollOntoItsTopTread) {
   auto with = [](bool measured) {
-    return run_builtin_with("parking_garage", "nbv", 150, 300, "stack.ground.measured_step_heights",
-                            measured, /*scene_seed=*/4);
+    return run_builtin_set("parking_garage", "nbv", 150, 300, /*scene_seed=*/4, 1,
+                           as_found({{"stack.ground.measured_step_heights", measured ? "true" : "false"}}));
   };
   const EpisodeResult measured = with(true), cells = with(false);
   expect_home_only_with_the_option(measured, cells, "the case the measured steps are for");
@@ -406,10 +436,10 @@ TEST(EpisodeTest, AWayHomePastAStairwellDoesNotRollOntoItsTopTread) {
 TEST(EpisodeTest, AWayHomeOutOfAStairwellBrakesFirstAndNeverLandsUnderTheSlab) {
   auto with = [](bool brake, bool landing) {
     return run_builtin_set("parking_garage", "bm-mcts", 300, 600, 2, 1,
-                           {{"stack.ground.measured_step_heights", "true"},
-                            {"return.check_foreseen_flight", "false"},
-                            {"motion.brake_first", brake ? "true" : "false"},
-                            {"replan.landing_divergence", landing ? "true" : "false"}});
+                           as_found({{"stack.ground.measured_step_heights", "true"},
+                                     {"return.check_foreseen_flight", "false"},
+                                     {"motion.brake_first", brake ? "true" : "false"},
+                                     {"replan.landing_divergence", landing ? "true" : "false"}}));
   };
   const EpisodeResult neither = with(false, false);
   ASSERT_EQ(neither.summary.status, "ok") << neither.summary.error;
@@ -431,8 +461,8 @@ TEST(EpisodeTest, AWayHomeOutOfAStairwellBrakesFirstAndNeverLandsUnderTheSlab) {
 TEST(EpisodeTest, AFlightNearTheEndNeedsARealWayHomeFromItsEnd) {
   auto with = [](bool check) {
     return run_builtin_set("single_path_elevated", "bm-mcts", 300, 400, 2, 2,
-                           {{"stack.ground.measured_step_heights", "true"},
-                            {"return.check_foreseen_flight", check ? "true" : "false"}});
+                           as_found({{"stack.ground.measured_step_heights", "true"},
+                                     {"return.check_foreseen_flight", check ? "true" : "false"}}));
   };
   const EpisodeResult checked = with(true), unchecked = with(false);
   expect_home_only_with_the_option(checked, unchecked, "the case the check is for");
