@@ -120,11 +120,10 @@ DecisionContext::DecisionContext(const ExplorationState& state, const Budget& re
   // robot does for the T_R left it spends between P_min T_R and P_max T_R.
   const double pt = options.vehicle.power_terrestrial, pa = options.vehicle.power_aerial;
   const double p_max = set == ModalitySet::kTerrestrialOnly ? pt : std::max(pt, pa);
+  const double p_min = set == ModalitySet::kAerialOnly ? pa : std::min(pt, pa);
   energy_can_bind_ = remaining.energy < p_max * remaining.time_s;
-  const double p_cheapest = set == ModalitySet::kAerialOnly ? pa : std::min(pt, pa);
-  time_can_bind_ = remaining.energy > p_cheapest * remaining.time_s;
+  time_can_bind_ = remaining.energy > p_min * remaining.time_s;
   if (options.resource_floor) {
-    const double p_min = set == ModalitySet::kAerialOnly ? pa : std::min(pt, pa);
     energy_floor_ = remaining.energy - p_max * std::max(remaining.time_s, 0.0);
     time_floor_s_ = remaining.time_s - std::max(remaining.energy, 0.0) / p_min;
   }
