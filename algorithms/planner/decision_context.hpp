@@ -92,7 +92,7 @@ class DecisionContext {
   /// Whether the energy left cannot pay for the set's highest power over all of the time left
   /// (E_R < P_max T_R): energy, not time, may end the episode.
   [[nodiscard]] bool energy_can_bind() const { return energy_can_bind_; }
-  /// Whether time can run out before energy: T_R > E_R / P_min (rolling, the cheapest way to
+  /// Whether time can run out before energy: T_R < E_R / P_min (rolling, the cheapest way to
   /// spend a second, would still leave energy when the time is up).
   [[nodiscard]] bool time_can_bind() const { return time_can_bind_; }
   /// The cost of seeing the unknown volume at the option's rate in the guidance modality (zero
