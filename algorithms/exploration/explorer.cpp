@@ -72,7 +72,8 @@ std::unique_ptr<Planner> configured_planner(std::string_view name, std::uint64_t
   p.common.yaw_free = yaw_free;
   p.common.switch_time_s = vehicle.transition_time_s();
   p.common.return_safety = {.factor = o.ret.factor,
-                            .roll_where_possible = o.ret.roll_rollable_flights};
+                            .roll_where_possible = o.ret.roll_rollable_flights,
+                            .fly_where_faster = o.ret.fly_rolled_legs_when_faster};
   p.bm_mcts = o.bm_mcts;
   p.tsp = o.tsp;
   p.fuel = o.fuel;
@@ -235,14 +236,18 @@ std::vector<DecisionRecord> Explorer::tick(const RobotState& robot) {
     if (finished && seek_goal_) {
       seek_reached_.push_back(seek_goal_->position);
       seek_goal_.reset();
+      seek_arrived_ = options_.ret.replan_on_seek_arrival;
     }
     // Re-plan the way home when it ended short of home, or tracking diverged; while seeking
-    // one, also at every replan interval (the map grows on the way).
-    const double wait = trajectory_ ? options_.replan.interval_s : options_.replan.retry_interval_s;
+    // one, also at every replan interval (the map grows on the way); at a sought place reached,
+    // soon (what it was sought for is seen on arrival).
+    const double wait = trajectory_ && !seek_arrived_ ? options_.replan.interval_s
+                                                      : options_.replan.retry_interval_s;
     const bool seek_due = seek_goal_ && since >= options_.replan.interval_s;
     if (((finished && since >= wait) || diverged || seek_due) &&
         home_attempts_ < options_.ret.max_home_attempts) {
       last_decision_t_ = t;
+      seek_arrived_ = false;
       DecisionRecord r;
       r.t = t;
       r.robot_position = robot.sensor_position;

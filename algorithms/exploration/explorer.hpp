@@ -236,6 +236,9 @@ class Explorer {
   /// (nor any viewpoint within ReplanOptions::reached_goal_m of it, whatever cluster offers it).
   std::optional<Viewpoint> seek_goal_;
   std::vector<Eigen::Vector3d> seek_reached_;
+  /// A sought place was reached: the way home is planned again after the retry interval
+  /// (ReturnPolicy::replan_on_seek_arrival).
+  bool seek_arrived_ = false;
 };
 
 }  // namespace tabv::algorithms

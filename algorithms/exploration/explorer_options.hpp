@@ -91,6 +91,10 @@ struct ReturnPolicy {
   /// ground segment is priced rolled when that strains the tighter budget less. false: every
   /// stretch in the modality the robot used there (the literal recorded return).
   bool roll_rollable_flights = true;
+  /// ... and the whole route flown (one take-off, one landing) when that strains the tighter
+  /// budget less: where time binds a stretch rolled out is flown home at twice the speed
+  /// (issue 12 item 4, "the cheapest modality feasible there"). false: rolled stretches priced rolled.
+  bool fly_rolled_legs_when_faster = false;
   /// The planner decides with the remaining budgets less one take-off and one landing
   /// (VehicleParams::takeoff_time_s + landing_time_s, at P_A): eq. (3)-(4) price neither, and a
   /// flight started with its bare cost in hand cannot land again (chosen: without it two_rooms
@@ -175,6 +179,19 @@ struct ReturnPolicy {
   /// 17 s before, sought it for 25 s and were home 6-8 s after T. false: the estimate's slack
   /// rules until a way home is planned.
   bool unplanned_way_home_returns = true;
+  /// A place sought for a way home (seek_way_home), once reached, is planned home from after
+  /// replan.retry_interval_s since the last plan, not replan.interval_s: the look it went for
+  /// is in the map on arrival. Chosen (issue 12): single_path_elevated scene seed 3, ugv-only
+  /// E2000/T100 seed 1 stood at each reached lookout until the 3 s interval ran out and came home
+  /// 9.5 s after T. false: the replan interval.
+  bool replan_on_seek_arrival = true;
+  /// Near the end the fastest way home is planned too whenever time is the tighter slack of the
+  /// least-energy one, and the slack that leaves more is the one explored on (Supp. 4 ii brings the
+  /// robot home within both budgets); a return then rolls only where rolling fits the time left
+  /// with the tracking margin, else flies. Chosen (issue 12): the large house's case 2 (seed 1)
+  /// stopped exploring with 30.6 s and 311 energy left, priced by its 28 s rolled way home, when
+  /// flying home took about 12 s. false: the least-energy way whenever it fits, without margin.
+  bool fastest_when_time_tighter = false;
 
   void validate() const;
 
@@ -182,6 +199,7 @@ struct ReturnPolicy {
   void visit(Visitor&& v) {
     v("factor", factor, "Supp. 4 ii (\"conservative\"; chosen 1.25)");
     v("roll_rollable_flights", roll_rollable_flights, "Supp. 4 ii: legs flown over rollable floor priced rolled (chosen)");
+    v("fly_rolled_legs_when_faster", fly_rolled_legs_when_faster, "Supp. 4 ii: the route home also priced flown end to end, where that strains the tighter budget less (chosen)");
     v("reserve_transitions", reserve_transitions,
       "chosen: eq. (3)-(4) price no take-off or landing");
     v("reserve_only_to_fly", reserve_only_to_fly, "chosen (issue 12): the reserve only when flying or taking off");
@@ -206,6 +224,10 @@ struct ReturnPolicy {
       "chosen (issue 12): with no way home known, go where one may open (unseen floor nearest home, else the viewpoint nearest home)");
     v("unplanned_way_home_returns", unplanned_way_home_returns,
       "chosen (issue 12): near the end, no planned way home means return (and seek one) while the estimate's slack lasts");
+    v("replan_on_seek_arrival", replan_on_seek_arrival,
+      "chosen (issue 12): a place sought for a way home is planned home from on arrival (after the retry interval)");
+    v("fastest_when_time_tighter", fastest_when_time_tighter,
+      "chosen (issue 12): near the end, the fastest way home when time is the tighter slack; a return rolls only where that fits with the margin");
   }
 };
 

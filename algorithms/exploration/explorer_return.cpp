@@ -44,8 +44,13 @@ void Explorer::plan_home(const RobotState& robot, DecisionRecord& record,
   // out (ReturnLegs), flights included. (Without it large_two_story at E = 800, T = 100 rolled
   // home for 105 s from 38 s left, 2026-12-12.)
   const Budget& left = robot.remaining;
+  // With ReturnPolicy::fastest_when_time_tighter the rolled way must fit with the tracking
+  // margin the return rule priced: the exploration went on while the fastest way's slack lasted.
+  const double needed_s = !way.plan.ok()                            ? 0.0
+                          : options_.ret.fastest_when_time_tighter ? with_tracking_margin(way.time_s, way.energy).time_s
+                                                                    : way.time_s;
   if (motion_->options().modalities != ModalitySet::kTerrestrialOnly &&
-      !(way.plan.ok() && way.time_s <= left.time_s)) {
+      !(way.plan.ok() && needed_s <= left.time_s)) {
     WayHome fastest = way_home(robot, MotionObjective::kTime);
     if (fastest.plan.ok() && (!way.plan.ok() || fastest.time_s < way.time_s) &&
         fastest.energy <= left.energy) {
@@ -172,7 +177,10 @@ std::optional<std::pair<double, double>> Explorer::planned_home_slack(
     const double we = left.energy - needed.energy;
     if (!best || std::min(ws, we / p_air) > std::min(best->first, best->second / p_air))
       best = {ws, we};
-    if (ws > 0.0 && we > 0.0) break;  // the least-energy way fits: no need for the fastest
+    // The least-energy way fits: no need for the fastest, unless time is its tighter slack
+    // (ReturnPolicy::fastest_when_time_tighter: flying home may leave more time to explore).
+    if (ws > 0.0 && we > 0.0 && (!options_.ret.fastest_when_time_tighter || we / p_air <= ws))
+      break;
   }
   return best;
 }

@@ -170,7 +170,15 @@ Cost DecisionContext::return_from(const Eigen::Vector3d& p, bool& feasible) cons
         return std::max(c.energy / std::max(remaining_.energy, 1e-9),
                         c.time_s / std::max(remaining_.time_s, 1e-9));
       };
-      return safety.roll_where_possible && strain(rolled) < strain(recorded) ? rolled : recorded;
+      Cost best = safety.roll_where_possible && strain(rolled) < strain(recorded) ? rolled : recorded;
+      // The same route flown end to end: the aerial vehicle can follow any stretch it rolled,
+      // at twice the speed and 7x the power (eq. 3-4), so where time binds it is the cheaper way.
+      if (safety.fly_where_faster && set_ != ModalitySet::kTerrestrialOnly && legs.terrestrial_m > 0.0) {
+        const Cost flown = conservative(
+            model_.move(legs.terrestrial_m + legs.aerial_m, 0.0, CostModality::kAerial), 1);
+        if (strain(flown) < strain(best)) best = flown;
+      }
+      return best;
     }
     case ReturnModel::kAerial: {
       const double length = state_.paths->length(p, state_.home, CostModality::kAerial);

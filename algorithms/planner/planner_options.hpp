@@ -30,6 +30,10 @@ struct ReturnSafety {
   /// kRecorded returns: also price the route with its flights over rollable floor rolled, and
   /// take whichever strains the tighter budget less (ReturnLegs). false: the recorded modalities.
   bool roll_where_possible = false;
+  /// kRecorded returns: also price the whole route flown (one take-off and one landing), and
+  /// take whichever strains the tighter budget least (a stretch rolled out is flown home where
+  /// time binds; issue 12). false: only the recorded and the rolled variants.
+  bool fly_where_faster = false;
 
   void validate() const;
 };

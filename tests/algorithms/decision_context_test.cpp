@@ -122,5 +122,38 @@ TEST(DecisionContextTest, TheUnseenVolumeLowersBothRemaindersByItsCostAtTheGuida
   EXPECT_EQ(seen.kappa_energy(120.0), kappa_energy(120.0, 300.0));
 }
 
+// ReturnSafety::fly_where_faster: the recorded route home, rolled where the robot rolled, is also
+// priced flown end to end (eq. 3-4 at v_A and P_A), and the variant that strains the tighter
+// budget less is the estimate: flown where time binds, rolled where energy does.
+TEST(DecisionContextTest, AWayHomeRolledOutIsPricedFlownWhereTimeBinds) {
+  const std::vector<ViewpointGroup> groups = {group(1, {aerial(0.5, 0, 1.0, 10)}, {})};
+  const EuclideanPathEstimator paths;  // home at the origin, the straight line rolled
+  const Eigen::Vector3d p(10.0, 0.0, 0.0);
+  PlannerCommonOptions common;
+  common.switch_time_s = 2.0;
+  auto home_from = [&](Budget left) {
+    const ExplorationState state = test::state_of(groups, paths, ViewPose{}, left);
+    return DecisionContext(state, left, common, ModalitySet::kBimodal, ReturnModel::kRecorded)
+        .return_from(p);
+  };
+  // Off: the recorded 10 m rolled, 20 s and 20 energy, whatever binds.
+  EXPECT_NEAR(home_from({800, 15}).time_s, 20.0, 1e-9);
+  common.return_safety.fly_where_faster = true;
+  // 800 energy, 15 s: rolled strains time 20 / 15, flown (10 s plus a take-off and a landing
+  // of 2 s, 70 + 28 energy) 14 / 15.
+  const Cost flown = home_from({800, 15});
+  EXPECT_NEAR(flown.time_s, 14.0, 1e-9);
+  EXPECT_NEAR(flown.energy, 98.0, 1e-9);
+  // 60 energy, 600 s: flown strains energy 98 / 60, rolled 20 / 60: the rolled route stays.
+  EXPECT_NEAR(home_from({60, 600}).time_s, 20.0, 1e-9);
+  // A vehicle that only rolls is never priced flown.
+  const ExplorationState state = test::state_of(groups, paths, ViewPose{}, {800, 15});
+  EXPECT_NEAR(DecisionContext(state, {800, 15}, common, ModalitySet::kTerrestrialOnly,
+                              ReturnModel::kRecorded)
+                  .return_from(p)
+                  .time_s,
+              20.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace tabv::algorithms

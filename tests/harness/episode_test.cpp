@@ -50,13 +50,14 @@ EpisodeResult run_builtin_with(const std::string& scene, const std::string& plan
                          {{option, on ? "true" : "false"}});
 }
 
-// The options below plus the two changes of 2026-12-25 that alter what these episodes do before
-// their case (motion.landing_turn_on_ground, return.check_flights_in_energy_window) off: each
-// option-pair test runs its episode as it ran when the case was found, so that its control
-// still shows the case the option is for.
+// The options below plus the changes of 2026-12-25 that alter what these episodes do before
+// their case (motion.landing_turn_on_ground, return.check_flights_in_energy_window,
+// return.replan_on_seek_arrival) off: each option-pair test runs its episode as it ran when the
+// case was found, so that its control still shows the case the option is for.
 OptionOverrides as_found(OptionOverrides options) {
   options.emplace_back("motion.landing_turn_on_ground", "false");
   options.emplace_back("return.check_flights_in_energy_window", "false");
+  options.emplace_back("return.replan_on_seek_arrival", "false");
   return options;
 }
 
@@ -378,6 +379,66 @@ TEST(EpisodeTest, NearTheEndAWayHomeNotPlannedIsSoughtWhileTheSlackLasts) {
     EXPECT_EQ(first_return->decided_by, algorithms::DecidedBy::kReturnRule) << "seed " << seed;
     EXPECT_EQ(first_return->motion_status, "seek_home") << "seed " << seed;
   }
+}
+
+// The same episode at seed 1 and today's defaults: the return seeks a way home through five
+// places in turn. At each one reached, the way home is planned again after the retry interval
+// (return.replan_on_seek_arrival), not after the 3 s replan interval: the robot stood at each
+// place until that ran out and came home 9.5 s after T (2026-12-25); now 3.1 s after it (the
+// seek's own legs are slow), sooner by more than 5 s, and some replans of the return come
+// sooner than the interval.
+TEST(EpisodeTest, APlaceSoughtForAWayHomeIsPlannedFromOnArrival) {
+  auto with = [](bool on) {
+    return run_builtin_with("single_path_elevated", "ugv-only", 2000, 100,
+                            "return.replan_on_seek_arrival", on, /*scene_seed=*/3, /*seed=*/1);
+  };
+  const EpisodeResult prompt = with(true), waiting = with(false);
+  ASSERT_EQ(prompt.summary.status, "ok") << prompt.summary.error;
+  ASSERT_EQ(waiting.summary.status, "ok") << waiting.summary.error;
+  EXPECT_TRUE(prompt.summary.returned_home);
+  EXPECT_TRUE(waiting.summary.returned_home);
+  expect_energy_identity(prompt.summary);
+  EXPECT_GT(prompt.summary.time_remaining, waiting.summary.time_remaining + 5.0);
+  auto early_replans = [](const EpisodeResult& r) {
+    int n = 0;
+    double last = -1.0;
+    for (const auto& d : r.decisions) {
+      const bool replan = d.decided_by == algorithms::DecidedBy::kReturning &&
+                          d.trigger == algorithms::ReplanTrigger::kInterval;
+      if (replan && last >= 0.0 && d.t - last < 3.0 - 0.05) ++n;
+      last = d.t;
+    }
+    return n;
+  };
+  EXPECT_GT(early_replans(prompt), 0);
+  EXPECT_EQ(early_replans(waiting), 0) << "the control replans at the interval only";
+}
+
+// The large house's case 2 (E800/T100), seed 1: the run ends for no_valid_node at 69.4 s with
+// 30.6 s and 311 energy left and rolls home for 28 s, the least-energy way that fits the time
+// (2026-12-25). With return.fastest_when_time_tighter (off: within noise over every scene) the
+// way home is the fastest once time is its tighter slack: the robot flies home and is there
+// with more than 10 s more of its time.
+TEST(EpisodeTest, WhereTimeIsTheTighterSlackTheWayHomeIsTheFastest) {
+  auto with = [](bool on) {
+    return run_builtin_with("large_two_story", "bm-mcts", 800, 100,
+                            "return.fastest_when_time_tighter", on);
+  };
+  const EpisodeResult fastest = with(true), rolled = with(false);
+  ASSERT_EQ(fastest.summary.status, "ok") << fastest.summary.error;
+  ASSERT_EQ(rolled.summary.status, "ok") << rolled.summary.error;
+  EXPECT_TRUE(fastest.summary.returned_home);
+  EXPECT_TRUE(rolled.summary.returned_home);
+  EXPECT_GE(fastest.summary.energy_remaining, 0.0);
+  expect_energy_identity(fastest.summary);
+  EXPECT_GT(fastest.summary.time_remaining, rolled.summary.time_remaining + 10.0);
+  auto flew_home = [](const EpisodeResult& r) {
+    return std::any_of(r.decisions.begin(), r.decisions.end(), [](const auto& d) {
+      return d.kind == algorithms::DecisionKind::kReturnHome && d.motion_status == "ok_fastest";
+    });
+  };
+  EXPECT_TRUE(flew_home(fastest));
+  EXPECT_FALSE(flew_home(rolled)) << "the case the option is for";
 }
 
 // parking_garage at scene seed 7, ugv-cross with E = 100: a rolled goal 1.1 m ahead whose plan
