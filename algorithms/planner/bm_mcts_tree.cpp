@@ -144,6 +144,18 @@ void BmMctsTree::compute_potentials(int node) {
   n.potentials_ready = true;
 }
 
+// Eq. (7): the move in the child's modality; from the air, a rolling viewpoint that no rolling
+// path reaches is flown to (BmMctsOptions::fly_to_ground_out_of_reach).
+Cost BmMctsTree::move_cost(const ViewPose& from, CostModality here,
+                           const CandidateViewpoint& cand) const {
+  const Cost move = ctx_.move(from, cand);
+  if (!options_.fly_to_ground_out_of_reach || here != CostModality::kAerial ||
+      cand.travel != CostModality::kTerrestrial || ctx_.modality_set() != ModalitySet::kBimodal ||
+      move.time_s < ctx_.model().time_s(0.5 * kInfeasibleLength, 0.0, CostModality::kTerrestrial))
+    return move;
+  return ctx_.move(from, cand.viewpoint->pose(), CostModality::kAerial);
+}
+
 // Expansion (Sec. V-B): a random unexpanded potential child; E_R, T_R by eq. (7) with the
 // child's modality; children with E_R - E(G_i, p_H) < 0 (or T_R - T(G_i, p_H) < 0: Supp. 4 i)
 // are pruned (Sec. V-E) and never become nodes, so the draw continues until a valid child or
@@ -164,8 +176,8 @@ int BmMctsTree::expand(int node) {
                                   ? to_cost_modality(ctx_.state().robot_modality)
                                   : candidates[nodes_[node].candidate].travel;
     const Cost move = options_.price_switches
-                          ? ctx_.move(nodes_[node].pose, cand) + ctx_.switch_cost(here, cand.travel)
-                          : ctx_.move(nodes_[node].pose, cand);
+                          ? move_cost(nodes_[node].pose, here, cand) + ctx_.switch_cost(here, cand.travel)
+                          : move_cost(nodes_[node].pose, here, cand);
     const double energy = nodes_[node].energy_at_arrival - move.energy;
     const double time = nodes_[node].time_at_arrival_s - move.time_s;
     const Cost& back = ctx_.group_return(cand.group);

@@ -86,11 +86,13 @@ struct BmMctsOptions {
   /// stays off there.
   bool terrestrial_subtrees_when_energy_binds = true;
   /// Where energy cannot bind (E_R >= P_max T_R: whatever the robot does, time runs out
-  /// first), rolling only costs time: a bimodal tree's nodes are aerial viewpoints alone.
-  /// Experiment (issue 12): in the large house's case 2 bm-mcts rolled 10 s of its 100 at
-  /// half the aerial speed (seed 1, 60-74 s), with 233 of its 800 energy left at home. Off:
-  /// over every scene's cells at 10 seeds +0.002 (-0.007 .. +0.011), within noise, and more
-  /// contacts with walls (README "Decision-layer variants").
+  /// first), rolling only costs time: a bimodal tree's nodes are aerial viewpoints alone, a
+  /// rolling one only where no aerial one is left (Table 2's case 2: "our system anticipates the
+  /// time constraint and proactively switches to aerial modality"). Experiment (issue 12): in
+  /// the large house's case 2 bm-mcts rolled 34 s of its 100 (seed 4, 16-50 s). Off: alone,
+  /// over every scene's cells at 10 seeds, +0.002 (-0.007 .. +0.011); with
+  /// fly_to_ground_out_of_reach +0.009 (-0.002 .. +0.020) but level on the unseen buildings
+  /// (README "Decision-layer variants"), and more contacts with walls either way.
   bool aerial_when_energy_cannot_bind = false;
   /// Where time cannot bind (T_R >= E_R / P_T: even rolling every second left, energy runs out
   /// first), a second flown buys what rolling does at 7x the energy and 2x the speed: a bimodal
@@ -115,6 +117,19 @@ struct BmMctsOptions {
   /// -88 scored kappa_E 101 against an aerial one's 47 at E_r -124). Averaged by the same rule
   /// (children or leaves). Experiment (issue 12).
   bool terminal_cost_of_mean_remainder = false;
+  /// Eq. (7) prices a move in the child's modality. From an aerial node a terrestrial child
+  /// often has no rolling path at all (the map's floor under a vehicle flying 1.8 m above the
+  /// second-floor platform is beyond the terrestrial estimate's drop, or lies on another ground
+  /// segment): its move is then kInfeasibleLength and the child is always pruned, so a flying
+  /// robot never chooses to land there. true: such a move is priced as the motion planner makes
+  /// it, a flight on the aerial path estimate (and the landing, price_switches). false: eq. (7)'s
+  /// terrestrial estimate alone. Experiment (issue 12), found on the Fig. 7 house
+  /// (two_story_house E1000/T600, seed 1): from 29 s on every rolling viewpoint on the platform
+  /// (13-21 within child_distance_m) was pruned for this and the robot flew 135 s of its 148.
+  /// Off: alone it lands where time binds too (every scene at 10 seeds -0.006, the time-tight
+  /// cells lose); with aerial_when_energy_cannot_bind +0.009 on the built-in scenes but level
+  /// on the unseen ones (energy-tight -0.003, time-tight +0.003; 2 more claims fail).
+  bool fly_to_ground_out_of_reach = false;
 
   /// Throws std::invalid_argument naming a value out of range.
   void validate() const;
@@ -139,6 +154,8 @@ struct BmMctsOptions {
       "experiment (issue 12): while T_R >= E_R / P_T, a bimodal tree's nodes are terrestrial");
     v("terminal_cost_of_mean_remainder", terminal_cost_of_mean_remainder,
       "experiment (issue 12): R_t as the kappas of the average E_r, T_r, not the average kappas");
+    v("fly_to_ground_out_of_reach", fly_to_ground_out_of_reach,
+      "experiment (issue 12): from an aerial node, a rolling viewpoint with no rolling path is priced as a flight there");
     v("terminal_cost_over_leaves", terminal_cost_over_leaves,
       "R_t (eq. 5b) averaged over the subtree's leaves (Sec. V-A's text) instead of over the children (Alg. 2)");
   }
@@ -216,6 +233,9 @@ class BmMctsTree {
   void backpropagate(int parent, int leaf);
   void mark_exhausted(int node);
   void load_branch(int node);
+  /// Eq. (7)'s move from `from` (in modality `here`) into `cand`.
+  [[nodiscard]] Cost move_cost(const ViewPose& from, CostModality here,
+                               const CandidateViewpoint& cand) const;
   void compute_potentials(int node);
   void build_guidance();
 

@@ -26,6 +26,8 @@ Decision decide_once(const std::vector<ViewpointGroup>& groups, const PathEstima
                      std::uint64_t seed, ModalitySet set = ModalitySet::kBimodal) {
   BmMctsOptions o;
   o.iterations = iterations;
+  // Sec. V-A's tree whatever binds: these tests check its rules (the regime rule has its own).
+  o.aerial_when_energy_cannot_bind = false;
   BmMctsPlanner planner("bm-mcts", PlannerCommonOptions{}, o, set, seed);
   return planner.decide(test::state_of(groups, paths, ViewPose{}, total), remaining);
 }
@@ -438,6 +440,7 @@ TEST(BmMctsTest, WhileEnergyCanBindRollingBranchesContinueOnTheGround) {
                               ReturnModel::kRecorded);
     BmMctsOptions o;
     o.terrestrial_subtrees_when_energy_binds = option;
+    o.aerial_when_energy_cannot_bind = false;  // Sec. V-A's tree where energy cannot bind
     std::mt19937_64 rng(3);
     BmMctsTree tree(ctx, o, rng);
     tree.search(5000);
@@ -519,6 +522,7 @@ void expect_avoided_only_where_nothing_else_is_left(const std::vector<ViewpointG
 TEST(BmMctsTest, WhereEnergyCannotBindTheTreeFliesUnlessOnlyRollingSeesAFrontier) {
   BmMctsOptions on, off;
   on.aerial_when_energy_cannot_bind = true;
+  off.aerial_when_energy_cannot_bind = false;
   // 800 >= 7 x 100: energy cannot bind; 300 < 7 x 400: it can.
   expect_avoided_only_where_nothing_else_is_left(
       three_mixed_groups_and(group(4, {}, {ground(2.0, -2.0, 30)})), on, off,
@@ -530,11 +534,46 @@ TEST(BmMctsTest, WhereTimeCannotBindTheTreeRollsUnlessOnlyFlyingSeesAFrontier) {
   // ground whatever is left; off here, so that rule 5 alone decides below the root.
   BmMctsOptions on, off;
   on.terrestrial_subtrees_when_energy_binds = off.terrestrial_subtrees_when_energy_binds = false;
+  on.aerial_when_energy_cannot_bind = off.aerial_when_energy_cannot_bind = false;
   on.terrestrial_when_time_cannot_bind = true;
   // Rolling all of 400 s would take 400 of the 300 energy: time cannot bind; 800 > 1 x 100: it can.
   expect_avoided_only_where_nothing_else_is_left(
       three_mixed_groups_and(group(4, {aerial(2.0, 2.0, 2.0, 30)}, {})), on, off,
       CostModality::kAerial, {300, 400}, {800, 100});
+}
+
+// BmMctsOptions::fly_to_ground_out_of_reach: a robot in the air 2 m up, a rolling viewpoint 3 m
+// away behind a strip no rolling path crosses (EuclideanPathOptions::terrestrial_blocked). Eq. (7)
+// prices the move there in the child's modality: no rolling path, so the child is always pruned
+// and the tree never lands there. With the option the move is the flight the motion planner
+// would make, priced on the aerial estimate: the child is in the tree, at the flight's cost.
+TEST(BmMctsTest, FromTheAirARollingViewpointNoRollingPathReachesIsPricedAsAFlight) {
+  EuclideanPathOptions po;
+  po.terrestrial_blocked.push_back(Eigen::AlignedBox2d(Eigen::Vector2d(1.0, -1.0), Eigen::Vector2d(2.0, 1.0)));
+  const EuclideanPathEstimator paths(po);
+  const std::vector<ViewpointGroup> groups = {group(1, {}, {ground(3.0, 0.0, 30)}),
+                                              group(2, {aerial(0.0, 3.0, 2.0, 20)}, {})};
+  ExplorationState state = test::state_of(groups, paths, ViewPose{Eigen::Vector3d(0, 0, 2.0), 0.0}, {1000, 600});
+  state.robot_modality = vehicle::Modality::kAerial;
+  const DecisionContext ctx(state, {1000, 600}, PlannerCommonOptions{}, ModalitySet::kBimodal,
+                            ReturnModel::kRecorded);
+  auto root_ground_children = [&](bool on) {
+    BmMctsOptions o;
+    o.fly_to_ground_out_of_reach = on;
+    std::mt19937_64 rng(3);
+    BmMctsTree tree(ctx, o, rng);
+    tree.search(100);
+    std::vector<double> energies;
+    for (int c : tree.node(0).children)
+      if (ctx.candidates()[tree.node(c).candidate].travel == CostModality::kTerrestrial)
+        energies.push_back(tree.node(c).energy_at_arrival);
+    return energies;
+  };
+  EXPECT_TRUE(root_ground_children(false).empty()) << "eq. (7) alone: pruned";
+  const std::vector<double> flown = root_ground_children(true);
+  ASSERT_EQ(flown.size(), 1u);
+  // 3.47 m from (0, 0, 2) to (3, 0, 0.25) at v_A = 1 m/s and P_A = 7 (no switch time here).
+  EXPECT_NEAR(flown[0], 1000.0 - 7.0 * std::hypot(3.0, 1.75), 1e-6);
 }
 
 }  // namespace
