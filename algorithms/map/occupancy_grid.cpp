@@ -102,7 +102,14 @@ MapUpdate OccupancyGrid::update(const vehicle::Scan& scan) {
     throw std::invalid_argument("Scan has " + std::to_string(scan.endpoints.size()) +
                                 " endpoints but " + std::to_string(scan.hit.size()) + " hit flags");
   const Eigen::Vector3f origin = scan.sensor_pose.translation().cast<float>();
-  auto mark_free = [this](std::int32_t index) { mark(index, kMarkFree); };
+  // OcTree::updateNode's early abort: a miss cannot lower a known cell already at the lower
+  // clamp, so it is not an update at all (the same log-odds, fewer cells to integrate). A hit on
+  // that cell later in the scan still marks it (occupied wins either way).
+  auto mark_free = [this](std::int32_t index) {
+    const float value = log_odds_[index];
+    if (value <= clamp_min_log_ && value != kUnknownLogOdds) return;
+    mark(index, kMarkFree);
+  };
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (scan.hit[i]) {
       // computeDiscreteUpdate: the endpoint becomes its cell's centre; a cell already

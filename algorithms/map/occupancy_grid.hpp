@@ -59,7 +59,9 @@ struct MapUpdate {
   std::vector<std::int32_t> changed;
   std::vector<CellState> previous;  ///< previous[i]: state of changed[i] before the update
   KeyBox changed_box;
-  std::int32_t updated_cells = 0;  ///< cells that received a log-odds update (changed or not)
+  /// Cells that received a log-odds update (changed or not); as OcTree::updateNode, a miss on a
+  /// cell already at the lower clamp is none.
+  std::int32_t updated_cells = 0;
   /// Cells whose recorded hit top (OccupancyGrid::hit_top) rose in this update, each once,
   /// whatever their state: a surface's height is known better than its cell's.
   std::vector<std::int32_t> raised_tops;

@@ -146,6 +146,26 @@ TEST(OccupancyGridTest, LogOddsClampAtOctoMapThresholds) {
   EXPECT_EQ(hits, 3);
 }
 
+// OcTree::updateNode's early abort: once a cell's misses have brought it to the lower clamp
+// (5 misses of logodds(0.4) from 0 reach logodds(0.1192)), a further miss is no update: the
+// scan updates only the cells it can still change, and a hit on a clamped cell in the same scan
+// as misses through it still counts (occupied wins).
+TEST(OccupancyGridTest, AMissOnACellAtTheLowerClampIsNoUpdate) {
+  OccupancyGrid grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(3, 1, 1)));
+  const vehicle::Scan miss = one_ray(Vector3d(0.05, 0.55, 0.55), Vector3f(2.55f, 0.55f, 0.55f), false);
+  std::vector<std::int32_t> updated;
+  for (int i = 0; i < 7; ++i) updated.push_back(grid.update(miss).updated_cells);
+  // The ray's 25 cells (the origin's to the endpoint's, less the endpoint's) until they clamp.
+  EXPECT_EQ(updated, (std::vector<std::int32_t>{25, 25, 25, 25, 25, 0, 0}));
+  const std::int32_t at = *grid.coord_to_index(Vector3d(1.05, 0.55, 0.55));
+  EXPECT_FLOAT_EQ(grid.log_odds(at), logodds(0.1192));
+  vehicle::Scan both = miss;
+  both.endpoints.push_back(Vector3f(1.02f, 0.53f, 0.57f));  // a hit on a clamped cell
+  both.hit.push_back(1);
+  EXPECT_EQ(grid.update(both).updated_cells, 1);
+  EXPECT_FLOAT_EQ(grid.log_odds(at), logodds(0.1192) + logodds(0.7));
+}
+
 TEST(OccupancyGridTest, RaysAreClippedToTheBox) {
   OccupancyGrid grid(Eigen::AlignedBox3d(Vector3d(0, 0, 0), Vector3d(1, 1, 1)));
   grid.update(one_ray(Vector3d(0.55, 0.55, 0.55), Vector3f(3.0f, 0.55f, 0.55f), true));
