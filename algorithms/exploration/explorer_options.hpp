@@ -93,7 +93,9 @@ struct ReturnPolicy {
   bool roll_rollable_flights = true;
   /// ... and the whole route flown (one take-off, one landing) when that strains the tighter
   /// budget less: where time binds a stretch rolled out is flown home at twice the speed
-  /// (issue 12 item 4, "the cheapest modality feasible there"). false: rolled stretches priced rolled.
+  /// (issue 12 item 4, "the cheapest modality feasible there"). Experiment: over every scene's
+  /// cells at 10 seeds -0.004 (-0.009 .. +0.002), the time-tight cells lose (README
+  /// "Decision-layer variants"). false: rolled stretches priced rolled.
   bool fly_rolled_legs_when_faster = false;
   /// The planner decides with the remaining budgets less one take-off and one landing
   /// (VehicleParams::takeoff_time_s + landing_time_s, at P_A): eq. (3)-(4) price neither, and a
@@ -188,9 +190,11 @@ struct ReturnPolicy {
   /// Near the end the fastest way home is planned too whenever time is the tighter slack of the
   /// least-energy one, and the slack that leaves more is the one explored on (Supp. 4 ii brings the
   /// robot home within both budgets); a return then rolls only where rolling fits the time left
-  /// with the tracking margin, else flies. Chosen (issue 12): the large house's case 2 (seed 1)
-  /// stopped exploring with 30.6 s and 311 energy left, priced by its 28 s rolled way home, when
-  /// flying home took about 12 s. false: the least-energy way whenever it fits, without margin.
+  /// with the tracking margin, else flies. Experiment (issue 12): the large house's case 2 (seed
+  /// 1) stopped exploring with 30.6 s and 311 energy left, priced by its 28 s rolled way home,
+  /// when flying home took about 12 s; with it the robot flies home but explores no longer (its
+  /// groups' recorded ways home still prune every node), and over every scene's cells at 10
+  /// seeds -0.0009 (-0.0028 .. +0.0010). false: the least-energy way whenever it fits, without margin.
   bool fastest_when_time_tighter = false;
 
   void validate() const;
@@ -199,7 +203,7 @@ struct ReturnPolicy {
   void visit(Visitor&& v) {
     v("factor", factor, "Supp. 4 ii (\"conservative\"; chosen 1.25)");
     v("roll_rollable_flights", roll_rollable_flights, "Supp. 4 ii: legs flown over rollable floor priced rolled (chosen)");
-    v("fly_rolled_legs_when_faster", fly_rolled_legs_when_faster, "Supp. 4 ii: the route home also priced flown end to end, where that strains the tighter budget less (chosen)");
+    v("fly_rolled_legs_when_faster", fly_rolled_legs_when_faster, "experiment (issue 12): the route home also priced flown end to end, where that strains the tighter budget less");
     v("reserve_transitions", reserve_transitions,
       "chosen: eq. (3)-(4) price no take-off or landing");
     v("reserve_only_to_fly", reserve_only_to_fly, "chosen (issue 12): the reserve only when flying or taking off");
@@ -227,7 +231,7 @@ struct ReturnPolicy {
     v("replan_on_seek_arrival", replan_on_seek_arrival,
       "chosen (issue 12): a place sought for a way home is planned home from on arrival (after the retry interval)");
     v("fastest_when_time_tighter", fastest_when_time_tighter,
-      "chosen (issue 12): near the end, the fastest way home when time is the tighter slack; a return rolls only where that fits with the margin");
+      "experiment (issue 12): near the end, the fastest way home when time is the tighter slack; a return rolls only where that fits with the margin");
   }
 };
 
