@@ -356,7 +356,8 @@ TEST(EpisodeTest, AReturnThatKnowsNoWayHomeGoesToFindOne) {
 // and 3, 2026-12-25). Within the exact rule's window a way home the motion planner cannot find
 // is not relied on (return.unplanned_way_home_returns): the robot returns then, seeking it, and
 // is home within both budgets. (As found: with the landing turn on the wheels the preset's landing
-// differs and seed 1's seek takes 52 s, home 9.5 s after T all the same: README.)
+// differs and seed 1's seek took 52 s, home 9.5 s after T all the same; 3.1 s after it since
+// return.replan_on_seek_arrival: the next test.)
 TEST(EpisodeTest, NearTheEndAWayHomeNotPlannedIsSoughtWhileTheSlackLasts) {
   for (const long long seed : {1LL, 3LL}) {
     auto with = [&](bool on) {
