@@ -150,9 +150,12 @@ Cost BmMctsTree::move_cost(const ViewPose& from, CostModality here,
                            const CandidateViewpoint& cand) const {
   const Cost move = ctx_.move(from, cand);
   if (!options_.fly_to_ground_out_of_reach || here != CostModality::kAerial ||
-      cand.travel != CostModality::kTerrestrial || ctx_.modality_set() != ModalitySet::kBimodal ||
-      move.time_s < ctx_.model().time_s(0.5 * kInfeasibleLength, 0.0, CostModality::kTerrestrial))
+      cand.travel != CostModality::kTerrestrial || ctx_.modality_set() != ModalitySet::kBimodal)
     return move;
+  // No rolling path: the estimate's length was kInfeasibleLength (is_feasible_length's bound,
+  // read off the move's time rather than asking the estimator again).
+  const double infeasible_s = ctx_.model().time_s(0.5 * kInfeasibleLength, 0.0, CostModality::kTerrestrial);
+  if (move.time_s < infeasible_s) return move;
   return ctx_.move(from, cand.viewpoint->pose(), CostModality::kAerial);
 }
 
@@ -175,9 +178,8 @@ int BmMctsTree::expand(int node) {
     const CostModality here = nodes_[node].candidate < 0
                                   ? to_cost_modality(ctx_.state().robot_modality)
                                   : candidates[nodes_[node].candidate].travel;
-    const Cost move = options_.price_switches
-                          ? move_cost(nodes_[node].pose, here, cand) + ctx_.switch_cost(here, cand.travel)
-                          : move_cost(nodes_[node].pose, here, cand);
+    Cost move = move_cost(nodes_[node].pose, here, cand);
+    if (options_.price_switches) move = move + ctx_.switch_cost(here, cand.travel);
     const double energy = nodes_[node].energy_at_arrival - move.energy;
     const double time = nodes_[node].time_at_arrival_s - move.time_s;
     const Cost& back = ctx_.group_return(cand.group);
